@@ -1,0 +1,17 @@
+# A CGA chromosome: the controller of one robot, as two cycles of genes (the paper's Figure 4).
+# The paper's chromosome has GENES_PER_CYCLE genes per cycle: 2 x 9 x 10 bits = 180 bits.
+# Receivers reject cycles of any other length.
+# A robot runs the approach cycle's genes in order, repeating the cycle, until it first touches
+# the box; at the end of that gait cycle it switches to the push cycle for the rest of the trial.
+
+uint8 ROBOT_A=0          # starts at (10, 5) facing +x; alone it scores by moving the box in +y
+uint8 ROBOT_B=1          # starts at (5, 10) facing +y; alone it scores by moving the box in +x
+uint8 GENES_PER_CYCLE=9
+uint8 CYCLES=2
+
+uint8 robot              # ROBOT_A or ROBOT_B
+uint32 id                # Index of this individual in its population, 0..population_size-1
+Gene[] approach_cycle    # Genes run before the first box contact; GENES_PER_CYCLE genes
+Gene[] push_cycle        # Genes run after the first box contact; GENES_PER_CYCLE genes
+float64 fitness          # Fitness of this individual as last evaluated; stage 1: box coordinate
+                         # 0..250 units, stage 2: team fitness 0..15625; NaN if not evaluated

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Run a command in the workspace's environment, isolated on this machine: DDS discovery stays on
+# loopback, and the run holds a ROS_DOMAIN_ID that no other concurrent run on this machine holds.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+[ -f "$root/ros2_ws/install/setup.bash" ] || { echo "not set up yet: run 'make setup'" >&2; exit 1; }
+export PATH="$root/.venv/bin:$PATH"
+export VIRTUAL_ENV="$root/.venv"
+export AMENT_PREFIX_PATH="$root/.venv${AMENT_PREFIX_PATH:+:$AMENT_PREFIX_PATH}"
+set +u
+# shellcheck disable=SC1091
+source "$root/ros2_ws/install/setup.bash"
+set -u
+
+export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
+export ROS_LOG_DIR="${ROS_LOG_DIR:-${TMPDIR:-/tmp}/servobot-ros-log}"
+export MPLBACKEND="${MPLBACKEND:-Agg}"
+export NUMBA_CACHE_DIR="${NUMBA_CACHE_DIR:-$root/.venv/.numba-cache}"
+
+# 0..101 are the domain ids that are safe on Linux; take one by holding its lock for this run.
+if [ -z "${SERVOBOT_DOMAIN_HELD:-}" ]; then
+  lockdir="${TMPDIR:-/tmp}/servobot-domains"
+  mkdir -p "$lockdir"
+  start=$(( ($$ + RANDOM) % 101 + 1 ))
+  for i in $(seq 0 100); do
+    id=$(( (start + i) % 101 + 1 ))
+    exec {lockfd}>"$lockdir/$id.lock"
+    if flock -n "$lockfd"; then
+      export ROS_DOMAIN_ID=$id SERVOBOT_DOMAIN_HELD=1
+      break
+    fi
+    exec {lockfd}>&-
+  done
+  [ -n "${SERVOBOT_DOMAIN_HELD:-}" ] || { echo "no free ROS_DOMAIN_ID in 1..101 on this machine" >&2; exit 1; }
+fi
+exec "$@"
