@@ -29,6 +29,11 @@ command -v cc >/dev/null 2>&1 || command -v gcc >/dev/null 2>&1 \
 command -v c++ >/dev/null 2>&1 || command -v g++ >/dev/null 2>&1 \
   || fail "missing: a C++ compiler (install it, e.g. 'apt-get install build-essential')"
 
+# one setup at a time: concurrent colcon builds in one workspace corrupt each other
+mkdir -p "$root/ros2_ws"
+exec {setup_lock}>"$root/ros2_ws/.setup.lock"
+flock "$setup_lock"
+
 hash_of() { sha1sum "$@" | sha1sum | cut -c1-40; }
 
 # --- the venv, from the one pinned requirements file

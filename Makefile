@@ -1,0 +1,32 @@
+# servobot-pal: every target sets up .venv/ and the workspace first if needed (tools/setup.sh),
+# then runs isolated on loopback with a ROS_DOMAIN_ID of its own (tools/with_env.sh).
+SHELL := /bin/bash
+ENV := tools/with_env.sh
+PYTEST_ARGS ?=
+
+.PHONY: setup run test bench replicate compare lint clean
+
+setup:
+	@tools/setup.sh
+
+run: setup
+	@if ! $(ENV) python -c 'import pal_evolver.evolve_node' 2>/dev/null; then \
+	  echo "make run: the main job (ros2 run pal_evolver evolve) is not built yet: pal_evolver has no evolve node" >&2; \
+	  exit 1; \
+	fi
+	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/evolve $(ARGS)
+
+test: setup
+	@$(ENV) python -m pytest $(PYTEST_ARGS)
+
+bench: setup
+	@$(ENV) python tools/bench.py $(ARGS)
+
+replicate: setup
+	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/replicate $(ARGS)
+
+compare: setup
+	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/compare $(ARGS)
+
+clean:
+	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log .venv/.servobot/build
