@@ -7,10 +7,9 @@ per type and exits 0 once every type matched, 1 on a mismatch, 3 on timeout.
 import sys
 import time
 
+from interface_values import differences, fill, message_classes
 import rclpy
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
-
-from interface_values import differences, fill, message_classes
 
 SEED = 7
 QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,

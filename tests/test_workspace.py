@@ -4,8 +4,8 @@ import pathlib
 import re
 import subprocess
 
-import pytest
 from ament_index_python.packages import get_packages_with_prefixes
+import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SRC = ROOT / 'ros2_ws' / 'src'

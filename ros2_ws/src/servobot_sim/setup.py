@@ -17,7 +17,10 @@ setup(
     zip_safe=True,
     maintainer='servobot-pal maintainers',
     maintainer_email='maintainers@servobot-pal.dev',
-    description="The paper's arena: box-pushing model of two ServoBots, a compiled batch evaluator, and the sim node.",
+    description=(
+        "The paper's arena: box-pushing model of two ServoBots, a compiled batch "
+        "evaluator, and the sim node."
+    ),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
