@@ -17,7 +17,10 @@ setup(
     zip_safe=True,
     maintainer='servobot-pal maintainers',
     maintainer_email='maintainers@servobot-pal.dev',
-    description='Cyclic genetic algorithm, two-stage incremental learning, punctuated anytime learning and its baselines, and the evolve node.',
+    description=(
+        'Cyclic genetic algorithm, two-stage incremental learning, punctuated anytime '
+        'learning and its baselines, and the evolve node.'
+    ),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [

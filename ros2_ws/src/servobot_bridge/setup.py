@@ -17,7 +17,10 @@ setup(
     zip_safe=True,
     maintainer='servobot-pal maintainers',
     maintainer_email='maintainers@servobot-pal.dev',
-    description='Turns gait commands and CGA chromosomes into 12-bit BASIC Stamp activation frames and sends them over a fault-tolerant serial link.',
+    description=(
+        'Turns gait commands and CGA chromosomes into 12-bit BASIC Stamp activation '
+        'frames and sends them over a fault-tolerant serial link.'
+    ),
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
