@@ -26,6 +26,7 @@ setup(
         'console_scripts': [
             'sim = servobot_sim.sim_node:main',
             'render = servobot_sim.render:main',
+            'gait_table = servobot_sim.gait_model:main',
         ],
     },
 )

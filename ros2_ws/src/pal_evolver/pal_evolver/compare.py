@@ -1,0 +1,142 @@
+"""`compare`: the partner schemes on the same seeds, the comparison the paper only promised.
+
+Every scheme runs on seeds base .. base + n - 1 (stage 1 is the same for all schemes with one
+seed, since it does not depend on the scheme). The table gives, per scheme, the median and the
+interquartile range of the final fitness (the best team found in the run), how many runs reached
+14,000, the trials used and the wall time; the plot shows the median best-so-far team fitness
+against the trials spent. Runs go on the local cores, or with --ray ADDRESS on a Ray cluster.
+"""
+import argparse
+import datetime
+import pathlib
+import sys
+import time
+
+import numpy as np
+import yaml
+
+from pal_evolver import cli, config as config_mod
+from pal_evolver.plots import plot_compare, TARGET
+from pal_evolver.runner import MultiProgress, run_local, run_ray
+from pal_evolver.schemes import SCHEMES
+
+CURVE_POINTS = 200
+
+
+def parser():
+    p = argparse.ArgumentParser(
+        prog='compare', description='Run the partner schemes (pal, pal-sampled, cca, single, '
+        'random) on the same seeds; print a table and draw one plot.')
+    cli.add_config_flags(p)
+    p.add_argument('--schemes', default=','.join(SCHEMES),
+                   help=f'comma-separated schemes (default {",".join(SCHEMES)})')
+    p.add_argument('--seeds', type=int, default=10, help='seeds per scheme (default 10)')
+    p.add_argument('--jobs', type=int, default=None,
+                   help='runs at a time on this machine (default: the number of cores)')
+    p.add_argument('--ray', metavar='ADDRESS', help='run on an existing Ray cluster '
+                   '(e.g. auto or ray://host:10001); needs `pip install ray`')
+    p.add_argument('--output', metavar='DIR', help='output folder (default '
+                   'runs/compare-<time>/); an existing one is resumed')
+    p.add_argument('--quiet', action='store_true', help='no progress line')
+    return p
+
+
+def best_curve(rows, trials_grid):
+    """Best-so-far team fitness (stage 2) at each trial count of `trials_grid`."""
+    stage2 = [r for r in rows if r['stage'] == 2]
+    trials = np.array([r['trials'] for r in stage2], dtype=float)
+    best = np.array([r['best_so_far_team_fitness'] for r in stage2], dtype=float)
+    idx = np.searchsorted(trials, trials_grid, side='right') - 1
+    return np.where(idx >= 0, best[np.clip(idx, 0, None)], 0.0)
+
+
+def summarise(results, schemes):
+    out = {}
+    for scheme in schemes:
+        runs = [r for r in results if r['config']['scheme'] == scheme]
+        finals = np.array([max((x['best_so_far_team_fitness'] for x in r['rows']
+                                if x['stage'] == 2), default=0.0) for r in runs])
+        q1, med, q3 = np.percentile(finals, [25, 50, 75])
+        out[scheme] = {
+            'runs': len(runs), 'median_final': float(med), 'iqr': [float(q1), float(q3)],
+            'runs_ge_14000': int((finals >= TARGET).sum()),
+            'median_trials': float(np.median([r['trials'] for r in runs])),
+            'wall_time_s': float(sum(r['wall_time'] for r in runs)),
+            'finals': [float(f) for f in finals],
+        }
+    return out
+
+
+def format_table(summary):
+    lines = ['| scheme | runs | median final | IQR | runs >= 14,000 | trials per run | '
+             'wall time (s, sum) |', '|---|---|---|---|---|---|---|']
+    for scheme, s in summary.items():
+        lines.append(f'| {scheme} | {s["runs"]} | {s["median_final"]:,.0f} | '
+                     f'{s["iqr"][0]:,.0f} - {s["iqr"][1]:,.0f} | {s["runs_ge_14000"]} | '
+                     f'{s["median_trials"]:,.0f} | {s["wall_time_s"]:.1f} |')
+    return '\n'.join(lines)
+
+
+def main(argv=None):
+    args = parser().parse_args(sys.argv[1:] if argv is None else argv)
+    prog = 'compare'
+    try:
+        schemes = [s.strip() for s in args.schemes.split(',') if s.strip()]
+        for s in schemes:
+            if s not in SCHEMES:
+                raise ValueError(f'--schemes: {s!r} is not one of {", ".join(SCHEMES)}')
+        if not 1 <= args.seeds <= 10000:
+            raise ValueError(f'--seeds = {args.seeds} is out of range 1..10000')
+        base = cli.config_from(args)
+    except ValueError as exc:
+        return cli.fail(prog, str(exc))
+    output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
+        'compare-' + datetime.datetime.now().strftime('%Y%m%d-%H%M%S'))
+    output.mkdir(parents=True, exist_ok=True)
+    jobs = []
+    for scheme in schemes:
+        for i in range(args.seeds):
+            seed = (base['seed'] + i) % (config_mod.SEED_MAX + 1)
+            cfg = config_mod.validate(dict(base, scheme=scheme, seed=seed))
+            jobs.append({'name': f'{scheme}-seed{seed}', 'config': cfg,
+                         'output': str(output / 'runs' / f'{scheme}-seed{seed}')})
+    with open(output / 'compare.yaml', 'w') as f:
+        yaml.safe_dump({'schemes': schemes, 'seeds': args.seeds,
+                        'config': config_mod.nest(base)}, f, sort_keys=False)
+    started = time.perf_counter()
+    if args.ray:
+        try:
+            results = run_ray(jobs, args.ray)
+        except RuntimeError as exc:
+            return cli.fail(prog, str(exc))
+    else:
+        progress = MultiProgress(jobs, base['stage2.generations'] + 1,
+                                 enabled=False if args.quiet else None)
+        results = run_local(jobs, args.jobs or cli.cpu_count(), progress)
+        progress.close()
+    wall = time.perf_counter() - started
+    if not all(r['finished'] for r in results):
+        print(f'{prog}: stopped; run the same command with --output {output} to continue',
+              file=sys.stderr)
+        return cli.EXIT_STOPPED
+    summary = summarise(results, schemes)
+    top = max(r['rows'][-1]['trials'] for r in results)
+    grid = np.unique(np.geomspace(1, top, CURVE_POINTS).astype(np.int64))
+    curves = {s: (grid, [best_curve(r['rows'], grid) for r in results
+                         if r['config']['scheme'] == s]) for s in schemes}
+    plot_compare(curves, output / 'compare.png')
+    text = format_table(summary)
+    with open(output / 'results.yaml', 'w') as f:
+        yaml.safe_dump({'summary': summary, 'wall_time_s': round(wall, 2)}, f, sort_keys=False)
+    with open(output / 'results.md', 'w') as f:
+        f.write(f'# Partner schemes, {args.seeds} seeds each, stage 2 to generation '
+                f'{base["stage2.generations"]}\n\nFinal fitness = the best team found in the '
+                f'run.\n\n{text}\n')
+    print(text)
+    print(f'plot: {output / "compare.png"}')
+    print(f'wall time {wall:.1f} s')
+    return cli.EXIT_OK
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,214 @@
+"""The evolver's configuration: one schema (type, range, meaning of every key), validated on load.
+
+A config is a nested YAML mapping (see config/default.yaml, which holds every default value).
+User files are partial: they are laid over default.yaml. Internally a config is a flat dict of
+dotted keys ('ga.mutation_rate'), which are also the evolve node's ROS parameter names.
+Every error is a ValueError naming the key and the allowed range. No rclpy here.
+"""
+import copy
+import difflib
+import math
+
+import yaml
+
+from pal_evolver.cga import CROSSOVERS, SELECTIONS, STAGE1_PUSH
+from pal_evolver.schemes import CREDITS, SCHEMES
+
+SEED_MAX = 2**32 - 1
+GENERATIONS_MAX = 10_000_000
+POPULATION_MAX = 4096
+
+
+class Key:
+    """One configuration key: its type, allowed range or choices, and meaning."""
+
+    def __init__(self, kind, description, low=None, high=None, choices=None):
+        self.kind = kind            # int, float, str, bool
+        self.description = description
+        self.low, self.high, self.choices = low, high, choices
+
+    def allowed(self):
+        if self.choices is not None:
+            return 'one of ' + ', '.join(repr(c) for c in self.choices)
+        if self.kind is bool:
+            return 'true or false'
+        if self.kind is str:
+            return 'a string'
+        return f'{self.kind.__name__} in {self.low}..{self.high}'
+
+    def check(self, name, value):
+        if self.kind is bool:
+            if not isinstance(value, bool):
+                raise ValueError(f'{name} must be true or false, got {value!r}')
+            return value
+        if self.kind is str:
+            if not isinstance(value, str):
+                raise ValueError(f'{name} must be {self.allowed()}, got {value!r}')
+            if self.choices is not None and value not in self.choices:
+                raise ValueError(f'{name} = {value!r} is not {self.allowed()}')
+            return value
+        if isinstance(value, bool) or not isinstance(value, (int, float)):
+            raise ValueError(f'{name} must be {self.allowed()}, got {value!r}')
+        if self.kind is int:
+            if isinstance(value, float):
+                if not math.isfinite(value) or value != int(value):
+                    raise ValueError(f'{name} must be {self.allowed()}, got {value!r}')
+                value = int(value)
+        else:
+            value = float(value)
+            if not math.isfinite(value):
+                raise ValueError(f'{name} must be {self.allowed()}, got {value!r}')
+        if not self.low <= value <= self.high:
+            raise ValueError(f'{name} = {value} is out of range {self.low}..{self.high}')
+        return value
+
+
+SCHEMA = {
+    'seed': Key(int, 'Seed of the run\'s one random generator (PCG64)', 0, SEED_MAX),
+    'scheme': Key(str, 'Stage-2 partner scheme', choices=SCHEMES),
+    'population_size': Key(int, 'Individuals per population (k); the single scheme\'s '
+                           'one population has this many two-robot chromosomes',
+                           2, POPULATION_MAX),
+    'stage1.generations': Key(int, 'Last generation of stage 1 (approach cycles, robot '
+                              'alone); 0 evaluates the random population only',
+                              0, GENERATIONS_MAX),
+    'stage1.push_cycle': Key(str, 'Push cycle the lone robot runs after touching the box in '
+                             'stage 1 (only the approach cycle evolves there): stand still, '
+                             'repeat its approach cycle, or its random push bits',
+                             choices=STAGE1_PUSH),
+    'stage2.generations': Key(int, 'Last generation of stage 2 (push cycles, team); '
+                              'generations 0..N are evaluated', 0, GENERATIONS_MAX),
+    'pal.period': Key(int, 'n: generations 0, n, 2n, ... are punctuated (new alphas)',
+                      1, GENERATIONS_MAX),
+    'pal.credit': Key(str, 'Individual fitness at a punctuated generation: mean or max of its '
+                      'row (A) / column (B) of the score matrix', choices=CREDITS),
+    'pal.sample_size': Key(int, 'pal-sampled: partners each individual meets at a punctuated '
+                           'generation (at most population_size)', 1, POPULATION_MAX),
+    'ga.selection': Key(str, 'Fitness-proportional parent selection: stochastic universal '
+                        'sampling or roulette wheel', choices=SELECTIONS),
+    'ga.crossover': Key(str, 'Crossover operator on the evolving bits', choices=CROSSOVERS),
+    'ga.crossover_rate': Key(float, 'Probability that a pair of parents is crossed', 0.0, 1.0),
+    'ga.mutation_rate': Key(float, 'Probability that each evolving bit flips', 0.0, 1.0),
+    'ga.elitism': Key(int, 'Best individuals copied unchanged into the next generation '
+                      '(less than population_size)', 0, POPULATION_MAX - 1),
+    'output.checkpoint_every': Key(int, 'Write a checkpoint every this many generations '
+                                   '(0: only at the end or on Ctrl-C)', 0, GENERATIONS_MAX),
+    'evaluator.gait_table': Key(str, 'Gait table YAML file for the simulator; empty: '
+                                'servobot_sim\'s default table'),
+}
+
+
+def default_config():
+    """The defaults, from config/default.yaml, validated."""
+    from servobot_sim.resources import config_file
+    path = config_file('pal_evolver', 'default.yaml')
+    with open(path) as f:
+        data = yaml.safe_load(f)
+    flat = flatten(data, str(path))
+    missing = sorted(set(SCHEMA) - set(flat))
+    if missing:
+        raise ValueError(f'{path}: missing keys {", ".join(missing)}')
+    return validate(flat)
+
+
+def flatten(data, source='config'):
+    """Nested mapping -> {dotted key: value}; rejects unknown keys and sections."""
+    if data is None:
+        return {}
+    if not isinstance(data, dict):
+        raise ValueError(f'{source}: a config must be a mapping of keys, got {type(data).__name__}')
+    flat = {}
+    sections = {k.split('.')[0] for k in SCHEMA if '.' in k}
+
+    def walk(node, prefix):
+        for key, value in node.items():
+            name = f'{prefix}{key}'
+            if not isinstance(key, str):
+                raise ValueError(f'{source}: key {key!r} must be a string')
+            if isinstance(value, dict):
+                if name not in sections:
+                    _unknown(name, source)
+                walk(value, name + '.')
+            else:
+                if name not in SCHEMA:
+                    _unknown(name, source)
+                flat[name] = value
+    walk(data, '')
+    return flat
+
+
+def _unknown(name, source):
+    close = difflib.get_close_matches(name, list(SCHEMA), n=1)
+    hint = f' (did you mean {close[0]!r}?)' if close else ''
+    raise ValueError(f'{source}: unknown key {name!r}{hint}; allowed keys: {", ".join(SCHEMA)}')
+
+
+def nest(flat):
+    """{dotted key: value} -> nested mapping, for writing YAML."""
+    out = {}
+    for key, value in flat.items():
+        node = out
+        *parents, last = key.split('.')
+        for p in parents:
+            node = node.setdefault(p, {})
+        node[last] = value
+    return out
+
+
+def validate(flat):
+    """Check every key of a flat config (types, ranges, and the keys' relations)."""
+    out = {}
+    for name, value in flat.items():
+        if name not in SCHEMA:
+            _unknown(name, 'config')
+        out[name] = SCHEMA[name].check(name, value)
+    k = out.get('population_size')
+    if k is not None:
+        if out.get('ga.elitism', 0) >= k:
+            raise ValueError(f'ga.elitism = {out["ga.elitism"]} is out of range '
+                             f'0..{k - 1} (must be less than population_size = {k})')
+        if out.get('scheme') == 'pal-sampled' and out.get('pal.sample_size', 1) > k:
+            raise ValueError(f'pal.sample_size = {out["pal.sample_size"]} is out of range '
+                             f'1..{k} (at most population_size = {k})')
+    return out
+
+
+def load(path=None, overrides=None):
+    """Defaults, then the YAML file at `path` (partial), then `overrides` (flat dict)."""
+    config = default_config()
+    if path is not None:
+        try:
+            with open(path) as f:
+                data = yaml.safe_load(f)
+        except OSError as exc:
+            raise ValueError(f'config file {path}: {exc.strerror}') from None
+        except yaml.YAMLError as exc:
+            raise ValueError(f'config file {path}: not valid YAML ({exc})') from None
+        config.update(flatten(data, str(path)))
+    if overrides:
+        config.update(flatten(nest(overrides), 'override'))
+    return validate(config)
+
+
+def dump(config):
+    """The config as YAML text (nested, keys in schema order)."""
+    ordered = {k: config[k] for k in SCHEMA if k in config}
+    return yaml.safe_dump(nest(copy.deepcopy(ordered)), sort_keys=False)
+
+
+def parse_assignment(text):
+    """'ga.mutation_rate=0.01' -> ('ga.mutation_rate', 0.01), typed by the schema."""
+    if '=' not in text:
+        raise ValueError(f'--set {text!r}: expected KEY=VALUE')
+    name, raw = text.split('=', 1)
+    name = name.strip()
+    if name not in SCHEMA:
+        _unknown(name, '--set')
+    key = SCHEMA[name]
+    if key.kind is str:
+        return name, raw
+    try:
+        value = yaml.safe_load(raw)
+    except yaml.YAMLError:
+        value = raw
+    return name, key.check(name, value)

@@ -1,0 +1,396 @@
+"""One evolution run: two-stage incremental learning, its output folder, checkpoint and resume.
+
+Stage 1 evolves each population's approach cycle with the robot alone (solo fitness: A scores
+the box's final y, B its final x). Stage 2 keeps every individual's approach cycle, randomises
+the push cycles and evolves them under the team fitness with the configured partner scheme.
+Operators are masked, so stage 1 only ever changes approach bits and stage 2 only push bits.
+
+The output folder holds:
+  config.yaml        the resolved config, with its seed
+  generations.csv    one row per generation, both stages; no wall-clock values, so a resumed
+                     run's file is byte-identical to an uninterrupted one
+  timing.csv         wall time and trials per generation (not reproducible by nature)
+  best_team.yaml     the best team so far (stage 2), rewritten whenever it improves
+  checkpoint.npz     the state after the last checkpointed generation (atomic replace)
+  fitness.png        the fitness plot, at the end (or when stopped)
+  result.yaml        the summary, when the run has finished
+
+Generations: a stage with `generations: N` evaluates generations 0..N, with N reproductions
+between them. A checkpoint holds the state after generation g's evaluation and reproduction,
+so resume continues with generation g + 1 and never repeats a generation. No rclpy here.
+"""
+import csv
+import io
+import json
+import math
+import os
+import pathlib
+import time
+
+import numpy as np
+import yaml
+
+from servobot_sim.genes import APPROACH, PUSH
+
+from pal_evolver import cga, config as config_mod
+from pal_evolver.schemes import make_scheme
+
+STAGE_APPROACH = 1
+STAGE_TEAM = 2
+
+CSV_FIELDS = ('stage', 'generation', 'punctuated', 'elite_team_fitness',
+              'best_so_far_team_fitness', 'elite_fitness_a', 'elite_fitness_b',
+              'best_so_far_fitness_a', 'best_so_far_fitness_b', 'mean_fitness_a',
+              'mean_fitness_b', 'alpha_a', 'alpha_b', 'trials')
+TIMING_FIELDS = ('stage', 'generation', 'wall_time', 'trials')
+CHECKPOINT = 'checkpoint.npz'
+CHECKPOINT_VERSION = 1
+
+
+class RunError(ValueError):
+    """A run cannot start or resume (bad folder, mismatched checkpoint): one-line message."""
+
+
+def make_evaluator(config):
+    """servobot_sim's batch evaluator for this config (in-process, never through topics)."""
+    from servobot_sim.batch import BatchEvaluator
+    table = None
+    if config['evaluator.gait_table']:
+        from servobot_sim.model import load_gait_table
+        table = load_gait_table(config['evaluator.gait_table'])
+    return BatchEvaluator(table=table)
+
+
+def _float(x):
+    return repr(float(x))
+
+
+def _atomic_write(path, data, mode='w'):
+    path = pathlib.Path(path)
+    tmp = path.with_name(f'.{path.name}.tmp')
+    with open(tmp, mode) as f:
+        f.write(data)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def team_dict(genes_a, genes_b, fitness, stage, generation, scheme,
+              ids=(0, 0), member_fitness=(math.nan, math.nan)):
+    """A team as plain data (the Team message's fields), for YAML."""
+    def robot(genes, index, own):
+        return {'id': int(index), 'fitness': float(own),
+                'approach_cycle': [[int(t), int(r)] for t, r in genes[APPROACH]],
+                'push_cycle': [[int(t), int(r)] for t, r in genes[PUSH]]}
+    return {'fitness': float(fitness), 'stage': int(stage), 'generation': int(generation),
+            'partner_scheme': scheme, 'robot_a': robot(genes_a, ids[0], member_fitness[0]),
+            'robot_b': robot(genes_b, ids[1], member_fitness[1])}
+
+
+def team_genes(team):
+    """(genes_a, genes_b) uint8 (2, 9, 2) of a team dict."""
+    return tuple(np.array([team[r]['approach_cycle'], team[r]['push_cycle']], dtype=np.uint8)
+                 for r in ('robot_a', 'robot_b'))
+
+
+class Evolution:
+    """A run of both stages. `run()` evaluates generations until done or `stop` is set.
+
+    evaluator: object with evaluate_team / evaluate_solo (servobot_sim.batch.BatchEvaluator).
+    output: folder for the run's files, or None to keep everything in memory (tests).
+    on_generation(evolution, record, best_changed): called after every generation.
+    """
+
+    def __init__(self, config, evaluator, output=None, on_generation=None):
+        self.config = config_mod.validate(dict(config))
+        self.evaluator = evaluator
+        self.output = pathlib.Path(output) if output is not None else None
+        self.on_generation = on_generation
+        self.scheme = make_scheme(self.config)
+        self.params = cga.ga_params(self.config)
+        self.k = self.config['population_size']
+        self.rng = np.random.Generator(np.random.PCG64(self.config['seed']))
+        self.stage = STAGE_APPROACH
+        self.generation = 0          # next generation to evaluate
+        self.finished = False
+        self.trials = 0
+        self.wall_time = 0.0
+        self.bits_a = cga.random_bits(self.rng, self.k)
+        self.bits_b = cga.random_bits(self.rng, self.k)
+        self.bits = None             # single scheme, stage 2: (k, 360)
+        self.best_a = self.best_b = 0.0   # best-so-far individual fitness in this stage
+        self.best_team = None        # dict from team_dict, stage 2
+        self.records = []            # in-memory rows when output is None
+        self.last = None
+        self._csv = self._timing = None
+
+    # --- populations as genes
+    def genes(self):
+        """(genes_a, genes_b) of the current populations, each (k, 2, 9, 2)."""
+        if self.bits is not None:
+            both = cga.decode(self.bits.reshape(self.k, 2, cga.CHROMOSOME_BITS))
+            return both[:, 0], both[:, 1]
+        return cga.decode(self.bits_a), cga.decode(self.bits_b)
+
+    def last_generation(self, stage=None):
+        stage = self.stage if stage is None else stage
+        return self.config['stage1.generations' if stage == STAGE_APPROACH
+                           else 'stage2.generations']
+
+    # --- output folder
+    def start(self, restart=False):
+        """Create the output folder for a new run.
+
+        Refuses a folder that already holds a run, unless `restart` (used for a run that was
+        stopped before its first checkpoint, which has nothing to resume).
+        """
+        if self.output is None:
+            return
+        if not restart and (self.output / 'generations.csv').exists():
+            raise RunError(f'{self.output} already holds a run: use --resume {self.output} '
+                           'to continue it, or choose another --output')
+        self.output.mkdir(parents=True, exist_ok=True)
+        _atomic_write(self.output / 'config.yaml', config_mod.dump(self.config))
+        self._open_logs(truncate_at=None)
+
+    def _open_logs(self, truncate_at):
+        csv_path, timing_path = self.output / 'generations.csv', self.output / 'timing.csv'
+        for path, fields, offset in ((csv_path, CSV_FIELDS, truncate_at and truncate_at[0]),
+                                     (timing_path, TIMING_FIELDS,
+                                      truncate_at and truncate_at[1])):
+            if offset is None:
+                with open(path, 'w', newline='') as f:
+                    f.write(','.join(fields) + '\n')
+            else:
+                if not path.exists() or path.stat().st_size < offset:
+                    raise RunError(f'{path} is shorter than its checkpoint says '
+                                   f'({offset} bytes): the folder was changed after the run')
+                os.truncate(path, offset)
+        self._csv = open(csv_path, 'a', newline='')
+        self._timing = open(timing_path, 'a', newline='')
+
+    def close(self):
+        for f in (self._csv, self._timing):
+            if f is not None:
+                f.close()
+        self._csv = self._timing = None
+
+    # --- the generation loop
+    def run(self, stop=None):
+        """Evaluate generations until the run is finished or `stop.is_set()`; returns finished.
+
+        On an exception the folder keeps its last periodic checkpoint (the state after a
+        half-done generation is never saved).
+        """
+        every = self.config['output.checkpoint_every']
+        completed = False
+        try:
+            while not self.finished and not (stop is not None and stop.is_set()):
+                self.step()
+                if every and self.generation % every == 0 and not self.finished:
+                    self.checkpoint()
+            completed = True
+        finally:
+            if completed and self.output is not None and self._csv is not None:
+                self.checkpoint()
+                self.plot()
+                if self.finished:
+                    self.write_result()
+            self.close()
+        return self.finished
+
+    def step(self):
+        """Evaluate the next generation, record it, and reproduce (or change stage)."""
+        started = time.perf_counter()
+        g = self.generation
+        genes_a, genes_b = self.genes()
+        if self.stage == STAGE_APPROACH:
+            push = self.config['stage1.push_cycle']
+            fa = np.asarray(self.evaluator.evaluate_solo(cga.stage1_genes(genes_a, push),
+                                                         robot='a'), dtype=np.float64)
+            fb = np.asarray(self.evaluator.evaluate_solo(cga.stage1_genes(genes_b, push),
+                                                         robot='b'), dtype=np.float64)
+            trials, punctuated, alpha_a, alpha_b, elite = 2 * self.k, False, -1, -1, 0.0
+            evaluation = None
+        else:
+            evaluation = self.scheme.evaluate(self.evaluator, self.rng, g, genes_a, genes_b)
+            fa, fb = evaluation.fitness_a, evaluation.fitness_b
+            trials, punctuated = evaluation.trials, evaluation.punctuated
+            alpha_a, alpha_b, elite = evaluation.alpha_a, evaluation.alpha_b, \
+                evaluation.elite_fitness
+        self.trials += trials
+        self.best_a = max(self.best_a, float(fa.max()))
+        self.best_b = max(self.best_b, float(fb.max()))
+        best_changed = False
+        if evaluation is not None and (self.best_team is None
+                                       or elite > self.best_team['fitness']):
+            e = evaluation
+            own = (fa[e.elite_id_a] if e.elite_in_population_a else math.nan,
+                   fb[e.elite_id_b] if e.elite_in_population_b else math.nan)
+            self.best_team = team_dict(e.elite_a, e.elite_b, elite, self.stage, g,
+                                       self.scheme.name, (e.elite_id_a, e.elite_id_b), own)
+            best_changed = True
+        record = {
+            'stage': self.stage, 'generation': g, 'punctuated': int(punctuated),
+            'elite_team_fitness': elite,
+            'best_so_far_team_fitness': self.best_team['fitness'] if evaluation else 0.0,
+            'elite_fitness_a': float(fa.max()), 'elite_fitness_b': float(fb.max()),
+            'best_so_far_fitness_a': self.best_a, 'best_so_far_fitness_b': self.best_b,
+            'mean_fitness_a': float(fa.mean()), 'mean_fitness_b': float(fb.mean()),
+            'alpha_a': alpha_a, 'alpha_b': alpha_b, 'trials': self.trials,
+        }
+        self._advance(fa, fb)
+        self.wall_time += time.perf_counter() - started
+        self._write_record(record, best_changed)
+        self.last = record
+        if self.on_generation is not None:
+            self.on_generation(self, record, best_changed)
+        return record
+
+    def _advance(self, fa, fb):
+        if self.generation < self.last_generation():
+            if self.bits is not None:
+                self.bits = cga.next_generation(self.rng, self.bits, fa,
+                                                cga.cycle_mask(PUSH, robots=2), self.params)
+            else:
+                mask = cga.cycle_mask(APPROACH if self.stage == STAGE_APPROACH else PUSH)
+                self.bits_a = cga.next_generation(self.rng, self.bits_a, fa, mask, self.params)
+                self.bits_b = cga.next_generation(self.rng, self.bits_b, fb, mask, self.params)
+            self.generation += 1
+        elif self.stage == STAGE_APPROACH:
+            self._start_stage2()
+        else:
+            self.generation += 1
+            self.finished = True
+
+    def _start_stage2(self):
+        """Keep each individual's approach cycle; new random push cycles."""
+        push = cga.cycle_mask(PUSH)
+        for bits in (self.bits_a, self.bits_b):
+            bits[:, push] = self.rng.integers(0, 2, size=(self.k, int(push.sum())),
+                                              dtype=np.uint8)
+        if self.scheme.robots_per_chromosome == 2:
+            # One team per chromosome: pair the stage-1 individuals at random.
+            partner = self.rng.permutation(self.k)
+            self.bits = np.concatenate([self.bits_a, self.bits_b[partner]], axis=1)
+            self.bits_a = self.bits_b = None
+        self.stage, self.generation = STAGE_TEAM, 0
+        self.best_a = self.best_b = 0.0
+
+    def _write_record(self, record, best_changed):
+        if self.output is None:
+            self.records.append(record)
+            return
+        row = [str(record[f]) if isinstance(record[f], int) else _float(record[f])
+               for f in CSV_FIELDS]
+        self._csv.write(','.join(row) + '\n')
+        self._csv.flush()
+        self._timing.write(f'{record["stage"]},{record["generation"]},'
+                           f'{self.wall_time:.6f},{self.trials}\n')
+        self._timing.flush()
+        if best_changed:
+            self.write_best_team()
+
+    def write_best_team(self):
+        """best_team.yaml in servobot_sim's team file format (sim, render and bridge read it)."""
+        if self.output is not None and self.best_team is not None:
+            from servobot_sim.team_io import save_team_yaml, TeamSpec
+            t = self.best_team
+            genes_a, genes_b = team_genes(t)
+            save_team_yaml(TeamSpec(genes_a, genes_b, t['stage'], t['fitness'],
+                                    t['generation'], t['partner_scheme']),
+                           self.output / 'best_team.yaml')
+
+    # --- checkpoint and resume
+    def checkpoint(self):
+        """Write the whole state atomically (temp file, fsync, os.replace)."""
+        if self.output is None:
+            return
+        self._csv.flush()
+        self._timing.flush()
+        meta = {
+            'version': CHECKPOINT_VERSION, 'stage': self.stage, 'generation': self.generation,
+            'finished': self.finished, 'trials': self.trials, 'wall_time': self.wall_time,
+            'best_a': self.best_a, 'best_b': self.best_b, 'best_team': self.best_team,
+            'rng': self.rng.bit_generator.state, 'config': self.config,
+            'csv_offset': self._csv.tell(), 'timing_offset': self._timing.tell(),
+            'last': self.last,
+        }
+        arrays = {'meta': np.array(json.dumps(meta))}
+        for name in ('bits_a', 'bits_b', 'bits'):
+            value = getattr(self, name)
+            if value is not None:
+                arrays[name] = value
+        for name, value in self.scheme.state().items():
+            arrays['scheme_' + name] = value
+        buffer = io.BytesIO()
+        np.savez(buffer, **arrays)
+        _atomic_write(self.output / CHECKPOINT, buffer.getvalue(), mode='wb')
+
+    @classmethod
+    def resume(cls, output, evaluator=None, on_generation=None):
+        """Reopen a run folder at its checkpoint; the logs are cut back to the checkpoint."""
+        output = pathlib.Path(output)
+        path = output / CHECKPOINT
+        if not path.exists():
+            raise RunError(f'{output} has no {CHECKPOINT}: nothing to resume')
+        try:
+            with np.load(path) as data:
+                arrays = {name: data[name] for name in data.files}
+            meta = json.loads(str(arrays.pop('meta')))
+        except (OSError, ValueError, KeyError) as exc:
+            raise RunError(f'{path} is not a readable checkpoint ({exc})') from None
+        if meta.get('version') != CHECKPOINT_VERSION:
+            raise RunError(f'{path}: checkpoint version {meta.get("version")} is not '
+                           f'{CHECKPOINT_VERSION}')
+        config = config_mod.validate(meta['config'])
+        if evaluator is None:
+            evaluator = make_evaluator(config)
+        run = cls(config, evaluator, output, on_generation)
+        run.stage, run.generation = meta['stage'], meta['generation']
+        run.finished, run.trials, run.wall_time = meta['finished'], meta['trials'], \
+            meta['wall_time']
+        run.best_a, run.best_b, run.best_team = meta['best_a'], meta['best_b'], \
+            meta['best_team']
+        run.last = meta['last']
+        run.rng.bit_generator.state = meta['rng']
+        run.bits_a, run.bits_b, run.bits = (arrays.get(n) for n in ('bits_a', 'bits_b', 'bits'))
+        run.scheme.restore({name[len('scheme_'):]: value for name, value in arrays.items()
+                            if name.startswith('scheme_')})
+        run._open_logs(truncate_at=(meta['csv_offset'], meta['timing_offset']))
+        run.write_best_team()
+        return run
+
+    # --- end of a run
+    def plot(self):
+        if self.output is not None:
+            from pal_evolver.plots import plot_run
+            plot_run(self.output / 'generations.csv', self.output / 'fitness.png',
+                     title=f'{self.config["scheme"]}, seed {self.config["seed"]}')
+
+    def write_result(self):
+        rows = read_csv(self.output / 'generations.csv')
+        stage2 = [r for r in rows if r['stage'] == STAGE_TEAM]
+        result = {
+            'finished': True, 'scheme': self.config['scheme'], 'seed': self.config['seed'],
+            'stage1_generations': self.config['stage1.generations'],
+            'stage2_generations': self.config['stage2.generations'],
+            'final_elite_team_fitness': stage2[-1]['elite_team_fitness'] if stage2 else 0.0,
+            'best_team_fitness': self.best_team['fitness'] if self.best_team else 0.0,
+            'trials': self.trials, 'wall_time_s': round(self.wall_time, 3),
+        }
+        _atomic_write(self.output / 'result.yaml', yaml.safe_dump(result, sort_keys=False))
+
+
+def read_csv(path):
+    """generations.csv as a list of dicts with typed values."""
+    with open(path, newline='') as f:
+        rows = list(csv.DictReader(f))
+    ints = {'stage', 'generation', 'punctuated', 'alpha_a', 'alpha_b', 'trials'}
+    return [{k: (int(v) if k in ints else float(v)) for k, v in row.items()} for row in rows]
+
+
+def fitness_at(rows, generations, stage=STAGE_TEAM, field='elite_team_fitness'):
+    """{generation: value} of `field` at the given generations of `stage` (NaN if absent)."""
+    by_gen = {r['generation']: r[field] for r in rows if r['stage'] == stage}
+    return {g: by_gen.get(g, math.nan) for g in generations}

@@ -1,0 +1,246 @@
+"""`ros2 run pal_evolver evolve`: the evolve node, a thin rclpy layer over pal_evolver.evolution.
+
+The run goes on in a worker thread, so the executor stays responsive (parameter services,
+shutdown). It publishes servobot_msgs/GenerationStats on `generation_stats` every generation,
+and the best team so far as servobot_msgs/Team on `best_team` whenever it improves
+(transient-local, so a late subscriber gets the latest). `--no-ros` runs without rclpy.
+"""
+import math
+import sys
+import threading
+
+from pal_evolver import cli, config as config_mod
+from pal_evolver.evolution import Evolution, make_evaluator, RunError, team_genes
+
+STATS_TOPIC = 'generation_stats'
+BEST_TEAM_TOPIC = 'best_team'
+
+
+class ConfigError(ValueError):
+    pass
+
+
+def _descriptor(name, key):
+    from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
+                                    ParameterType)
+    kinds = {int: ParameterType.PARAMETER_INTEGER, float: ParameterType.PARAMETER_DOUBLE,
+             str: ParameterType.PARAMETER_STRING, bool: ParameterType.PARAMETER_BOOL}
+    d = ParameterDescriptor(name=name, type=kinds[key.kind], description=key.description,
+                            read_only=False)
+    if key.kind is int:
+        d.integer_range = [IntegerRange(from_value=key.low, to_value=key.high, step=1)]
+    elif key.kind is float:
+        d.floating_point_range = [FloatingPointRange(from_value=key.low, to_value=key.high,
+                                                     step=0.0)]
+    elif key.choices:
+        d.additional_constraints = key.allowed()
+    return d
+
+
+def _make_node_class():
+    from rclpy.node import Node
+    from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+    from rcl_interfaces.msg import SetParametersResult
+    from servobot_msgs.msg import Chromosome, Gene, GenerationStats, Team
+
+    class EvolveNode(Node):
+        """Declares every config key as a parameter, then runs the evolution in a thread."""
+
+        def __init__(self, args, context=None, progress=None):
+            super().__init__('evolve', context=context)
+            self._running = False
+            self.add_on_set_parameters_callback(self._on_set_parameters)
+            self.evolution = self._open(args)
+            self.config = self.evolution.config
+            self.stats_pub = self.create_publisher(GenerationStats, STATS_TOPIC, 10)
+            latched = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
+                                 reliability=ReliabilityPolicy.RELIABLE,
+                                 durability=DurabilityPolicy.TRANSIENT_LOCAL)
+            self.team_pub = self.create_publisher(Team, BEST_TEAM_TOPIC, latched)
+            self.progress = progress or cli.Progress(enabled=False)
+            self.evolution.on_generation = self._on_generation
+            self.stop_event = threading.Event()
+            self.error = None
+            self.worker = threading.Thread(target=self._work, name='evolve', daemon=True)
+
+        # --- configuration: defaults < --config < ROS parameters < flags
+        def _open(self, args):
+            if args.resume:
+                evolution, code = cli.open_run(args, 'evolve')
+                if evolution is None:
+                    raise ConfigError('')
+                self._declare(evolution.config, must_match=True)
+                return evolution
+            try:
+                base = config_mod.load(args.config)
+                values = self._declare(base)
+                values.update(cli.overrides_from(args))
+                config = config_mod.validate(values)
+                self.set_parameters([self._param(k, v) for k, v in config.items()
+                                     if values.get(k) != base.get(k)])
+                output = args.output or cli.default_output(config)
+                evolution = Evolution(config, make_evaluator(config), output)
+                evolution.start()
+            except ConfigError:
+                raise
+            except (RunError, ValueError) as exc:
+                print(f'evolve: error: {exc}', file=sys.stderr)
+                raise ConfigError(str(exc)) from None
+            return evolution
+
+        def _param(self, name, value):
+            from rclpy.parameter import Parameter
+            return Parameter(name, value=value)
+
+        def _declare(self, config, must_match=False):
+            from rclpy.exceptions import (InvalidParameterTypeException,
+                                          InvalidParameterValueException)
+            values = {}
+            for name, key in config_mod.SCHEMA.items():
+                try:
+                    value = self.declare_parameter(name, config[name],
+                                                   _descriptor(name, key)).value
+                except (InvalidParameterTypeException, InvalidParameterValueException,
+                        TypeError) as exc:
+                    msg = f'parameter {name} must be {key.allowed()}: {exc}'.replace('\n', ' ')
+                    print(f'evolve: error: {msg}', file=sys.stderr)
+                    raise ConfigError(msg) from None
+                if must_match and value != config[name]:
+                    msg = (f'parameter {name} = {value!r}: --resume continues a run with its '
+                           f'own config.yaml ({name} = {config[name]!r})')
+                    print(f'evolve: error: {msg}', file=sys.stderr)
+                    raise ConfigError(msg)
+                values[name] = value
+            return values
+
+        def _on_set_parameters(self, params):
+            for p in params:
+                key = config_mod.SCHEMA.get(p.name)
+                if key is None:
+                    continue
+                if self._running:
+                    return SetParametersResult(
+                        successful=False, reason=f'{p.name}: the config is read when the run '
+                        'starts; restart the node with --ros-args -p to change it')
+                try:
+                    key.check(p.name, p.value)
+                except ValueError as exc:
+                    return SetParametersResult(successful=False, reason=str(exc))
+            return SetParametersResult(successful=True)
+
+        # --- the run
+        def start(self):
+            self._running = True
+            if self.evolution.best_team is not None:
+                self._publish_team(self.evolution.best_team)
+            self.worker.start()
+
+        def stop(self):
+            self.stop_event.set()
+            if self.worker.is_alive():
+                self.worker.join()
+
+        def _work(self):
+            try:
+                self.evolution.run(self.stop_event)
+            except Exception as exc:  # noqa: BLE001 - reported by main, not lost in a thread
+                self.error = exc
+
+        def _on_generation(self, evolution, record, best_changed):
+            self.progress.update(evolution, record)
+            if not self.context.ok():
+                return
+            try:
+                self.stats_pub.publish(self._stats_msg(evolution, record))
+                if best_changed:
+                    self._publish_team(evolution.best_team)
+            except Exception:  # noqa: BLE001 - the context went down under us: stop publishing
+                if self.context.ok():
+                    raise
+
+        def _stats_msg(self, evolution, r):
+            msg = GenerationStats()
+            msg.header.stamp = self.get_clock().now().to_msg()
+            msg.stage, msg.generation = r['stage'], r['generation']
+            msg.punctuated = bool(r['punctuated'])
+            msg.partner_scheme = self.config['scheme'] if r['stage'] == 2 else ''
+            for field in ('elite_team_fitness', 'best_so_far_team_fitness', 'elite_fitness_a',
+                          'elite_fitness_b', 'best_so_far_fitness_a', 'best_so_far_fitness_b',
+                          'mean_fitness_a', 'mean_fitness_b'):
+                setattr(msg, field, float(r[field]))
+            msg.alpha_a, msg.alpha_b = r['alpha_a'], r['alpha_b']
+            msg.trials, msg.wall_time = r['trials'], float(evolution.wall_time)
+            return msg
+
+        def _publish_team(self, team):
+            msg = Team()
+            genes = team_genes(team)
+            for robot, name, g in ((Chromosome.ROBOT_A, 'robot_a', genes[0]),
+                                   (Chromosome.ROBOT_B, 'robot_b', genes[1])):
+                c = getattr(msg, name)
+                c.robot, c.id = robot, max(0, int(team[name]['id']))
+                own = team[name]['fitness']
+                c.fitness = float(own) if own is not None else math.nan
+                c.approach_cycle = [Gene(turn=int(t), repetitions=int(n)) for t, n in g[0]]
+                c.push_cycle = [Gene(turn=int(t), repetitions=int(n)) for t, n in g[1]]
+            msg.fitness, msg.stage = float(team['fitness']), int(team['stage'])
+            msg.generation, msg.partner_scheme = int(team['generation']), team['partner_scheme']
+            self.team_pub.publish(msg)
+
+    return EvolveNode
+
+
+def __getattr__(name):
+    # EvolveNode is built on first use, so `--help` and `--no-ros` never import rclpy's node.
+    if name == 'EvolveNode':
+        cls = _make_node_class()
+        globals()['EvolveNode'] = cls
+        return cls
+    raise AttributeError(name)
+
+
+def main(argv=None):
+    from rclpy.utilities import remove_ros_args
+    argv = list(sys.argv if argv is None else argv)
+    args = cli.evolve_parser().parse_args(remove_ros_args(argv)[1:])
+    if args.no_ros:
+        return cli.run_plain(args)
+
+    import rclpy
+    from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+    rclpy.init(args=argv)
+    node = None
+    code = cli.EXIT_OK
+    try:
+        try:
+            node = __getattr__('EvolveNode')(
+                args, progress=cli.Progress(enabled=False if args.quiet else None))
+        except ConfigError:
+            return cli.EXIT_CONFIG
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        node.start()
+        while node.worker.is_alive() and rclpy.ok():
+            executor.spin_once(timeout_sec=0.1)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        if node is not None:
+            node.stop()
+            node.progress.close()
+            ev = node.evolution
+            if node.error is not None:
+                print(f'evolve: error: {node.error}', file=sys.stderr)
+                code = 1
+            else:
+                print(cli.summary(ev), file=sys.stderr)
+                if not ev.finished:
+                    print(f'evolve: resume with --resume {ev.output}', file=sys.stderr)
+                    code = cli.EXIT_STOPPED
+            node.destroy_node()
+        rclpy.try_shutdown()
+    return code
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,158 @@
+"""`make replicate`: the paper's experiment, 5 PAL runs of 5000 stage-2 generations.
+
+For each run and their average: the elite team's fitness (the generation's best evaluated team)
+at generations 0, 50, 200, 500, 1000, 2000 and 5000, as a table and as the paper's Figure 5.
+The paper's result is that at least 4 of the 5 runs reach 14,000 by generation 5000; whether
+this replication does is written to the output folder. The runs go in parallel on the local
+cores, each with its own seed (config seed + run index) and its own resumable folder.
+"""
+import argparse
+import datetime
+import math
+import pathlib
+import sys
+import time
+
+import yaml
+
+from pal_evolver import cli, config as config_mod
+from pal_evolver.evolution import fitness_at
+from pal_evolver.plots import FIGURE5_GENERATIONS, plot_figure5, TARGET
+from pal_evolver.runner import MultiProgress, run_local
+
+PAPER_RUNS_AT_TARGET = 4
+
+
+def parser():
+    p = argparse.ArgumentParser(
+        prog='replicate', description='Replicate the paper\'s Figure 5: several PAL runs, '
+        'the elite team\'s fitness at generations 0..5000, and how many reach 14,000.')
+    cli.add_config_flags(p)
+    p.add_argument('--runs', type=int, default=5, help='independent runs (default 5)')
+    p.add_argument('--jobs', type=int, default=None,
+                   help='runs at a time (default: the number of cores)')
+    p.add_argument('--output', metavar='DIR',
+                   help='output folder (default runs/replicate-<time>/)')
+    p.add_argument('--resume', metavar='DIR', help='continue an interrupted replicate')
+    p.add_argument('--quiet', action='store_true', help='no progress line')
+    return p
+
+
+def jobs_for(config, runs, output):
+    return [{'name': f'run-{i + 1}', 'output': str(output / f'run-{i + 1}-seed'
+                                                    f'{config["seed"] + i}'),
+             'config': dict(config, seed=(config['seed'] + i) % (config_mod.SEED_MAX + 1))}
+            for i in range(runs)]
+
+
+def table(results, generations):
+    """Rows of the elite team's fitness at `generations`: one per run, then the average."""
+    rows = []
+    for r in results:
+        at = fitness_at(r['rows'], generations)
+        rows.append((r['name'], r['config']['seed'], [at[g] for g in generations]))
+    columns = list(zip(*[v for _, _, v in rows]))
+    average = [sum(c) / len(c) for c in columns]
+    return rows, average
+
+
+def format_table(rows, average, generations):
+    head = '| run | seed | ' + ' | '.join(f'gen {g}' for g in generations) + ' |'
+    sep = '|' + '---|' * (len(generations) + 2)
+    lines = [head, sep]
+    for name, seed, values in rows:
+        lines.append(f'| {name} | {seed} | ' + ' | '.join(_num(v) for v in values) + ' |')
+    lines.append('| **average** | | ' + ' | '.join(_num(v) for v in average) + ' |')
+    return '\n'.join(lines)
+
+
+def _num(v):
+    return 'n/a' if math.isnan(v) else f'{v:,.0f}'
+
+
+def main(argv=None):
+    args = parser().parse_args(sys.argv[1:] if argv is None else argv)
+    prog = 'replicate'
+    started = time.perf_counter()
+    try:
+        if args.resume:
+            output = pathlib.Path(args.resume)
+            try:
+                with open(output / 'replicate.yaml') as f:
+                    saved = yaml.safe_load(f)
+            except OSError:
+                return cli.fail(prog, f'{output} has no replicate.yaml: nothing to resume')
+            config = config_mod.validate(config_mod.flatten(saved['config'], 'replicate.yaml'))
+            runs = saved['runs']
+        else:
+            if args.runs < 1:
+                return cli.fail(prog, f'--runs = {args.runs} is out of range 1..')
+            config = cli.config_from(args)
+            runs = args.runs
+            output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
+                'replicate-' + datetime.datetime.now().strftime('%Y%m%d-%H%M%S'))
+            if (output / 'replicate.yaml').exists():
+                return cli.fail(prog, f'{output} already holds a replicate: use --resume '
+                                f'{output} or another --output')
+            output.mkdir(parents=True, exist_ok=True)
+            with open(output / 'replicate.yaml', 'w') as f:
+                yaml.safe_dump({'runs': runs, 'config': config_mod.nest(config)}, f,
+                               sort_keys=False)
+    except ValueError as exc:
+        return cli.fail(prog, str(exc))
+    jobs = jobs_for(config, runs, output)
+    processes = args.jobs or cli.cpu_count()
+    progress = MultiProgress(jobs, config['stage2.generations'] + 1,
+                             enabled=False if args.quiet else None)
+    results = run_local(jobs, processes, progress)
+    progress.close()
+    wall = time.perf_counter() - started
+    if not all(r['finished'] for r in results):
+        print(f'{prog}: stopped; resume with --resume {output}', file=sys.stderr)
+        return cli.EXIT_STOPPED
+    return report(results, config, output, wall)
+
+
+def report(results, config, output, wall):
+    last = config['stage2.generations']
+    generations = [g for g in FIGURE5_GENERATIONS if g < last] + [last]
+    rows, average = table(results, generations)
+    finals = [v[-1] for _, _, v in rows]
+    at_target = sum(1 for v in finals if v >= TARGET)
+    trials = sum(r['trials'] for r in results)
+    reproduced = (last == 5000 and len(results) == 5 and at_target >= PAPER_RUNS_AT_TARGET)
+    plot_figure5([(f'{name} (seed {seed})', v) for name, seed, v in rows],
+                 output / 'figure5.png', generations)
+    text = format_table(rows, average, generations)
+    verdict = (f'{at_target} of {len(results)} runs reached a team fitness of 14,000 or more at '
+               f'generation {last}; the paper: all but one of 5 (4 of 5) by generation 5000. '
+               + ('Paper result reproduced.' if reproduced else
+                  'Paper result NOT reproduced' + ('' if last == 5000 and len(results) == 5
+                                                   else ' (not the paper\'s 5 x 5000)') + '.'))
+    summary = {
+        'generations': generations,
+        'runs': [{'name': n, 'seed': s, 'elite_team_fitness': v} for n, s, v in rows],
+        'average': average, 'runs_ge_14000': at_target, 'runs_total': len(results),
+        'paper_result_reproduced': reproduced, 'verdict': verdict,
+        'wall_time_s': round(wall, 2), 'trials': trials,
+        'trials_per_s': round(trials / wall, 1) if wall > 0 else 0.0,
+        'config': config_mod.nest(config),
+    }
+    with open(output / 'results.yaml', 'w') as f:
+        yaml.safe_dump(summary, f, sort_keys=False)
+    with open(output / 'results.md', 'w') as f:
+        f.write(f'# Replication of Figure 5 ({config["scheme"]}, k = '
+                f'{config["population_size"]}, period {config["pal.period"]})\n\n'
+                f'Elite team fitness (the best team evaluated in that generation):\n\n'
+                f'{text}\n\n{verdict}\n\nWall time {wall:.1f} s, {trials:,} trials.\n')
+    print(text)
+    print(verdict)
+    print(f'output: {output}')
+    print(f'BENCH replicate_wall_s {wall:.1f}')
+    print(f'BENCH replicate_trials_per_s {trials / wall:.0f}')
+    print(f'BENCH replicate_runs_ge_14000 {at_target}')
+    return cli.EXIT_OK
+
+
+if __name__ == '__main__':
+    sys.exit(main())

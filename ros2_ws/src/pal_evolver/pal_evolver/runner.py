@@ -1,0 +1,167 @@
+"""Many runs at once, on the local cores (multiprocessing) or on a Ray cluster.
+
+Used by replicate and compare. Each run is a plain Evolution (no rclpy) with its own seed and
+output folder; a run folder that already holds a checkpoint is resumed, one that holds a
+result is read back, so an interrupted batch of runs continues where it stopped.
+"""
+import multiprocessing
+import os
+import pathlib
+import queue
+import sys
+import threading
+import time
+
+import yaml
+
+from pal_evolver.evolution import Evolution, make_evaluator, read_csv
+
+_progress_queue = None
+_stop_event = None
+
+
+def _init_worker(threads, progress_queue, stop_event):
+    global _progress_queue, _stop_event
+    _progress_queue, _stop_event = progress_queue, stop_event
+    if threads:
+        try:
+            import numba
+            numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
+        except (ImportError, ValueError):
+            pass
+    # Ctrl-C goes to the parent, which sets the stop event: runs end at a generation boundary.
+    import signal
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+def run_one(job):
+    """Run (or resume, or read back) one job: {'name', 'config', 'output'}; returns a summary.
+
+    The summary holds the run's generations.csv rows (or the in-memory rows without output).
+    """
+    output = pathlib.Path(job['output']) if job.get('output') else None
+    last_report = [0.0]
+
+    def report(evolution, record, changed):
+        now = time.monotonic()
+        if _progress_queue is not None and (now - last_report[0] > 0.25 or evolution.finished):
+            last_report[0] = now
+            try:
+                _progress_queue.put_nowait((job['name'], record['stage'], record['generation'],
+                                            record['trials'], evolution.finished))
+            except queue.Full:
+                pass
+    if output is not None and (output / 'result.yaml').exists():
+        evolution = None
+    elif output is not None and (output / 'checkpoint.npz').exists():
+        evolution = Evolution.resume(output, on_generation=report)
+    else:
+        evolution = Evolution(job['config'], make_evaluator(job['config']), output, report)
+        evolution.start(restart=True)   # a folder without a checkpoint has nothing to resume
+    if evolution is not None:
+        evolution.run(_stop_event)
+        if not evolution.finished:
+            return {'name': job['name'], 'finished': False}
+    if output is None:
+        rows, trials, wall = evolution.records, evolution.trials, evolution.wall_time
+    else:
+        with open(output / 'result.yaml') as f:
+            result = yaml.safe_load(f)
+        rows, trials, wall = read_csv(output / 'generations.csv'), result['trials'], \
+            result['wall_time_s']
+    return {'name': job['name'], 'finished': True, 'rows': rows, 'trials': trials,
+            'wall_time': wall, 'config': job['config']}
+
+
+def run_local(jobs, processes, progress=None):
+    """Run jobs in `processes` worker processes; returns summaries in job order.
+
+    Numba's threads are split between the workers so they do not oversubscribe the cores.
+    Ctrl-C stops every run after its current generation (each keeps its checkpoint).
+    """
+    cores = len(os.sched_getaffinity(0)) if hasattr(os, 'sched_getaffinity') else \
+        (os.cpu_count() or 1)
+    processes = max(1, min(processes, len(jobs)))
+    threads = max(1, cores // processes)
+    ctx = multiprocessing.get_context('spawn')   # fork would copy numba's thread pool state
+    manager_queue, stop = ctx.Queue(maxsize=10000), ctx.Event()
+    with ctx.Pool(processes, initializer=_init_worker,
+                  initargs=(threads, manager_queue, stop)) as pool:
+        pending = pool.map_async(run_one, jobs, chunksize=1)
+        try:
+            while not pending.ready():
+                _drain(manager_queue, progress)
+                pending.wait(0.2)
+        except KeyboardInterrupt:
+            stop.set()
+            print('\nstopping: every run ends after its current generation', file=sys.stderr)
+            while True:
+                try:
+                    pending.wait()
+                    break
+                except KeyboardInterrupt:
+                    continue
+        _drain(manager_queue, progress)
+        return pending.get()
+
+
+def _drain(q, progress):
+    while True:
+        try:
+            item = q.get_nowait()
+        except queue.Empty:
+            return
+        if progress is not None:
+            progress(*item)
+
+
+def run_ray(jobs, address):
+    """Run jobs as Ray tasks on an existing cluster at `address` (ray is an optional extra)."""
+    try:
+        import ray
+    except ImportError:
+        raise RuntimeError('--ray needs the optional ray package: pip install ray') from None
+    ray.init(address=address, ignore_reinit_error=True, log_to_driver=False)
+    task = ray.remote(num_cpus=1)(_ray_job)
+    # Ray workers do not share our disk: runs stay in memory and return their rows.
+    futures = [task.remote(dict(job, output=None)) for job in jobs]
+    return ray.get(futures)
+
+
+def _ray_job(job):
+    _init_worker(1, None, None)
+    return run_one(job)
+
+
+class MultiProgress:
+    """One carriage-return line for many runs: runs finished, generations done, trials/s."""
+
+    def __init__(self, jobs, generations_per_run, enabled=None, stream=None):
+        self.stream = stream or sys.stderr
+        self.enabled = self.stream.isatty() if enabled is None else enabled
+        self.total = generations_per_run * len(jobs)
+        self.per_run = generations_per_run
+        self.state = {}
+        self.start = time.monotonic()
+        self.lock = threading.Lock()
+        self._drawn = False
+
+    def __call__(self, name, stage, generation, trials, finished):
+        self.state[name] = (stage, generation, trials, finished)
+        if not self.enabled:
+            return
+        done = sum(self.per_run if f else (g + 1 if s == 2 else 0)
+                   for s, g, _, f in self.state.values())
+        finished_runs = sum(1 for *_, f in self.state.values() if f)
+        trials_total = sum(t for _, _, t, _ in self.state.values())
+        elapsed = time.monotonic() - self.start
+        rate = trials_total / elapsed if elapsed > 0 else 0.0
+        self.stream.write(f'\rruns finished {finished_runs}, stage-2 generations '
+                          f'{done}/{self.total}, {rate:,.0f} trials/s, {elapsed:.0f} s   ')
+        self.stream.flush()
+        self._drawn = True
+
+    def close(self):
+        if self._drawn:
+            self.stream.write('\n')
+            self.stream.flush()

@@ -1,0 +1,118 @@
+"""Config validation: every key typed and ranged; bad configs exit 2 naming the key."""
+import os
+import pathlib
+import subprocess
+import sys
+
+import pytest
+import yaml
+
+from pal_evolver import config
+
+ROOT = pathlib.Path(__file__).resolve().parents[4]
+EVOLVE = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver' / 'evolve'
+
+
+def test_default_yaml_holds_every_key_and_is_valid():
+    cfg = config.default_config()
+    assert set(cfg) == set(config.SCHEMA)
+    assert cfg['scheme'] == 'pal' and cfg['stage2.generations'] == 5000
+    # dump -> load is the identity
+    again = config.validate(config.flatten(yaml.safe_load(config.dump(cfg))))
+    assert again == cfg
+
+
+def test_partial_file_is_laid_over_the_defaults(tmp_path):
+    path = tmp_path / 'mine.yaml'
+    path.write_text('population_size: 12\nga:\n  mutation_rate: 0.02\n')
+    cfg = config.load(path, {'seed': 7})
+    assert cfg['population_size'] == 12 and cfg['ga.mutation_rate'] == 0.02
+    assert cfg['seed'] == 7 and cfg['ga.selection'] == config.default_config()['ga.selection']
+
+
+@pytest.mark.parametrize('text, match', [
+    ('population_size: 1\n', r'population_size = 1 is out of range 2\.\.4096'),
+    ('pal:\n  period: -3\n', r'pal\.period = -3 is out of range 1\.\.'),
+    ('scheme: pals\n', r"scheme = 'pals' is not one of 'pal', 'pal-sampled'"),
+    ('ga:\n  mutaton_rate: 0.1\n', r"unknown key 'ga\.mutaton_rate' \(did you mean "
+                                   r"'ga\.mutation_rate'\?\)"),
+    ('popsize: 10\n', r"unknown key 'popsize'"),
+    ('ga:\n  crossover_rate: 1.5\n', r'ga\.crossover_rate = 1\.5 is out of range 0\.0\.\.1\.0'),
+    ('ga:\n  elitism: 64\n', r'ga\.elitism = 64 is out of range 0\.\.63'),
+    ('seed: 1.5\n', r'seed must be int in 0\.\.'),
+    ('stage1:\n  generations: ten\n', r"stage1\.generations must be int in 0\.\..*'ten'"),
+    ('ga: 3\n', r"unknown key 'ga'"),
+    ('scheme: pal-sampled\npopulation_size: 4\npal:\n  sample_size: 5\n',
+     r'pal\.sample_size = 5 is out of range 1\.\.4'),
+    ('- 1\n', 'must be a mapping'),
+])
+def test_bad_config_raises_naming_the_key(tmp_path, text, match):
+    path = tmp_path / 'bad.yaml'
+    path.write_text(text)
+    with pytest.raises(ValueError, match=match):
+        config.load(path)
+
+
+def test_set_assignments_are_typed_by_the_schema():
+    assert config.parse_assignment('ga.mutation_rate=0.05') == ('ga.mutation_rate', 0.05)
+    assert config.parse_assignment('scheme=cca') == ('scheme', 'cca')
+    with pytest.raises(ValueError, match="unknown key 'ga.mutation'"):
+        config.parse_assignment('ga.mutation=1')
+    with pytest.raises(ValueError, match='expected KEY=VALUE'):
+        config.parse_assignment('seed')
+
+
+def _run(args, **kw):
+    return subprocess.run([str(EVOLVE), *args], capture_output=True, text=True, timeout=60,
+                          env=os.environ.copy(), **kw)
+
+
+@pytest.mark.parametrize('text, key', [
+    ('population_size: 1\n', 'population_size'),
+    ('pal:\n  period: -1\n', 'pal.period'),
+    ('scheme: coevolution\n', 'scheme'),
+    ('ga:\n  selecton: sus\n', 'ga.selecton'),
+])
+@pytest.mark.parametrize('mode', [['--no-ros'], []])
+def test_cli_bad_config_exits_2_with_one_line(tmp_path, text, key, mode):
+    path = tmp_path / 'bad.yaml'
+    path.write_text(text)
+    out = tmp_path / 'out'
+    result = _run([*mode, '--config', str(path), '--output', str(out), '--quiet'])
+    assert result.returncode == 2, result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and key in lines[0] and 'Traceback' not in result.stderr
+    assert not (out / 'generations.csv').exists()
+
+
+@pytest.mark.parametrize('args, key', [
+    (['--no-ros', '--population', '1'], 'population_size'),
+    (['--no-ros', '--set', 'pal.perod=3'], 'pal.perod'),
+    (['--ros-args', '-p', 'population_size:=1'], 'population_size'),
+    (['--ros-args', '-p', 'scheme:=pals'], 'scheme'),
+])
+def test_cli_bad_flags_and_parameters_exit_2(tmp_path, args, key):
+    result = _run([*args, '--output', str(tmp_path / 'o')] if '--ros-args' not in args
+                  else ['--output', str(tmp_path / 'o'), *args])
+    assert result.returncode == 2, result.stderr
+    assert key in result.stderr and 'Traceback' not in result.stderr
+    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+
+
+def test_help_needs_no_ros_graph():
+    env = dict(os.environ, ROS_DOMAIN_ID='250')   # an invalid domain: any graph use would fail
+    for exe in ('evolve', 'replicate', 'compare'):
+        result = subprocess.run([str(EVOLVE.parent / exe), '--help'], capture_output=True,
+                                text=True, timeout=60, env=env)
+        assert result.returncode == 0 and 'usage:' in result.stdout, result.stderr
+
+
+def test_resume_refuses_config_flags(tmp_path):
+    result = _run(['--no-ros', '--resume', str(tmp_path), '--seed', '3'])
+    assert result.returncode == 2 and '--seed' in result.stderr
+    result = _run(['--no-ros', '--resume', str(tmp_path / 'none')])
+    assert result.returncode == 2 and 'nothing to resume' in result.stderr
+
+
+if __name__ == '__main__':
+    sys.exit(pytest.main([__file__]))

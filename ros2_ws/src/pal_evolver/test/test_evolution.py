@@ -1,0 +1,245 @@
+"""Whole runs with the real batch evaluator: every scheme end to end, the output folder,
+stage 2 keeping the approach cycles, and resume giving exactly the uninterrupted result."""
+import csv
+import io
+import os
+import pathlib
+import signal
+import subprocess
+import threading
+import time
+
+import numpy as np
+import pytest
+import yaml
+
+from pal_evolver import cga, config, schemes
+from pal_evolver.evolution import Evolution, make_evaluator, read_csv, team_genes
+from servobot_sim import model, team_io
+from servobot_sim.genes import APPROACH
+
+ROOT = pathlib.Path(__file__).resolve().parents[4]
+EVOLVE = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver' / 'evolve'
+
+
+def small(**over):
+    cfg = config.default_config()
+    cfg.update({'population_size': 8, 'stage1.generations': 4, 'stage2.generations': 14,
+                'pal.period': 5, 'pal.sample_size': 3, 'output.checkpoint_every': 4})
+    cfg.update(over)
+    return config.validate(cfg)
+
+
+@pytest.mark.parametrize('scheme', schemes.SCHEMES)
+def test_each_scheme_runs_end_to_end(tmp_path, scheme):
+    cfg = small(scheme=scheme)
+    evaluator = make_evaluator(cfg)
+    run = Evolution(cfg, evaluator, tmp_path)
+    run.start()
+    assert run.run() is True and run.finished
+    for name in ('config.yaml', 'generations.csv', 'timing.csv', 'best_team.yaml',
+                 'checkpoint.npz', 'fitness.png', 'result.yaml'):
+        assert (tmp_path / name).stat().st_size > 0, name
+    rows = read_csv(tmp_path / 'generations.csv')
+    assert [(r['stage'], r['generation']) for r in rows] == \
+        [(1, g) for g in range(5)] + [(2, g) for g in range(15)]
+    assert rows[-1]['trials'] == run.trials == evaluator.trials
+    # best-so-far never decreases and is the max of the elite teams
+    best = [r['best_so_far_team_fitness'] for r in rows if r['stage'] == 2]
+    elite = [r['elite_team_fitness'] for r in rows if r['stage'] == 2]
+    assert best == list(np.maximum.accumulate(elite))
+    # best_team.yaml is servobot_sim's team file, and the scalar reference agrees on it
+    team = team_io.load_team_yaml(tmp_path / 'best_team.yaml')
+    assert team.partner_scheme == scheme and team.fitness == best[-1]
+    assert model.run_trial(team.genes_a, team.genes_b).fitness == team.fitness
+    saved = config.validate(config.flatten(yaml.safe_load((tmp_path / 'config.yaml')
+                                                          .read_text())))
+    assert saved == cfg
+    result = yaml.safe_load((tmp_path / 'result.yaml').read_text())
+    assert result['trials'] == run.trials and result['best_team_fitness'] == best[-1]
+
+
+def test_pal_trial_counts_with_the_real_evaluator():
+    k, period = 6, 4
+    cfg = small(population_size=k, **{'pal.period': period, 'stage1.generations': 2})
+    run = Evolution(cfg, make_evaluator(cfg))
+    run.run()
+    rows = run.records
+    per_generation = np.diff([0] + [r['trials'] for r in rows])
+    for r, n in zip(rows, per_generation):
+        if r['stage'] == 1:
+            assert n == 2 * k
+        else:
+            assert n == (k * k if r['generation'] % period == 0 else 2 * k)
+            assert r['punctuated'] == (r['generation'] % period == 0)
+    assert run.evaluator.trials == rows[-1]['trials']
+
+
+@pytest.mark.parametrize('scheme', ['pal', 'single'])
+def test_stage2_keeps_every_approach_cycle_from_stage1(scheme):
+    cfg = small(scheme=scheme, **{'ga.mutation_rate': 0.2, 'ga.crossover': 'uniform',
+                                  'stage2.generations': 30})
+    seen = {}
+
+    def watch(run, record, changed):
+        genes_a, genes_b = run.genes()
+        if record['stage'] == 1 and record['generation'] == cfg['stage1.generations']:
+            seen['stage1_a'] = {g[APPROACH].tobytes() for g in genes_a}
+            seen['stage1_b'] = {g[APPROACH].tobytes() for g in genes_b}
+        elif record['stage'] == 2:
+            assert {g[APPROACH].tobytes() for g in genes_a} <= seen['stage1_a']
+            assert {g[APPROACH].tobytes() for g in genes_b} <= seen['stage1_b']
+    run = Evolution(cfg, make_evaluator(cfg), on_generation=watch)
+    run.run()
+    assert run.finished and 'stage1_a' in seen
+
+
+def test_same_seed_same_run_and_another_seed_differs():
+    def rows(seed):
+        cfg = small(seed=seed)
+        run = Evolution(cfg, make_evaluator(cfg))
+        run.run()
+        return run.records, run.bits_a.tobytes(), run.bits_b.tobytes()
+    assert rows(3) == rows(3)
+    assert rows(3)[1:] != rows(4)[1:]
+
+
+def _read(path):
+    return pathlib.Path(path).read_bytes()
+
+
+def test_resume_after_a_clean_stop_is_identical(tmp_path):
+    cfg = small(**{'stage2.generations': 40, 'output.checkpoint_every': 7})
+    ref = tmp_path / 'ref'
+    r = Evolution(cfg, make_evaluator(cfg), ref)
+    r.start()
+    r.run()
+    stop = threading.Event()
+    part = tmp_path / 'part'
+
+    def stop_at(run, record, changed):
+        if record['stage'] == 2 and record['generation'] == 17:
+            stop.set()
+    run = Evolution(cfg, make_evaluator(cfg), part, stop_at)
+    run.start()
+    assert run.run(stop) is False
+    assert read_csv(part / 'generations.csv')[-1]['generation'] == 17
+    resumed = Evolution.resume(part)
+    assert (resumed.stage, resumed.generation) == (2, 18)
+    assert resumed.run() is True
+    for name in ('generations.csv', 'best_team.yaml', 'config.yaml'):
+        assert _read(part / name) == _read(ref / name), name
+    # A finished run resumes to nothing new.
+    again = Evolution.resume(part)
+    assert again.finished and again.run() is True
+    assert _read(part / 'generations.csv') == _read(ref / 'generations.csv')
+
+
+@pytest.mark.parametrize('scheme', ['pal', 'single'])
+def test_resume_after_kill_9_is_byte_identical(tmp_path, scheme):
+    """Kill -9 a run mid-way after a checkpoint, resume it, compare with an uninterrupted run."""
+    (tmp_path / 'cfg.yaml').write_text(yaml.safe_dump(config.nest({
+        'scheme': scheme, 'population_size': 16, 'stage1.generations': 30,
+        'stage2.generations': 3000, 'pal.period': 10, 'output.checkpoint_every': 100})))
+    cfg_file = str(tmp_path / 'cfg.yaml')
+    env = os.environ.copy()
+    ref, part = tmp_path / 'ref', tmp_path / 'part'
+    done = subprocess.run([str(EVOLVE), '--no-ros', '--quiet', '--config', cfg_file,
+                           '--output', str(ref)], capture_output=True, text=True, timeout=300,
+                          env=env)
+    assert done.returncode == 0, done.stderr
+    proc = subprocess.Popen([str(EVOLVE), '--no-ros', '--quiet', '--config', cfg_file,
+                             '--output', str(part)], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.PIPE, env=env)
+    try:
+        deadline = time.monotonic() + 120
+        size_at_checkpoint = None
+        while time.monotonic() < deadline and proc.poll() is None:
+            ckpt = part / 'checkpoint.npz'
+            if size_at_checkpoint is None and ckpt.exists():
+                with np.load(ckpt) as data:
+                    meta = yaml.safe_load(str(data['meta']))
+                if meta['stage'] == 2:
+                    size_at_checkpoint = meta['csv_offset']
+            if size_at_checkpoint is not None and \
+                    (part / 'generations.csv').stat().st_size > size_at_checkpoint + 500:
+                break
+            time.sleep(0.005)
+        assert proc.poll() is None, 'the run finished before it could be killed'
+        proc.send_signal(signal.SIGKILL)
+        proc.wait(10)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert not (part / 'result.yaml').exists()
+    # The killed run wrote rows past its checkpoint: resume must cut them and redo them.
+    assert (part / 'generations.csv').stat().st_size > size_at_checkpoint
+    resumed = subprocess.run([str(EVOLVE), '--no-ros', '--quiet', '--resume', str(part)],
+                             capture_output=True, text=True, timeout=300, env=env)
+    assert resumed.returncode == 0, resumed.stderr
+    for name in ('generations.csv', 'best_team.yaml'):
+        assert _read(part / name) == _read(ref / name), name
+    rows = list(csv.DictReader(io.StringIO((part / 'generations.csv').read_text())))
+    keys = [(r['stage'], r['generation']) for r in rows]
+    assert len(keys) == len(set(keys)) == 31 + 3001      # no generation repeated or lost
+
+
+def test_ctrl_c_stops_cleanly_and_keeps_the_work(tmp_path):
+    (tmp_path / 'cfg.yaml').write_text(yaml.safe_dump(config.nest({
+        'population_size': 16, 'stage1.generations': 10, 'stage2.generations': 100000,
+        'output.checkpoint_every': 0})))
+    out = tmp_path / 'run'
+    proc = subprocess.Popen([str(EVOLVE), '--no-ros', '--quiet', '--config',
+                             str(tmp_path / 'cfg.yaml'), '--output', str(out)],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            env=os.environ.copy())
+    try:
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and not (
+                (out / 'generations.csv').exists()
+                and (out / 'generations.csv').stat().st_size > 20000):
+            time.sleep(0.01)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 130, err
+    assert 'Traceback' not in err and '--resume' in err
+    rows = read_csv(out / 'generations.csv')
+    run = Evolution.resume(out)
+    assert (run.stage, run.generation) == (rows[-1]['stage'], rows[-1]['generation'] + 1)
+    assert (out / 'fitness.png').exists() and (out / 'best_team.yaml').exists()
+    genes_a, genes_b = team_genes(run.best_team)
+    assert model.run_trial(genes_a, genes_b).fitness == run.best_team['fitness']
+
+
+def test_output_folder_holding_a_run_is_refused(tmp_path):
+    cfg = small()
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path)
+    run.start()
+    run.close()
+    with pytest.raises(ValueError, match='already holds a run'):
+        Evolution(cfg, make_evaluator(cfg), tmp_path).start()
+
+
+def test_checkpoint_write_is_atomic(tmp_path, monkeypatch):
+    """A failure while writing a checkpoint leaves the previous one intact."""
+    cfg = small()
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path)
+    run.start()
+    run.step()
+    run.checkpoint()
+    before = _read(tmp_path / 'checkpoint.npz')
+    run.step()
+
+    def broken(*a, **k):
+        raise OSError('disk full')
+    monkeypatch.setattr(np, 'savez', broken)
+    with pytest.raises(OSError):
+        run.checkpoint()
+    assert _read(tmp_path / 'checkpoint.npz') == before
+    run.close()
+    assert cga.CHROMOSOME_BITS == 180

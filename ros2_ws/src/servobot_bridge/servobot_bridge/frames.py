@@ -1,0 +1,214 @@
+"""12-bit activation frames: the servo/leg bit mapping, the tripod gait cycle and its turns.
+
+An activation is one 12-bit word, one bit per servo, held for one pulse (~25 ms). Written as a
+12-character string, character 2*leg is that leg's vertical servo and character 2*leg+1 its
+horizontal servo; the string's first character is bit 11 (MSB). Legs 0, 2, 4 are the right side
+front to back, legs 1, 3, 5 the left side. 1 = full forward, 0 = full back (vertical: 1 = lifted;
+horizontal: 1 = end of the power stroke, foot swept back). The paper's examples:
+0b001000000000 lifts the front left leg, 0b000001000000 pulls the second right leg back.
+
+Turns (the paper: "decreasing the total number of pulses sent to one side"): for gait index
+`turn` the inner side gets genes.side_pulses(turn) of the 29 pulses. Its 29 - n dropped pulses are
+spread evenly over the cycle by a centred Bresenham schedule (`dropped_pulses`). On a dropped
+pulse the inner side's legs hold a stance: feet down (vertical bits 0) and each horizontal servo
+keeps its previous command, so they take no step on that pulse; a leg in mid swing is set down and
+drags. The outer side runs the base cycle unchanged, and both sides stay in phase. No rclpy here.
+"""
+import math
+import pathlib
+
+import yaml
+
+from servobot_sim import genes
+
+SERVOS = 12
+LEGS = 6
+SERVO_MASK = (1 << SERVOS) - 1
+VERTICAL = 0
+HORIZONTAL = 1
+SERVO_NAMES = ('vertical', 'horizontal')
+RIGHT_LEGS = (0, 2, 4)
+LEFT_LEGS = (1, 3, 5)
+PULSES_PER_CYCLE = genes.PULSES_PER_CYCLE
+GAIT_FILE = 'tripod_gait.yaml'
+
+
+def servo_bit(leg: int, servo: int) -> int:
+    """Bit index (0 = LSB) of a leg's vertical (0) or horizontal (1) servo."""
+    if not 0 <= leg < LEGS:
+        raise ValueError(f'leg = {leg} is out of range 0..{LEGS - 1}')
+    if servo not in (VERTICAL, HORIZONTAL):
+        raise ValueError(f'servo = {servo} must be {VERTICAL} (vertical) or {HORIZONTAL} '
+                         '(horizontal)')
+    return SERVOS - 1 - (2 * leg + servo)
+
+
+def servo_mask(leg: int, servo: int) -> int:
+    return 1 << servo_bit(leg, servo)
+
+
+def legs_mask(legs, servos=(VERTICAL, HORIZONTAL)) -> int:
+    """Mask of the given servos of the given legs."""
+    mask = 0
+    for leg in legs:
+        for servo in servos:
+            mask |= servo_mask(leg, servo)
+    return mask
+
+
+RIGHT_MASK = legs_mask(RIGHT_LEGS)
+LEFT_MASK = legs_mask(LEFT_LEGS)
+VERTICAL_MASK = legs_mask(range(LEGS), (VERTICAL,))
+HORIZONTAL_MASK = legs_mask(range(LEGS), (HORIZONTAL,))
+
+
+def servo_of_bit(bit: int) -> tuple:
+    """(leg, servo) driven by bit index `bit` (0 = LSB)."""
+    if not 0 <= bit < SERVOS:
+        raise ValueError(f'bit = {bit} is out of range 0..{SERVOS - 1}')
+    char = SERVOS - 1 - bit
+    return char // 2, char % 2
+
+
+def bits_of(servos: int) -> str:
+    """The 12-character string of a frame, in the paper's order (first character = bit 11)."""
+    check_servos(servos)
+    return format(servos, '012b')
+
+
+def frame_from_bits(text, field: str = 'bits') -> int:
+    """Parse a 12-character string of 0s and 1s (the paper's notation) into a frame."""
+    if not isinstance(text, str) or len(text) != SERVOS or set(text) - {'0', '1'}:
+        raise ValueError(f'{field} must be a quoted {SERVOS}-character string of 0s and 1s, '
+                         f'got {text!r}')
+    return int(text, 2)
+
+
+def check_servos(servos, field: str = 'servos') -> int:
+    if isinstance(servos, bool) or not isinstance(servos, int) or not 0 <= servos <= SERVO_MASK:
+        raise ValueError(f'{field} must be an integer in 0..{SERVO_MASK}, got {servos!r}')
+    return servos
+
+
+def dropped_pulses(dropped: int, pulses: int = PULSES_PER_CYCLE) -> tuple:
+    """Pulse indices, spread evenly over the cycle, on which a side gets no step.
+
+    Centred Bresenham: the k-th dropped pulse is floor((k + 1/2) * pulses / dropped), so one
+    dropped pulse lands mid-cycle and 15 of 29 land on every other pulse.
+    """
+    if not 0 <= dropped <= pulses:
+        raise ValueError(f'dropped = {dropped} is out of range 0..{pulses}')
+    return tuple(math.floor((2 * k + 1) * pulses / (2 * dropped)) for k in range(dropped))
+
+
+class GaitTable:
+    """The 29 frames of every gait index 0..31, built from the base tripod cycle."""
+
+    def __init__(self, activations, stand_still: int, source: str = 'gait table'):
+        self.source = source
+        self.activations = tuple((check_servos(s, f'{source}: activation servos'), int(h))
+                                 for s, h in activations)
+        self.stand_still = check_servos(stand_still, f'{source}: stand_still')
+        base = []
+        for servos, hold in self.activations:
+            base.extend([servos] * hold)
+        if len(base) != PULSES_PER_CYCLE:
+            raise ValueError(f'{source}: activations: hold counts sum to {len(base)}, must sum '
+                             f'to {PULSES_PER_CYCLE} (pulses per gait cycle)')
+        self.base_cycle = tuple(base)
+        self._cycles = {}
+        self._schedules = {}
+
+    def schedule(self, turn: int) -> tuple:
+        """Per pulse, (right side steps, left side steps) for gait `turn`."""
+        turn = genes.check_turn(turn)
+        if turn not in self._schedules:
+            right, left = genes.side_pulses(turn)
+            if turn == genes.TURN_STAND_STILL:
+                sched = ((False, False),) * PULSES_PER_CYCLE
+            else:
+                right_off = set(dropped_pulses(PULSES_PER_CYCLE - right))
+                left_off = set(dropped_pulses(PULSES_PER_CYCLE - left))
+                sched = tuple((p not in right_off, p not in left_off)
+                              for p in range(PULSES_PER_CYCLE))
+            self._schedules[turn] = sched
+        return self._schedules[turn]
+
+    def cycle(self, turn: int) -> tuple:
+        """The 29 frames of gait `turn` (0 = stand still, 16 = straight, see Gene.msg)."""
+        turn = genes.check_turn(turn)
+        if turn not in self._cycles:
+            if turn == genes.TURN_STAND_STILL:
+                frames = (self.stand_still,) * PULSES_PER_CYCLE
+            else:
+                frames = []
+                previous = self.base_cycle[-1]  # the rest pose the cycle starts from
+                for servos, steps in zip(self.base_cycle, self.schedule(turn)):
+                    for side_steps, side in zip(steps, (RIGHT_MASK, LEFT_MASK)):
+                        if not side_steps:
+                            held = previous & side & HORIZONTAL_MASK  # feet down, hold stroke
+                            servos = (servos & ~side) | held
+                    frames.append(servos)
+                    previous = servos
+                frames = tuple(frames)
+            self._cycles[turn] = frames
+        return self._cycles[turn]
+
+
+_TOP_KEYS = {'stand_still': 'a 12-character bit string', 'activations': 'a list'}
+_ACTIVATION_KEYS = ('bits', 'hold', 'name')
+
+
+def gait_table_from_dict(data, source: str = GAIT_FILE) -> GaitTable:
+    """Validate the YAML document of a gait table; ValueError names the key and allowed range."""
+    if not isinstance(data, dict):
+        raise ValueError(f'{source}: must be a mapping with keys {", ".join(_TOP_KEYS)}')
+    for key in data:
+        if key not in _TOP_KEYS:
+            raise ValueError(f'{source}: unknown key {key!r} (allowed: {", ".join(_TOP_KEYS)})')
+    for key, what in _TOP_KEYS.items():
+        if key not in data:
+            raise ValueError(f'{source}: missing key {key!r} ({what})')
+    stand_still = frame_from_bits(data['stand_still'], f'{source}: stand_still')
+    if stand_still & VERTICAL_MASK:
+        raise ValueError(f'{source}: stand_still = {data["stand_still"]!r} must have every '
+                         'vertical servo bit (characters 0, 2, 4, 6, 8, 10) 0: all feet down')
+    acts = data['activations']
+    if not isinstance(acts, list) or not acts:
+        raise ValueError(f'{source}: activations must be a non-empty list of '
+                         '{bits, hold, name} mappings')
+    activations = []
+    for i, act in enumerate(acts):
+        field = f'{source}: activations[{i}]'
+        if not isinstance(act, dict):
+            raise ValueError(f'{field} must be a mapping with keys {", ".join(_ACTIVATION_KEYS)}')
+        for key in act:
+            if key not in _ACTIVATION_KEYS:
+                raise ValueError(f'{field}: unknown key {key!r} '
+                                 f'(allowed: {", ".join(_ACTIVATION_KEYS)})')
+        for key in ('bits', 'hold'):
+            if key not in act:
+                raise ValueError(f'{field}: missing key {key!r}')
+        servos = frame_from_bits(act['bits'], f'{field}.bits')
+        hold = act['hold']
+        if isinstance(hold, bool) or not isinstance(hold, int) \
+                or not 1 <= hold <= PULSES_PER_CYCLE:
+            raise ValueError(f'{field}.hold must be an integer in 1..{PULSES_PER_CYCLE}, '
+                             f'got {hold!r}')
+        if 'name' in act and not isinstance(act['name'], str):
+            raise ValueError(f'{field}.name must be a string, got {act["name"]!r}')
+        activations.append((servos, hold))
+    return GaitTable(activations, stand_still, source)
+
+
+def load_gait_table(path=None) -> GaitTable:
+    """Load and validate config/tripod_gait.yaml (or `path`)."""
+    if path is None:
+        from servobot_sim.resources import config_file
+        path = config_file('servobot_bridge', GAIT_FILE)
+    path = pathlib.Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except yaml.YAMLError as exc:
+        raise ValueError(f'{path.name}: not valid YAML: {exc}') from None
+    return gait_table_from_dict(data, path.name)

@@ -1,0 +1,310 @@
+"""The Stamp emulator and the PC link over a real pty pair, without ROS."""
+import os
+import select
+import subprocess
+import sys
+import time
+
+import pytest
+
+from servobot_bridge import protocol
+from servobot_bridge.commands import Commander
+from servobot_bridge.emulator import StampEmulator
+from servobot_bridge.frames import load_gait_table
+from servobot_bridge.link import StampLink
+
+
+@pytest.fixture(scope='module')
+def table():
+    return load_gait_table()
+
+
+@pytest.fixture()
+def emulator(tmp_path, table):
+    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
+                        log_path=str(tmp_path / 'stamp.jsonl'))
+    emu.start()
+    yield emu
+    emu.stop()
+
+
+class RawPc:
+    """A bare client on the pty slave, to poke the emulated Stamp byte by byte."""
+
+    def __init__(self, path):
+        self.fd = os.open(path, os.O_RDWR | os.O_NOCTTY)
+
+    def read(self, timeout):
+        data = b''
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            ready, _, _ = select.select([self.fd], [], [], max(0, end - time.monotonic()))
+            if ready:
+                data += os.read(self.fd, 256)
+        return data
+
+    def wait_for(self, byte_test, timeout=1.0):
+        """Read until a byte passing `byte_test` arrives; return the bytes read."""
+        data = b''
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            ready, _, _ = select.select([self.fd], [], [], max(0, end - time.monotonic()))
+            if ready:
+                chunk = os.read(self.fd, 1)
+                data += chunk
+                if byte_test(chunk[0]):
+                    return data
+        raise AssertionError(f'nothing matching arrived; got {data.hex()}')
+
+    def write(self, data):
+        os.write(self.fd, data)
+
+    def close(self):
+        os.close(self.fd)
+
+
+def is_ready(b):
+    return b & ~protocol.READY_FLAGS == protocol.READY
+
+
+def test_emulator_listens_after_ready_echoes_and_acks(emulator, table):
+    pc = RawPc(emulator.link)
+    try:
+        boot = pc.wait_for(is_ready)
+        assert boot[-2:] == bytes((protocol.ack_byte(protocol.NO_SEQ),
+                                   protocol.ready_byte(protocol.READY_BOOT)))
+        frame = protocol.encode_frame(9, 0b001000000000)
+        garbage = bytes((0x13, 0xFF, 0x00))
+        pc.write(garbage + frame)   # WAIT(SYNC) skips the garbage
+        status = pc.wait_for(is_ready)
+        assert status.startswith(garbage + frame), 'the programming port echoes what it gets'
+        assert status[-2:] == bytes((protocol.ack_byte(9), protocol.ready_byte()))
+        assert emulator.wait_frames(1, 1.0)
+        executed = emulator.frames[0]
+        assert (executed.seq, executed.servos) == (9, 0b001000000000)
+        assert executed.t_sync <= executed.t_done
+        bad = bytearray(protocol.encode_frame(10, 0x123))
+        bad[4] ^= 0x01
+        pc.write(bytes(bad))
+        status = pc.wait_for(is_ready)
+        assert status[-2:] == bytes((protocol.ack_byte(9), protocol.ready_byte(
+            protocol.READY_MISSED | protocol.READY_REJECTED)))
+        pc.write(protocol.encode_frame(9, 0x0F0))   # a resend of seq 9 is not a new frame
+        assert pc.wait_for(is_ready)[-2] == protocol.ack_byte(9)
+        time.sleep(0.05)
+        assert len(emulator.frames) == 1, 'neither the corrupted frame nor the resend ran'
+        assert emulator.counts['rejected'] == 1 and emulator.counts['repeats'] == 1
+        assert emulator.servos == 0b001000000000, 'the Stamp holds the last good activation'
+    finally:
+        pc.close()
+
+
+def test_bytes_outside_the_listen_window_are_lost(tmp_path, table):
+    # a long servo phase makes the Stamp's deaf time wide enough to hit deterministically
+    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
+                        pulse_phase=0.4)
+    emu.start()
+    pc = RawPc(emu.link)
+    try:
+        pc.wait_for(is_ready)
+        time.sleep(protocol.LISTEN_MS / 1000 + 0.1)   # its SERIN has timed out: it is pulsing
+        pc.write(protocol.encode_frame(1, 0x0F0))
+        status = pc.wait_for(is_ready)
+        assert status[-1] & protocol.READY_MISSED
+        assert status[-2] == protocol.ack_byte(protocol.NO_SEQ)
+        pc.write(protocol.encode_frame(2, 0x00F))
+        assert pc.wait_for(is_ready)[-2] == protocol.ack_byte(2)
+        assert emu.wait_frames(1, 1.0)
+        assert [(f.seq, f.servos) for f in emu.frames] == [(2, 0x00F)]
+        assert emu.counts['lost_bytes'] == protocol.FRAME_BYTES
+    finally:
+        pc.close()
+        emu.stop()
+
+
+def test_emulator_stands_still_when_the_link_goes_quiet(emulator, table):
+    pc = RawPc(emulator.link)
+    try:
+        pc.wait_for(is_ready)
+        pc.write(protocol.encode_frame(0, 0b110000111100))
+        assert emulator.wait_frames(1, 1.0)
+        assert emulator.servos == 0b110000111100
+        deadline = time.monotonic() + 2.0
+        while emulator.servos != table.stand_still and time.monotonic() < deadline:
+            pc.read(0.05)
+        assert emulator.servos == table.stand_still
+        assert emulator.counts['stand_stills'] == 1
+    finally:
+        pc.close()
+
+
+def run_link(emulator, table, commander, events=None):
+    sent = []
+    link = StampLink(emulator.link, 9600, commander.next_frame, table.stand_still,
+                     on_frame=lambda frame, t: sent.append(frame),
+                     on_event=lambda level, msg: events.append(msg) if events is not None
+                     else None)
+    link.start()
+    return link, sent
+
+
+def servos_of(emulator, start=0):
+    return [f.servos for f in emulator.frames[start:]]
+
+
+def test_link_delivers_a_gait_frame_for_frame(emulator, table):
+    commander = Commander(table)
+    commander.run_gait(23, 3, time.monotonic())
+    link, sent = run_link(emulator, table, commander)
+    try:
+        assert emulator.wait_frames(29 * 3 + 10, 10.0)
+    finally:
+        link.stop()
+    executed = servos_of(emulator)
+    expected = list(table.cycle(23)) * 3
+    assert executed[:87] == expected
+    assert set(executed[87:]) == {table.stand_still}
+    assert [f.servos for f in sent[:87]] == expected, 'published = executed'
+    stats = link.stats()
+    assert stats['frames_sent'] == len(sent)
+    # every byte the Stamp missed belongs to a frame the link noticed and sent again
+    assert emulator.counts['lost_bytes'] <= stats['retries'] * protocol.FRAME_BYTES
+    assert stats['link_state'] == 'stopped'
+    assert executed[-1] == table.stand_still
+
+
+def test_stop_sends_a_stand_still_frame(emulator, table):
+    commander = Commander(table)
+    commander.run_gait(16, 31, time.monotonic())
+    link, _ = run_link(emulator, table, commander)
+    assert emulator.wait_frames(10, 5.0)
+    link.stop()
+    n = len(emulator.frames)
+    assert emulator.frames[-1].servos == table.stand_still
+    assert emulator.frames[-2].servos != table.stand_still, 'it was walking until stop()'
+    time.sleep(0.1)
+    assert len(emulator.frames) == n, 'nothing is sent after stop()'
+
+
+def test_link_survives_garbage_on_both_lines(emulator, table):
+    commander = Commander(table)
+    commander.run_gait(9, 4, time.monotonic())
+    link, _ = run_link(emulator, table, commander)
+    noise = RawPc(emulator.slave_path)   # a second writer on the PC side of the line
+    try:
+        assert emulator.wait_frames(10, 5.0)
+        for _ in range(5):
+            emulator.send_to_pc(bytes((0xD5, 0xFF, 0xC7, protocol.ack_byte(63), 0xE0)))
+            noise.write(bytes((protocol.SYNC, 0x01, 0xFF, 0x7E, 0x00, 0x42)))
+            time.sleep(0.1)
+        assert emulator.wait_frames(29 * 4 + 5, 10.0)
+    finally:
+        noise.close()
+        link.stop()
+    stats = link.stats()
+    assert stats['garbage_bytes'] >= 5 * 4
+    # garbage never becomes an executed frame: the walk is intact, pulse for pulse
+    expected = list(table.cycle(9)) * 4
+    executed = [s for s in servos_of(emulator) if s != table.stand_still]
+    assert executed == [s for s in expected if s != table.stand_still]
+
+
+def test_unplug_and_replug_recovers_within_2_s(emulator, table):
+    commander = Commander(table)
+    commander.run_gait(16, 31, time.monotonic())
+    events = []
+    link, _ = run_link(emulator, table, commander, events)
+    try:
+        assert emulator.wait_frames(20, 5.0)
+        emulator.unplug()
+        assert not os.path.exists(emulator.link)
+        before = len(emulator.frames)
+        time.sleep(0.6)
+        assert link.stats()['link_state'] == 'disconnected'
+        t_replug = time.monotonic()
+        emulator.replug()
+        assert emulator.wait_frames(before + 40, 5.0), 'frames continue after the replug'
+    finally:
+        link.stop()
+    first_after = emulator.frames[before]
+    assert first_after.t_sync - t_replug < 2.0
+    stats = link.stats()
+    assert stats['reconnects'] == 1
+    assert any('serial link lost' in m for m in events)
+    assert any('link up' in m for m in events[events.index('link disconnected (%s)'
+                                                            % emulator.link):])
+    # the walk carries on where it stopped (the frame in flight at the unplug may repeat)
+    walk = list(table.cycle(16)) * 31
+    executed = servos_of(emulator)[:before + 40]
+    resumed = executed[before:]
+    assert executed[:before] == walk[:before]
+    assert resumed in (walk[before:before + 40], walk[before - 1:before + 39])
+
+
+def test_missing_port_is_retried_not_fatal(tmp_path, table):
+    events = []
+    link = StampLink(str(tmp_path / 'nothing-here'), 9600, Commander(table).next_frame,
+                     table.stand_still, on_event=lambda level, msg: events.append(msg),
+                     backoff_max=0.1)
+    link.start()
+    time.sleep(0.5)
+    link.stop()
+    assert link.stats()['link_state'] == 'stopped'
+    cannot_open = [m for m in events if 'cannot open' in m]
+    assert len(cannot_open) == 1, 'one log line per outage, not one per retry'
+
+
+def test_port_is_exclusive(emulator, table):
+    commander = Commander(table)
+    link, _ = run_link(emulator, table, commander)
+    try:
+        assert emulator.wait_frames(5, 5.0)
+        events = []
+        second = StampLink(emulator.link, 9600, commander.next_frame, table.stand_still,
+                           on_event=lambda level, msg: events.append(msg))
+        second.start()
+        time.sleep(0.3)
+        second.stop()
+        assert second.stats()['frames_sent'] == 0
+        assert any('exclusively lock' in m for m in events)
+    finally:
+        link.stop()
+
+
+def test_emulator_cli_help_and_bad_args():
+    run = [sys.executable, '-m', 'servobot_bridge.emulator']
+    out = subprocess.run(run + ['--help'], capture_output=True, text=True, timeout=30)
+    assert out.returncode == 0 and '--link' in out.stdout
+    out = subprocess.run(run + ['--baud', '2400'], capture_output=True, text=True, timeout=30)
+    assert out.returncode == 2
+    assert out.stderr.strip().count('\n') == 0 and 'baud must be one of' in out.stderr
+
+
+def test_emulator_cli_runs_and_logs(tmp_path, table):
+    import json
+    link = tmp_path / 'stamp'
+    log = tmp_path / 'log.jsonl'
+    proc = subprocess.Popen([sys.executable, '-m', 'servobot_bridge.emulator', '--link',
+                             str(link), '--log', str(log), '--frames', '30'],
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        line = proc.stdout.readline()
+        assert 'stamp_bridge --port' in line and str(link) in line
+        commander = Commander(table)
+        commander.run_gait(16, 1, time.monotonic())
+        sent = []
+        pc = StampLink(str(link), 9600, commander.next_frame, table.stand_still,
+                       on_frame=lambda frame, t: sent.append(frame))
+        pc.start()
+        assert proc.wait(timeout=10) == 0
+        pc.stop()
+        records = [json.loads(x) for x in log.read_text().splitlines()]
+        executed = [r for r in records if r['event'] == 'frame']
+        assert len(executed) >= 30
+        assert [r['servos'] for r in executed[:29]] == list(table.cycle(16))
+        assert all(a['t_sync'] < b['t_sync'] for a, b in zip(executed, executed[1:]))
+        assert executed[0]['bits'] == '001111000011'
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+        proc.stdout.close()

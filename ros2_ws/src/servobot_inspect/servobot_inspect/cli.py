@@ -1,0 +1,179 @@
+"""`inspect`: list, echo, record and play topics on a machine without ros2cli or rosbag2.
+
+    inspect list                          topics and their types
+    inspect echo /generation_stats        each message as YAML, like `ros2 topic echo`
+    inspect record -o run1 --all          a rosbag2 bag (MCAP) that survives Ctrl-C and kill -9
+    inspect play run1                     the bag published back with its original timing
+
+Bad input prints one line on stderr and exits with code 2.
+"""
+import argparse
+import math
+import os
+import sys
+
+from servobot_inspect.bag import BagError
+from servobot_inspect.graph import InspectError
+from servobot_inspect.msgdefs import DefinitionError
+
+EXIT_USAGE = 2
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse, but a usage error is one line on stderr (exit 2), not usage plus error."""
+
+    def error(self, message):
+        self.exit(EXIT_USAGE, f'{self.prog}: error: {message} (see --help)\n')
+
+
+def _number(text, low, low_inclusive, what):
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f'{what}, got {text!r}') from None
+    ok = math.isfinite(value) and (value >= low if low_inclusive else value > low)
+    if not ok:
+        raise argparse.ArgumentTypeError(f'{what}, got {text!r}')
+    return value
+
+
+def positive(text):
+    return _number(text, 0.0, False, 'must be a number > 0')
+
+
+def non_negative(text):
+    return _number(text, 0.0, True, 'must be a number >= 0')
+
+
+def positive_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise argparse.ArgumentTypeError(f'must be an integer >= 1, got {text!r}')
+    return value
+
+
+def flush_interval(text):
+    value = _number(text, 0.0, False, 'must be a number of seconds in (0, 10]')
+    if value > 10:
+        raise argparse.ArgumentTypeError(f'must be a number of seconds in (0, 10], got {text!r}')
+    return value
+
+
+def build_parser():
+    parser = _Parser(
+        prog='inspect',
+        description='List, echo, record (rosbag2 MCAP) and play ROS 2 topics without ros2cli.',
+        epilog='Each verb has its own --help. Bad input: one line on stderr, exit code 2.')
+    verbs = parser.add_subparsers(dest='verb', required=True, metavar='VERB',
+                                  parser_class=_Parser)
+
+    p = verbs.add_parser('list', help='topics and their types',
+                         description='Print each topic of the graph with its type(s).')
+    p.add_argument('--wait', type=non_negative, default=3.0, metavar='SECONDS',
+                   help='discovery time before listing; Fast DDS on loopback can take up to '
+                        'about 3 s to see a participant (default: %(default)s)')
+    p.add_argument('-v', '--verbose', action='store_true',
+                   help='also print the number of publishers and subscribers')
+
+    p = verbs.add_parser(
+        'echo', help='print each message of a topic as YAML',
+        description='Print each message of TOPIC as YAML, separated by ---, like '
+                    '`ros2 topic echo`. The type comes from the graph; the QoS matches the '
+                    'publishers (transient-local ones deliver their latched last value).')
+    p.add_argument('topic', metavar='TOPIC')
+    p.add_argument('--once', action='store_true', help='print one message, then exit')
+    p.add_argument('--count', type=positive_int, metavar='N',
+                   help='print N messages, then exit')
+    p.add_argument('--timeout', type=non_negative, default=10.0, metavar='SECONDS',
+                   help='how long to wait for a publisher of TOPIC; 0 waits forever '
+                        '(default: %(default)s)')
+
+    p = verbs.add_parser(
+        'record', help='record topics to a rosbag2 bag (MCAP)',
+        description='Record topics into a new rosbag2 bag directory in MCAP storage, with '
+                    'the complete message definitions embedded. The bag is readable at every '
+                    'instant: Ctrl-C closes it cleanly, and kill -9 loses at most the last '
+                    'flush interval.')
+    p.add_argument('topics', nargs='*', metavar='TOPIC',
+                   help='topics to record (each is subscribed once it has a publisher)')
+    p.add_argument('-o', '--output', required=True, metavar='DIR',
+                   help='bag directory to create (must not exist)')
+    p.add_argument('-a', '--all', action='store_true',
+                   help='record every topic, including ones that appear later')
+    p.add_argument('--exclude', metavar='REGEX',
+                   help='with --all: skip topics whose name matches REGEX')
+    p.add_argument('--include-hidden', action='store_true',
+                   help='with --all: also record hidden topics (a name part starting with _)')
+    p.add_argument('--flush', type=flush_interval, default=0.5, metavar='SECONDS',
+                   help='write received messages to disk this often; a kill -9 loses at most '
+                        'this much (default: %(default)s)')
+    p.add_argument('--segment', type=non_negative, default=300.0, metavar='SECONDS',
+                   help='merge the flushed files into one MCAP file per this many seconds; 0: '
+                        'one file for the whole recording (default: %(default)s)')
+    p.add_argument('--duration', type=positive, metavar='SECONDS',
+                   help='stop after this many seconds (default: until Ctrl-C)')
+
+    p = verbs.add_parser(
+        'play', help='publish a bag back with its original timing',
+        description='Publish the messages of a rosbag2 bag (directory, or one .mcap file) '
+                    'with their recorded timing and QoS. Types must be installed.')
+    p.add_argument('bag', metavar='BAG')
+    p.add_argument('--rate', type=positive, default=1.0, metavar='FACTOR',
+                   help='speed factor: 2 plays twice as fast (default: %(default)s)')
+    p.add_argument('--delay', type=non_negative, default=1.0, metavar='SECONDS',
+                   help='wait after creating the publishers, for subscribers to match '
+                        '(default: %(default)s)')
+    p.add_argument('--wait-for', nargs='+', default=[], metavar='TOPIC',
+                   help='before the first message, wait until each of these (output) topics '
+                        'has a subscriber (e.g. the team topic of the sim node); --delay follows')
+    p.add_argument('--topics', nargs='+', metavar='TOPIC', help='play only these topics')
+    p.add_argument('--remap', action='append', default=[], metavar='FROM:=TO',
+                   help='publish topic FROM as TO (repeatable)')
+    return parser
+
+
+def _run_list(args, ros_args):
+    from servobot_inspect.verbs import run_list
+    return run_list(args, ros_args)
+
+
+def _run_echo(args, ros_args):
+    from servobot_inspect.verbs import run_echo
+    return run_echo(args, ros_args)
+
+
+def _run_record(args, ros_args):
+    from servobot_inspect.record import run_record
+    return run_record(args, ros_args)
+
+
+def _run_play(args, ros_args):
+    from servobot_inspect.play import run_play
+    return run_play(args, ros_args)
+
+
+VERBS = {'list': _run_list, 'echo': _run_echo, 'record': _run_record, 'play': _run_play}
+
+
+def main(argv=None):
+    argv = list(sys.argv if argv is None else argv)
+    # rclpy is imported only after parsing, so --help needs no ROS graph
+    from rclpy.utilities import remove_ros_args
+    args = build_parser().parse_args(remove_ros_args(args=argv)[1:])
+    try:
+        return VERBS[args.verb](args, argv)
+    except (InspectError, BagError, DefinitionError) as err:
+        print(f'inspect {args.verb}: {err}', file=sys.stderr)
+        return EXIT_USAGE
+    except BrokenPipeError:
+        # `inspect echo ... | head`: the reader left; that is not an error
+        devnull = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(devnull, sys.stdout.fileno())
+        return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

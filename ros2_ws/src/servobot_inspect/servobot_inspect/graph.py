@@ -1,0 +1,153 @@
+"""The thin rclpy layer shared by the verbs: graph queries, type import, QoS adaptation."""
+import contextlib
+import importlib
+import os
+import time
+
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.expand_topic_name import expand_topic_name
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rosbags.interfaces import (
+    Qos,
+    QosDurability,
+    QosHistory,
+    QosLiveliness,
+    QosReliability,
+    QosTime,
+)
+
+from servobot_inspect.msgdefs import normalize_type
+
+
+class InspectError(Exception):
+    """Bad input or a graph that does not answer: one line on stderr and exit code 2."""
+
+
+def message_class(msgtype):
+    """The generated Python class of 'pkg/msg/Type' (importlib on `pkg.msg`)."""
+    try:
+        package, namespace, name = normalize_type(msgtype).split('/')
+    except ValueError as err:
+        raise InspectError(str(err)) from None
+    try:
+        module = importlib.import_module(f'{package}.{namespace}')
+        return getattr(module, name)
+    except (ImportError, AttributeError):
+        raise InspectError(
+            f"type '{msgtype}' is not installed here (no Python module {package}.{namespace} "
+            f'with {name}): build and source its package') from None
+
+
+def spin_until(executor, done, timeout):
+    """Spin until done() is true; False if `timeout` seconds (None: forever) passed first."""
+    deadline = None if timeout is None else time.monotonic() + timeout
+    while not done():
+        if deadline is not None and time.monotonic() >= deadline:
+            return False
+        left = 0.1 if deadline is None else max(0.0, min(0.1, deadline - time.monotonic()))
+        executor.spin_once(timeout_sec=left)
+    return True
+
+
+def wait_for_publishers(node, executor, topic, timeout):
+    """(type, publisher infos) of `topic` once it has a publisher; InspectError on timeout."""
+    found = []
+
+    def done():
+        infos = node.get_publishers_info_by_topic(topic)
+        if infos:
+            found[:] = infos
+        return bool(infos)
+
+    if not spin_until(executor, done, timeout):
+        known = sorted(name for name, _ in node.get_topic_names_and_types())
+        raise InspectError(f'no publisher on {topic} after {timeout:g} s '
+                           f'(topics now: {", ".join(known) or "none"})')
+    types = sorted({info.topic_type for info in found})
+    if len(types) > 1:
+        raise InspectError(f'{topic} is published with several types: {", ".join(types)}')
+    return types[0], found
+
+
+def subscription_qos(infos, depth=10):
+    """A subscription QoS that matches every publisher in `infos` and keeps what they offer.
+
+    Reliable only if every publisher is reliable; transient-local (latched last values arrive)
+    only if every publisher is transient-local: a stricter request would not match the rest.
+    """
+    profiles = [info.qos_profile for info in infos]
+    reliable = bool(profiles) and all(
+        p.reliability == ReliabilityPolicy.RELIABLE for p in profiles)
+    latched = bool(profiles) and all(
+        p.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in profiles)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST, depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+
+
+def _qos_time(duration):
+    nanoseconds = duration.nanoseconds
+    return QosTime(nanoseconds // 10**9, nanoseconds % 10**9)
+
+
+def to_bag_qos(profile):
+    """rclpy QoSProfile (as the graph reports a publisher's) -> rosbags Qos for metadata."""
+    # rclpy's and rosbags' enums both carry the rmw values
+    return Qos(
+        history=QosHistory(int(profile.history)),
+        depth=int(profile.depth),
+        reliability=QosReliability(int(profile.reliability)),
+        durability=QosDurability(int(profile.durability)),
+        deadline=_qos_time(profile.deadline),
+        lifespan=_qos_time(profile.lifespan),
+        liveliness=QosLiveliness(int(profile.liveliness)),
+        liveliness_lease_duration=_qos_time(profile.liveliness_lease_duration),
+        avoid_ros_namespace_conventions=bool(profile.avoid_ros_namespace_conventions))
+
+
+def playback_qos(offered):
+    """The publisher QoS to replay a topic with, from the bag's offered profiles (rosbags Qos).
+
+    Reliability and durability are kept when every recorded publisher agreed on them
+    (transient-local for last-value topics such as the elite team); the depth when known.
+    """
+    offered = list(offered)
+    reliable = not offered or all(q.reliability == QosReliability.RELIABLE for q in offered)
+    latched = bool(offered) and all(
+        q.durability == QosDurability.TRANSIENT_LOCAL for q in offered)
+    depths = [q.depth for q in offered if q.history == QosHistory.KEEP_LAST and q.depth > 0]
+    depth = max(depths) if depths else (1 if latched else 10)
+    return QoSProfile(
+        history=HistoryPolicy.KEEP_LAST, depth=depth,
+        reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+        durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
+
+
+@contextlib.contextmanager
+def ros_session(verb, ros_args):
+    """rclpy initialised with the command line's ROS arguments, a hidden node and an executor."""
+    rclpy.init(args=ros_args)
+    node = None
+    try:
+        # hidden name, no /rosout publisher: the tool stays out of what it inspects
+        node = Node(f'_inspect_{verb}_{os.getpid()}', enable_rosout=False,
+                    start_parameter_services=False)
+        executor = SingleThreadedExecutor()
+        executor.add_node(node)
+        yield node, executor
+    finally:
+        if node is not None:
+            node.destroy_node()
+        rclpy.try_shutdown()
+
+
+def resolve_topic(node, topic):
+    """The fully qualified name of `topic` for `node`; InspectError if it is not a topic name."""
+    try:
+        return expand_topic_name(topic, node.get_name(), node.get_namespace())
+    except (ValueError, RuntimeError) as err:
+        raise InspectError(f"'{topic}' is not a valid topic name: {err}".split(', at /')[0]) \
+            from None

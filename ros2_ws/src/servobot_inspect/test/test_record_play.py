@@ -1,0 +1,321 @@
+"""record, play, echo and list across processes over real DDS, with servobot_msgs types.
+
+A test publisher process (inspect_publisher.py) publishes GenerationStats, ArenaState, a
+transient-local Team and a best-effort PoseStamped, logging each message it published; the
+tests rebuild those messages (inspect_samples.make) and compare them with the bag, with what
+`play` delivers, and with what `echo` prints.
+"""
+import json
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import time
+
+import pytest
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy
+from rclpy.serialization import deserialize_message
+from rosbags.highlevel import AnyReader
+from rosbags.rosbag2 import Reader
+import yaml
+
+from servobot_inspect.msgyaml import to_plain
+
+sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
+from inspect_samples import (  # noqa: E402
+    BEST_EFFORT,
+    HERE,
+    INSPECT,
+    KINDS,
+    LATCHED,
+    TOPIC_KIND,
+    Proc,
+    make,
+    same,
+    workspace_free_env,
+)
+
+pytestmark = pytest.mark.slow
+PUBLISHER = [sys.executable, str(HERE / 'inspect_publisher.py')]
+EXACT = ('stats', 'arena', 'team')  # reliable topics: every message must arrive
+
+
+@pytest.fixture
+def procs():
+    started = []
+
+    def start(cmd, **kwargs):
+        started.append(Proc(cmd, **kwargs))
+        return started[-1]
+
+    yield start
+    for proc in started:
+        proc.stop()
+
+
+def published(proc):
+    """[(kind, index, monotonic time)] from the test publisher's log."""
+    out = []
+    for line in proc.out:
+        if line.startswith('PUB '):
+            _, kind, index, stamp = line.split()
+            out.append((kind, int(index), float(stamp)))
+    return out
+
+
+def bag_messages(path):
+    """{kind: [(timestamp, raw CDR)]} in bag order, with rosbags' reader."""
+    out = {}
+    with Reader(path) as reader:
+        for connection, timestamp, raw in reader.messages():
+            out.setdefault(TOPIC_KIND.get(connection.topic, connection.topic), []).append(
+                (timestamp, bytes(raw)))
+    return out
+
+
+def decode_raw(kind, raw):
+    """The bytes as a message of `kind`, in plain values (CDR padding bytes are undefined)."""
+    return to_plain(deserialize_message(raw, KINDS[kind][2]))
+
+
+def _key(plain):
+    return json.dumps(plain, sort_keys=True)
+
+
+def indices_of(kind, raws, limit):
+    """Which messages of `kind` these bytes are (the samples differ for every index)."""
+    known = {_key(to_plain(make(kind, i))): i for i in range(limit)}
+    keys = [_key(decode_raw(kind, raw)) for raw in raws]
+    missing = [k for k in keys if k not in known]
+    assert not missing, f'{kind}: {len(missing)} recorded messages match no published one'
+    return [known[k] for k in keys]
+
+
+@pytest.fixture(scope='module')
+def recorded(tmp_path_factory):
+    """A bag recorded from the test publisher, closed with Ctrl-C; and the publisher's log."""
+    bag = tmp_path_factory.mktemp('record') / 'run'
+    topics = [KINDS[k][0] for k in KINDS]
+    recorder = Proc([str(INSPECT), 'record', '-o', str(bag), *topics, '--flush', '0.2'])
+    publisher = None
+    try:
+        recorder.wait_for(recorder.err, 'writing', 60)
+        publisher = Proc(PUBLISHER + ['--ticks', '40', '--period', '0.05',
+                                      '--wait-subscribers', '--linger', '0'])
+        publisher.wait_for(publisher.out, 'DONE', 90)
+        time.sleep(1.0)  # the last messages cross DDS and are flushed
+        recorder.popen.send_signal(signal.SIGINT)
+        assert recorder.finish(60) == 0, recorder.err
+        publisher.finish(30)
+        yield bag, published(publisher), recorder
+    finally:
+        recorder.stop()
+        if publisher is not None:
+            publisher.stop()
+
+
+def test_bag_holds_every_published_message_field_by_field(recorded):
+    bag, log, recorder = recorded
+    assert any('wrote' in line for line in recorder.err), recorder.err
+    # Ctrl-C closed the bag: one merged MCAP file and metadata.yaml, nothing half-written
+    assert sorted(p.name for p in bag.iterdir()) == ['metadata.yaml', 'run_0.mcap']
+    messages = bag_messages(bag)
+    for kind in KINDS:
+        sent = [i for k, i, _ in log if k == kind]
+        assert sent, f'the publisher published no {kind}'
+        raws = [raw for _, raw in messages.get(kind, [])]
+        if kind in EXACT:
+            assert len(raws) == len(sent), f'{kind}: {len(raws)} recorded, {len(sent)} sent'
+            assert same([decode_raw(kind, raw) for raw in raws],
+                        [to_plain(make(kind, i)) for i in sent]), f'{kind}: messages differ'
+        else:  # best effort may drop, never reorder or alter
+            indices = indices_of(kind, raws, len(sent))
+            assert indices == sorted(indices) and len(indices) >= len(sent) // 2
+    # and decoded from the embedded definitions, field by field
+    with AnyReader([bag]) as reader:
+        decoded = {}
+        for connection, _, raw in reader.messages():
+            msg = reader.deserialize(raw, connection.msgtype)
+            decoded.setdefault(TOPIC_KIND[connection.topic], []).append(to_plain(msg))
+    for kind in EXACT:
+        sent = [i for k, i, _ in log if k == kind]
+        assert same(decoded[kind], [to_plain(make(kind, i)) for i in sent]), kind
+
+
+def test_metadata_records_types_hashes_and_offered_qos(recorded):
+    bag, _, _ = recorded
+    info = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    topics = {t['topic_metadata']['name']: t for t in info['topics_with_message_count']}
+    assert set(topics) == {KINDS[k][0] for k in KINDS}
+    for topic, msgtype, _, qos, _ in KINDS.values():
+        meta = topics[topic]['topic_metadata']
+        assert meta['type'] == msgtype
+        assert meta['type_description_hash'].startswith('RIHS01_')
+        offered = meta['offered_qos_profiles']
+        assert len(offered) == 1
+        assert offered[0]['durability'] == (
+            'transient_local' if qos is LATCHED else 'volatile')
+        assert offered[0]['reliability'] == ('best_effort' if qos is BEST_EFFORT else 'reliable')
+    assert info['message_count'] == sum(t['message_count'] for t in topics.values())
+
+
+def test_bag_decodes_where_servobot_msgs_is_not_installed(recorded):
+    bag, log, _ = recorded
+    env = workspace_free_env()
+    proc = subprocess.run([sys.executable, str(HERE / 'inspect_isolated_reader.py'), str(bag)],
+                          env=env, capture_output=True, text=True, timeout=120,
+                          cwd=str(bag.parent))
+    assert proc.returncode == 0, proc.stderr
+    result = json.loads(proc.stdout)
+    assert result['servobot_msgs_spec'] is False
+    assert result['servobot_msgs_import'].startswith('ModuleNotFoundError'), result
+    for reader in ('rosbags', 'mcap'):
+        for kind in EXACT:
+            sent = [i for k, i, _ in log if k == kind]
+            want = json.loads(json.dumps([to_plain(make(kind, i)) for i in sent]))
+            assert same(result[reader][KINDS[kind][0]], want), (reader, kind)
+
+
+def sink(context, topics):
+    """A node on `context` that keeps (topic, raw bytes, monotonic time) of what it receives."""
+    node = Node('inspect_test_sink', context=context)
+    got = []
+    for kind in topics:
+        topic, _, msg_class, qos, _ = KINDS[kind]
+        node.create_subscription(
+            msg_class, topic, lambda raw, t=topic: got.append((t, bytes(raw), time.monotonic())),
+            qos, raw=True)
+    return node, got
+
+
+@pytest.fixture
+def ros_context():
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    yield context
+    rclpy.try_shutdown(context=context)
+
+
+@pytest.mark.parametrize('rate', [1.0, 2.0])
+def test_play_republishes_the_same_sequence_with_its_timing(recorded, procs, ros_context,
+                                                            rate):
+    bag, _, _ = recorded
+    node, got = sink(ros_context, KINDS)
+    executor = SingleThreadedExecutor(context=ros_context)
+    executor.add_node(node)
+    try:
+        # waits for this node's subscriptions: DDS discovery can take seconds on a busy machine
+        player = procs([str(INSPECT), 'play', str(bag), '--delay', '0.5', '--rate', str(rate),
+                        '--wait-for', *[KINDS[k][0] for k in KINDS]])
+        qos_seen = []
+        while player.popen.poll() is None:
+            executor.spin_once(timeout_sec=0.05)
+            if not qos_seen:
+                qos_seen = node.get_publishers_info_by_topic('/elite_team')
+        deadline = time.monotonic() + 1.0
+        while time.monotonic() < deadline:
+            executor.spin_once(timeout_sec=0.05)
+        assert player.finish() == 0, player.err
+    finally:
+        node.destroy_node()
+    # the team is replayed transient-local, as it was recorded
+    assert qos_seen and qos_seen[0].qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL
+    recorded_messages = bag_messages(bag)
+    for kind in EXACT:
+        topic = KINDS[kind][0]
+        received = [(raw, t) for top, raw, t in got if top == topic]
+        original = recorded_messages[kind]
+        assert [raw for raw, _ in received] == [raw for _, raw in original], kind
+        # timing relative to the first message, scaled by the rate
+        first_ts, first_t = original[0][0], received[0][1]
+        lag = [abs((t - first_t) - (ts - first_ts) / 1e9 / rate)
+               for (_, t), (ts, _) in zip(received, original)]
+        assert max(lag) < 0.3, f'{kind}: up to {max(lag):.3f} s off the recorded timing'
+        span = (original[-1][0] - first_ts) / 1e9 / rate
+        assert span > 1.0 / rate and abs((received[-1][1] - first_t) - span) < 0.3
+
+
+def test_echo_prints_each_message_as_yaml(procs):
+    publisher = procs(PUBLISHER + ['--kinds', 'stats', '--period', '0.05'])
+    publisher.wait_for(publisher.out, 'READY', 60)
+    proc = subprocess.run([str(INSPECT), 'echo', '/generation_stats', '--count', '3',
+                           '--timeout', '30'], capture_output=True, text=True, timeout=90)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.endswith('---\n')
+    docs = [yaml.safe_load(d) for d in proc.stdout.split('---\n') if d.strip()]
+    assert len(docs) == 3
+    generations = [d['generation'] for d in docs]
+    assert generations == list(range(generations[0], generations[0] + 3))
+    for doc in docs:
+        assert same(doc, to_plain(make('stats', doc['generation'])))
+    assert proc.stdout.startswith('header:\n  stamp:\n    sec: ')
+
+
+def test_echo_gets_the_latched_team_of_a_transient_local_publisher(procs):
+    # one Team, published before echo starts: only transient-local delivers it
+    publisher = procs(PUBLISHER + ['--kinds', 'team', '--ticks', '1', '--linger', '120'])
+    publisher.wait_for(publisher.out, 'DONE', 60)
+    proc = subprocess.run([str(INSPECT), 'echo', 'elite_team', '--once', '--timeout', '30'],
+                          capture_output=True, text=True, timeout=90)
+    assert proc.returncode == 0, proc.stderr
+    docs = [yaml.safe_load(d) for d in proc.stdout.split('---\n') if d.strip()]
+    assert len(docs) == 1 and same(docs[0], to_plain(make('team', 0)))
+
+
+def test_list_prints_topics_with_their_types(procs):
+    publisher = procs(PUBLISHER + ['--period', '0.2'])
+    publisher.wait_for(publisher.out, 'READY', 60)
+    wanted = [f'{topic} [{msgtype}]' for topic, msgtype, *_ in KINDS.values()]
+    deadline = time.monotonic() + 60
+    while True:  # discovery time varies with the machine's load: ask again until it is done
+        proc = subprocess.run([str(INSPECT), 'list', '--wait', '2'], capture_output=True,
+                              text=True, timeout=90)
+        assert proc.returncode == 0, proc.stderr
+        lines = proc.stdout.splitlines()
+        if all(line in lines for line in wanted) or time.monotonic() > deadline:
+            break
+    for line in wanted:
+        assert line in lines, proc.stdout
+    assert lines == sorted(lines)
+
+
+def test_kill_9_keeps_every_message_older_than_one_second(procs, tmp_path):
+    bag = tmp_path / 'killed'
+    publisher = procs(PUBLISHER + ['--period', '0.02'])
+    publisher.wait_for(publisher.out, 'READY', 60)
+    # short segments, so merges run while recording and the kill may land in one
+    recorder = procs([str(INSPECT), 'record', '-o', str(bag), '--all', '--segment', '1',
+                      '--exclude', '^/(rosout|parameter_events)$'])
+    for kind in KINDS:
+        recorder.wait_for(recorder.err, f'recording {KINDS[kind][0]} ', 60)
+    time.sleep(4.0)
+    killed_at = time.monotonic()
+    os.kill(recorder.popen.pid, signal.SIGKILL)
+    recorder.finish(30)
+    time.sleep(0.5)
+    log = published(publisher)
+    messages = bag_messages(bag)  # readable: metadata.yaml names only complete files
+    losses = []
+    for kind in KINDS:
+        indices = indices_of(kind, [raw for _, raw in messages[kind]], len(log))
+        assert indices == sorted(indices) and len(set(indices)) == len(indices), kind
+        sent = {i: t for k, i, t in log if k == kind}
+        if kind in EXACT:
+            old_enough = [i for i, t in sent.items() if indices[0] <= i and
+                          t <= killed_at - 1.0]
+            missing = sorted(set(old_enough) - set(indices))
+            assert not missing, f'{kind}: lost {missing} (published > 1 s before the kill)'
+            assert len(old_enough) >= (5 if kind == 'team' else 50)
+            losses.append(killed_at - sent[indices[-1]])
+    print(f'kill -9: newest message on disk was published {min(losses):.3f} s before the kill')
+    with AnyReader([bag]) as reader:
+        assert reader.message_count == sum(len(v) for v in messages.values())
+        for connection, _, raw in reader.messages():
+            if connection.topic == '/arena_state':
+                msg = reader.deserialize(raw, connection.msgtype)
+                i = msg.header.stamp.sec - make('arena', 0).header.stamp.sec
+                assert same(to_plain(msg), to_plain(make('arena', i)))

@@ -1,0 +1,384 @@
+"""The batch evaluator: many trials at once, compiled with numba, on all cores.
+
+Each trial is a pair of chromosomes (or one, in stage 1) run to its end exactly as the scalar
+reference (model.ArenaModel) runs it: the geometry is model.py's own float functions compiled
+by numba, and the controller is genes.CycleController re-implemented as a lookup into each
+cycle's expanded gait sequence (tests hold both equal). Trials are independent and each runs
+start to end in one thread, so results are bit-identical for any batch size or thread count.
+"""
+import dataclasses
+import hashlib
+import inspect
+
+import numba
+import numpy as np
+
+from . import genes as G
+from . import model as M
+
+SEQUENCE_MAX = G.GENES_PER_CYCLE * G.REPETITIONS_MAX  # gait cycles in one pass of a cycle
+STATE_FIELDS = ('box_x', 'box_y',
+                'a_x', 'a_y', 'a_hx', 'a_hy', 'a_endurance', 'a_cycle', 'a_pushes',
+                'b_x', 'b_y', 'b_hx', 'b_hy', 'b_endurance', 'b_cycle', 'b_pushes',
+                'joint_pushes')
+_FIELD = {name: i for i, name in enumerate(STATE_FIELDS)}
+SERIAL_BELOW = 8  # smaller batches skip the thread pool: its wake-up costs more than they do
+
+# numba's cache keys a function on its own bytecode and closure values, not on the functions it
+# calls, so every compiled function closes over a digest of the code it depends on: an edit to
+# model.py's helpers or genes.py's constants then recompiles instead of loading a stale kernel.
+_SOURCES = [inspect.getsource(f) for f in M.KERNEL_HELPERS]
+_SOURCES.append(repr((G.GENES_PER_CYCLE, G.CYCLES, G.TURN, G.REPETITIONS, G.APPROACH, G.PUSH,
+                      G.REPETITIONS_MAX, M.AXIS_NONE, M.STAGE_APPROACH)))
+_SALT = int(hashlib.sha256('\0'.join(_SOURCES).encode()).hexdigest()[:15], 16)
+
+_move = numba.njit(M.move)
+_robots_collide = numba.njit(M.robots_collide)
+_box_entry = numba.njit(M.box_entry)
+_push_box = numba.njit(M.push_box)
+_place_pusher = numba.njit(M.place_pusher)
+_put_back = numba.njit(M.put_back)
+_outside = numba.njit(M.outside)
+_trial_fitness = numba.njit(M.trial_fitness)
+
+
+def _make_expand(salt):
+    def expand_cycles(genes):
+        """(k, 2, 9, 2) chromosomes -> each cycle's gait sequence (k, 2, 279) and length."""
+        k = genes.shape[0]
+        sequence = np.zeros((k, G.CYCLES, SEQUENCE_MAX), np.uint8)
+        length = np.zeros((k, G.CYCLES), np.int64)
+        if salt < 0:
+            return sequence, length
+        for j in range(k):
+            for c in range(G.CYCLES):
+                n = 0
+                for g in range(G.GENES_PER_CYCLE):
+                    turn = genes[j, c, g, G.TURN]
+                    for _ in range(genes[j, c, g, G.REPETITIONS]):
+                        sequence[j, c, n] = turn
+                        n += 1
+                length[j, c] = n
+        return sequence, length
+    return expand_cycles
+
+
+expand_cycles = numba.njit(cache=True)(_make_expand(_SALT))
+
+
+def _make_trial(salt):
+    def trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
+              distance, cos_half, sin_half, geometry, max_steps, fitness, steps_out, state):
+        if salt < 0:
+            return
+        size = geometry[0]
+        h = geometry[1]
+        min_d2 = geometry[2]
+        box0_x = geometry[3]
+        box0_y = geometry[4]
+        xa, ya, hxa, hya = geometry[5], geometry[6], geometry[7], geometry[8]
+        xb, yb, hxb, hyb = geometry[9], geometry[10], geometry[11], geometry[12]
+        ia = index_a[i]
+        ib = index_b[i]
+        len_a0, len_a1 = len_a[ia, 0], len_a[ia, 1]
+        len_b0, len_b1 = len_b[ib, 0], len_b[ib, 1]
+        box_x = box0_x
+        box_y = box0_y
+        # Per robot: endurance E and 2^-E, cycle, position in the cycle's gait sequence, a
+        # contact waiting for the end of the gait cycle, pushes made.
+        ea, sa, ca, pos_a, pend_a, pushes_a = 0, 1.0, 0, 0, False, 0
+        eb, sb, cb, pos_b, pend_b, pushes_b = 0, 1.0, 0, 0, False, 0
+        joints = 0
+        steps = 0
+        while steps < max_steps:
+            dxa = dya = dxb = dyb = 0.0
+            if present_a:
+                if pend_a:
+                    ca, pos_a, pend_a = 1, 0, False
+                n = len_a1 if ca == 1 else len_a0
+                g = 0
+                if n > 0:
+                    g = seq_a[ia, ca, pos_a]
+                    pos_a += 1
+                    if pos_a == n:
+                        pos_a = 0
+                dxa, dya, hxa, hya = _move(distance[g], cos_half[g], sin_half[g], hxa, hya)
+            if present_b:
+                if pend_b:
+                    cb, pos_b, pend_b = 1, 0, False
+                n = len_b1 if cb == 1 else len_b0
+                g = 0
+                if n > 0:
+                    g = seq_b[ib, cb, pos_b]
+                    pos_b += 1
+                    if pos_b == n:
+                        pos_b = 0
+                dxb, dyb, hxb, hyb = _move(distance[g], cos_half[g], sin_half[g], hxb, hyb)
+            if present_a and present_b:
+                if _robots_collide(xa, ya, dxa, dya, xb, yb, dxb, dyb, min_d2):
+                    dxa = dya = dxb = dyb = 0.0
+            lo_x = box_x - h
+            hi_x = box_x + h
+            lo_y = box_y - h
+            hi_y = box_y + h
+            axis_a, sign_a, force_a = -1, 0, 0.0
+            axis_b, sign_b, force_b = -1, 0, 0.0
+            if present_a:
+                axis_a, sign_a, force_a = _box_entry(xa, ya, dxa, dya, lo_x, hi_x, lo_y, hi_y)
+            if present_b:
+                axis_b, sign_b, force_b = _box_entry(xb, yb, dxb, dyb, lo_x, hi_x, lo_y, hi_y)
+            if axis_a == -1 and axis_b == -1:
+                # No push (the common case): the box stays, so nothing can land inside it.
+                xa = xa + dxa
+                ya = ya + dya
+                xb = xb + dxb
+                yb = yb + dyb
+                ea, sa, eb, sb = 0, 1.0, 0, 1.0
+                steps += 1
+                if present_a and _outside(xa, ya, size):
+                    break
+                if present_b and _outside(xb, yb, size):
+                    break
+                continue
+            mx, my = _push_box(axis_a, sign_a, force_a, sa, axis_b, sign_b, force_b, sb)
+            box_x = box_x + mx
+            box_y = box_y + my
+            lo_x = box_x - h
+            hi_x = box_x + h
+            lo_y = box_y - h
+            hi_y = box_y + h
+            joint = axis_a != -1 and axis_b != -1
+            if joint:
+                joints += 1
+            if present_a:
+                x = xa + dxa
+                y = ya + dya
+                if axis_a != -1:
+                    x, y = _place_pusher(x, y, axis_a, sign_a, lo_x, hi_x, lo_y, hi_y)
+                    pushes_a += 1
+                    if joint:
+                        ea, sa = 0, 1.0
+                    else:
+                        ea, sa = ea + 1, sa * 0.5
+                else:
+                    ea, sa = 0, 1.0
+                xa, ya, moved = _put_back(x, y, lo_x, hi_x, lo_y, hi_y)
+                if (moved or axis_a != -1) and ca == 0:
+                    pend_a = True
+            if present_b:
+                x = xb + dxb
+                y = yb + dyb
+                if axis_b != -1:
+                    x, y = _place_pusher(x, y, axis_b, sign_b, lo_x, hi_x, lo_y, hi_y)
+                    pushes_b += 1
+                    if joint:
+                        eb, sb = 0, 1.0
+                    else:
+                        eb, sb = eb + 1, sb * 0.5
+                else:
+                    eb, sb = 0, 1.0
+                xb, yb, moved = _put_back(x, y, lo_x, hi_x, lo_y, hi_y)
+                if (moved or axis_b != -1) and cb == 0:
+                    pend_b = True
+            steps += 1
+            if _outside(box_x, box_y, size):
+                break
+            if present_a and _outside(xa, ya, size):
+                break
+            if present_b and _outside(xb, yb, size):
+                break
+        fitness[i] = _trial_fitness(box_x, box_y, stage, 0 if present_a else 1, size,
+                                    box0_x, box0_y)
+        steps_out[i] = steps
+        row = state[i]
+        row[0], row[1] = box_x, box_y
+        row[2], row[3], row[4], row[5] = xa, ya, hxa, hya
+        row[6], row[7], row[8] = ea, ca, pushes_a
+        row[9], row[10], row[11], row[12] = xb, yb, hxb, hyb
+        row[13], row[14], row[15] = eb, cb, pushes_b
+        row[16] = joints
+    return trial
+
+
+_trial = numba.njit(cache=True)(_make_trial(_SALT))
+
+
+def _make_runners(salt):
+    def run_parallel(seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
+                     distance, cos_half, sin_half, geometry, max_steps, fitness, steps, state):
+        if salt < 0:
+            return
+        for i in numba.prange(index_a.shape[0]):
+            _trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b,
+                   stage, distance, cos_half, sin_half, geometry, max_steps, fitness, steps,
+                   state)
+
+    def run_serial(seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
+                   distance, cos_half, sin_half, geometry, max_steps, fitness, steps, state):
+        if salt < 0:
+            return
+        for i in range(index_a.shape[0]):
+            _trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b,
+                   stage, distance, cos_half, sin_half, geometry, max_steps, fitness, steps,
+                   state)
+    return run_parallel, run_serial
+
+
+_run_parallel, _run_serial = _make_runners(_SALT)
+_run_parallel = numba.njit(parallel=True, cache=True)(_run_parallel)
+_run_serial = numba.njit(cache=True)(_run_serial)
+
+
+@dataclasses.dataclass(frozen=True)
+class BatchResult:
+    """Outcome of N trials: fitness (N,) float64, steps (N,) int64, final state (N, fields)."""
+
+    fitness: np.ndarray
+    steps: np.ndarray
+    state: np.ndarray
+
+    def field(self, name):
+        """Column `name` of the final state (one of STATE_FIELDS), e.g. 'box_x', 'a_pushes'."""
+        return self.state[:, _FIELD[name]]
+
+
+def reference_state(model):
+    """The final state of a reference model.ArenaModel in BatchResult.state's layout."""
+    row = [model.box_x, model.box_y]
+    for name in M.ROBOTS:
+        r = model.robots[name]
+        row += [r.x, r.y, r.hx, r.hy, r.endurance, r.cycle, r.pushes]
+    row.append(model.joint_pushes)
+    return np.array(row, dtype=np.float64)
+
+
+class BatchEvaluator:
+    """Evaluate many trials at once with the compiled kernel.
+
+    Chromosomes are uint8 arrays (N, 2, 9, 2) (a single (2, 9, 2) chromosome is broadcast).
+    With index arrays, genes are populations and trial i pairs genes_a[index_a[i]] with
+    genes_b[index_b[i]], so all k^2 pairs need no copies. `trials` counts trials evaluated.
+    """
+
+    def __init__(self, config=None, table=None):
+        self.config = M.ArenaConfig() if config is None else config
+        if not isinstance(self.config, M.ArenaConfig):
+            raise ValueError(f'config must be an ArenaConfig, got {type(config).__name__}')
+        self.table = M.load_gait_table() if table is None else table
+        if not isinstance(self.table, M.GaitTable):
+            raise ValueError(f'table must be a GaitTable, got {type(table).__name__}')
+        cfg = self.config
+        geometry = [cfg.arena_size, cfg.half_box, cfg.robot_diameter * cfg.robot_diameter,
+                    cfg.box_start[0], cfg.box_start[1]]
+        for name in M.ROBOTS:
+            x, y, angle = cfg.start(name)
+            geometry += [x, y, *M.heading_vector(angle)]
+        self._geometry = np.array(geometry, dtype=np.float64)
+        self._absent = (np.zeros((1, G.CYCLES, SEQUENCE_MAX), np.uint8),
+                        np.zeros((1, G.CYCLES), np.int64))
+        self.trials = 0
+
+    def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None):
+        """Stage-2 team fitness of each trial, float64 (N,)."""
+        return self.run(genes_a, genes_b, index_a, index_b, stage=M.STAGE_TEAM).fitness
+
+    def evaluate_solo(self, genes, robot='a', index=None):
+        """Stage-1 fitness of each chromosome run alone as robot 'a' or 'b', float64 (N,)."""
+        robot = M._robot_name(robot)
+        if robot == 'a':
+            return self.run(genes, None, index, None, stage=M.STAGE_APPROACH).fitness
+        return self.run(None, genes, None, index, stage=M.STAGE_APPROACH).fitness
+
+    def run(self, genes_a, genes_b, index_a=None, index_b=None, stage=M.STAGE_TEAM):
+        """Run the trials and return a BatchResult. Stage 1: exactly one of genes_a, genes_b
+        is None (that robot is absent)."""
+        if stage not in (M.STAGE_APPROACH, M.STAGE_TEAM):
+            raise ValueError(f'stage = {stage!r} is out of range: 1 (robot alone) or 2 (team)')
+        if stage == M.STAGE_TEAM and (genes_a is None or genes_b is None):
+            raise ValueError('stage 2 needs both genes_a and genes_b')
+        if stage == M.STAGE_APPROACH and (genes_a is None) == (genes_b is None):
+            raise ValueError('stage 1 runs one robot alone: give exactly one of genes_a, genes_b')
+        side_a = _side(genes_a, index_a, 'genes_a', 'index_a')
+        side_b = _side(genes_b, index_b, 'genes_b', 'index_b')
+        n = _batch_size(side_a, side_b)
+        seq_a, len_a, idx_a = self._prepare(side_a, n)
+        seq_b, len_b, idx_b = self._prepare(side_b, n)
+        fitness = np.empty(n, np.float64)
+        steps = np.empty(n, np.int64)
+        state = np.empty((n, len(STATE_FIELDS)), np.float64)
+        run = _run_serial if n < SERIAL_BELOW else _run_parallel
+        run(seq_a, len_a, seq_b, len_b, idx_a, idx_b, genes_a is not None, genes_b is not None,
+            int(stage), self.table.distance, self.table.cos_half, self.table.sin_half,
+            self._geometry, self.config.max_steps, fitness, steps, state)
+        self.trials += n
+        return BatchResult(fitness, steps, state)
+
+    def _prepare(self, side, n):
+        if side is None:
+            return (*self._absent, np.zeros(n, np.int64))
+        genes, index = side
+        sequence, length = expand_cycles(genes)
+        if index is None:
+            index = np.zeros(n, np.int64) if genes.shape[0] == 1 else np.arange(n, dtype=np.int64)
+        return sequence, length, index
+
+    def warmup(self):
+        """Compile (or load from numba's cache) every kernel variant now, not on first use."""
+        genes = np.zeros((SERIAL_BELOW,) + G.GENOME_SHAPE, np.uint8)
+        self.run(genes, genes)
+        self.run(genes[:1], genes[:1])
+        self.run(genes, None, stage=M.STAGE_APPROACH)
+        self.run(genes[:1], None, stage=M.STAGE_APPROACH)
+        self.trials = 0
+
+
+def _side(genes, index, field, index_field):
+    if genes is None:
+        if index is not None:
+            raise ValueError(f'{index_field} given without {field}')
+        return None
+    genes = G.validate_genes(genes, field)
+    if genes.ndim == 3:
+        genes = genes[np.newaxis]
+    elif genes.ndim != 4:
+        raise ValueError(f'{field} must have shape (N, 2, 9, 2) or (2, 9, 2), got {genes.shape}')
+    genes = np.ascontiguousarray(genes)
+    if genes.shape[0] == 0:
+        raise ValueError(f'{field} holds no chromosomes')
+    if index is not None:
+        index = np.asarray(index)
+        if index.ndim != 1 or index.dtype.kind not in 'iu':
+            raise ValueError(f'{index_field} must be a 1-D integer array, got '
+                             f'{index.dtype} of shape {index.shape}')
+        if index.size and (index.min() < 0 or index.max() >= genes.shape[0]):
+            bad = int(index[(index < 0) | (index >= genes.shape[0])][0])
+            raise ValueError(f'{index_field} holds {bad}, out of range '
+                             f'0..{genes.shape[0] - 1} ({field} has {genes.shape[0]})')
+        index = np.ascontiguousarray(index, dtype=np.int64)
+    return genes, index
+
+
+def _batch_size(*sides):
+    sizes = []
+    for side in sides:
+        if side is None:
+            continue
+        genes, index = side
+        sizes.append((len(index), True) if index is not None else (genes.shape[0], False))
+    indexed = {n for n, has_index in sizes if has_index}
+    if len(indexed) > 1:
+        raise ValueError(f'index_a and index_b must have the same length, got {sorted(indexed)}')
+    if indexed:
+        n = indexed.pop()
+        for size, has_index in sizes:
+            if not has_index and size not in (1, n):
+                raise ValueError(f'genes without an index must hold 1 or {n} chromosomes '
+                                 f'(the index length), got {size}')
+        return n
+    plain = {n for n, _ in sizes}
+    if len(plain) > 1 and 1 in plain:
+        plain.discard(1)
+    if len(plain) > 1:
+        raise ValueError(f'genes_a and genes_b must hold the same number of chromosomes (or '
+                         f'one), got {sorted(plain)}')
+    return plain.pop()

@@ -1,0 +1,133 @@
+"""Benchmark of the batch kernel against the scalar reference (`make bench`).
+
+Prints `BENCH <name> <value>` lines: full-length (max_steps) trials per second of the kernel at
+batch 4096, 64 and 1, of the scalar reference on the same trials, and their ratio. The trials
+are teams that really run all steps (asserted), most of them reaching and pushing the box.
+"""
+import argparse
+import math
+import time
+
+import numpy as np
+
+from . import genes as G
+from . import model as M
+from .batch import BatchEvaluator
+
+BATCH = 4096
+
+
+def random_genes(rng, n):
+    """n uniformly random chromosomes (N, 2, 9, 2)."""
+    genes = rng.integers(0, G.TURN_MAX + 1, (n,) + G.GENOME_SHAPE)
+    return genes.astype(np.uint8)
+
+
+def approach_genes(rng, n, robot, config=None, table=None, jitter=3.0):
+    """n chromosomes whose approach cycle walks robot 'a' or 'b' to the box.
+
+    The first gene turns toward a point on the robot's own face of the box (A: the bottom face,
+    B: the left face, so the two do not meet on the way), give or take `jitter` degrees; the
+    other approach genes walk mostly straight for random repetitions. Push cycles are random
+    near-straight gaits. Used by tests (to exercise box contact) and by the benchmark.
+    """
+    config = M.ArenaConfig() if config is None else config
+    table = M.load_gait_table() if table is None else table
+    x, y, heading = config.start(robot)
+    bx, by = config.box_start
+    h = config.half_box
+    genes = random_genes(rng, n)
+    for j in range(n):
+        along = rng.uniform(-h, h)
+        tx, ty = (bx + along, by - h - 3.0) if robot == 'a' else (bx - h - 3.0, by + along)
+        want = math.degrees(math.atan2(ty - y, tx - x) - heading) + rng.normal(0.0, jitter)
+        gaits = np.arange(1, G.TURN_STRAIGHT) if want > 0 else np.arange(G.TURN_STRAIGHT + 1,
+                                                                         G.TURN_MAX + 1)
+        # One or two repetitions of the sharpest fitting gait: turning on the spot, nearly.
+        reps = np.clip(np.round(want / table.turn[gaits]), 1, 2)
+        best = int(np.argmin(np.abs(reps * table.turn[gaits] - want)))
+        gait, reps = int(gaits[best]), int(reps[best])
+        genes[j, G.APPROACH, 0] = (gait, reps)
+        straight = rng.random(G.GENES_PER_CYCLE - 1) < 0.8
+        genes[j, G.APPROACH, 1:, G.TURN] = np.where(
+            straight, G.TURN_STRAIGHT, rng.integers(G.TURN_STRAIGHT - 2, G.TURN_STRAIGHT + 3,
+                                                    G.GENES_PER_CYCLE - 1))
+        genes[j, G.PUSH, :, G.TURN] = rng.integers(G.TURN_STRAIGHT - 6, G.TURN_STRAIGHT + 7,
+                                                   G.GENES_PER_CYCLE)
+    return genes
+
+
+def full_length_teams(evaluator, rng, n):
+    """n teams (genes_a, genes_b) that run all max_steps steps, most of them pushing the box:
+    drawn from box-approaching teams whose push cycles wander (so they stay in the arena), and
+    kept only if the kernel runs them to the end."""
+    found_a, found_b, count = [], [], 0
+    while count < n:
+        m = 4 * n
+        genes_a = approach_genes(rng, m, 'a', evaluator.config, evaluator.table)
+        genes_b = approach_genes(rng, m, 'b', evaluator.config, evaluator.table)
+        for genes in (genes_a, genes_b):
+            wander = rng.random(m) < 0.5
+            genes[wander, G.PUSH, :, G.TURN] = rng.integers(1, G.TURN_MAX + 1,
+                                                            (int(wander.sum()),
+                                                             G.GENES_PER_CYCLE))
+        full = evaluator.run(genes_a, genes_b).steps == evaluator.config.max_steps
+        found_a.append(genes_a[full])
+        found_b.append(genes_b[full])
+        count += int(full.sum())
+    return np.concatenate(found_a)[:n], np.concatenate(found_b)[:n]
+
+
+def _best_rate(function, trials, repeats, budget):
+    best = math.inf
+    start = time.perf_counter()
+    for i in range(repeats):
+        t0 = time.perf_counter()
+        function()
+        best = min(best, time.perf_counter() - t0)
+        if i >= 2 and time.perf_counter() - start > budget:
+            break
+    return trials / best
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog='servobot_sim.bench', description=__doc__)
+    parser.add_argument('--reference-trials', type=int, default=40,
+                        help='trials the scalar reference runs (default 40)')
+    parser.add_argument('--seed', type=int, default=1)
+    args, _ = parser.parse_known_args(argv)
+
+    evaluator = BatchEvaluator()
+    evaluator.warmup()  # JIT compile (or cache load) outside the timed region
+    rng = np.random.default_rng(args.seed)
+    genes_a, genes_b = full_length_teams(evaluator, rng, BATCH)
+    max_steps = evaluator.config.max_steps
+
+    result = evaluator.run(genes_a, genes_b)
+    assert (result.steps == max_steps).all(), 'benchmark trials must run all steps'
+    pushing = float(np.mean(result.field('a_pushes') + result.field('b_pushes') > 0))
+
+    rates = {}
+    for batch, repeats, budget in ((BATCH, 15, 3.0), (64, 200, 1.5), (1, 2000, 1.5)):
+        a, b = genes_a[:batch], genes_b[:batch]
+        rates[batch] = _best_rate(lambda: evaluator.evaluate_team(a, b), batch, repeats, budget)
+
+    n_ref = max(1, min(args.reference_trials, BATCH))
+    picks = np.linspace(0, BATCH - 1, n_ref).astype(int)
+    t0 = time.perf_counter()
+    for i in picks:
+        trial = M.run_trial(genes_a[i], genes_b[i], config=evaluator.config,
+                            table=evaluator.table)
+        assert trial.steps == max_steps and trial.fitness == result.fitness[i]
+    reference = n_ref / (time.perf_counter() - t0)
+
+    print(f'# {BATCH} teams, all run {max_steps} steps; {pushing:.0%} of them push the box')
+    print(f'BENCH sim_kernel_trials_per_s {rates[BATCH]:.0f}')
+    print(f'BENCH sim_reference_trials_per_s {reference:.1f}')
+    print(f'BENCH sim_kernel_vs_reference {rates[BATCH] / reference:.1f}')
+    print(f'BENCH sim_kernel_trials_per_s_batch64 {rates[64]:.0f}')
+    print(f'BENCH sim_kernel_trials_per_s_batch1 {rates[1]:.0f}')
+
+
+if __name__ == '__main__':
+    main()

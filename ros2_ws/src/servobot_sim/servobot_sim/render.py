@@ -1,0 +1,272 @@
+"""Pictures of a trial, as the paper's Figure 3: the arena, the box, the box's and robots' paths.
+
+`render_trial(team_or_result, path_png=..., path_gif=...)` from Python; `render TEAM.yaml
+--png out.png --gif out.gif` from the command line (`ros2 run servobot_sim render`).
+No rclpy here.
+"""
+import argparse
+import dataclasses
+import math
+import pathlib
+import sys
+from typing import Optional
+
+import numpy as np
+
+ROBOT_COLOURS = {'a': '#1f5fbf', 'b': '#c8371e'}
+BOX_COLOUR = '#8c6d3f'
+ROBOT_LABELS = {'a': 'robot A', 'b': 'robot B'}
+
+
+@dataclasses.dataclass
+class Track:
+    """Everything a picture needs, one row per step from the start (row 0) to the end."""
+
+    box: np.ndarray                 # (n, 2) box centre x, y
+    robots: dict                    # 'a'/'b' -> (n, 3) x, y, heading (rad); absent robots left out
+    arena_size: float
+    box_size: float
+    robot_diameter: float
+    stage: int
+    fitness: float
+    steps: int
+
+    def __post_init__(self):
+        self.box = np.asarray(self.box, dtype=float).reshape(-1, 2)
+        self.robots = {k: np.asarray(v, dtype=float).reshape(-1, 3)
+                       for k, v in self.robots.items()}
+        for name, path in self.robots.items():
+            if len(path) != len(self.box):
+                raise ValueError(f'robot {name} path has {len(path)} rows, box path '
+                                 f'{len(self.box)}')
+
+
+def track_of(team_or_result, config=None, table=None) -> Track:
+    """A Track from a TeamSpec (simulated here), a recorded run_trial result, or a Track."""
+    from servobot_sim import model
+    from servobot_sim.team_io import TeamSpec
+
+    if isinstance(team_or_result, Track):
+        return team_or_result
+    if isinstance(team_or_result, TeamSpec):
+        team = team_or_result
+        result = model.run_trial(team.genes_a, team.genes_b, stage=team.stage,
+                                 config=config, table=table, record=True)
+    else:
+        result = team_or_result
+    return _track_from_result(result, config)
+
+
+def _track_from_result(result, config):
+    from servobot_sim import model
+
+    trajectory = getattr(result, 'trajectory', None)
+    if trajectory is None:
+        raise ValueError('the trial result has no trajectory: run it with record=True')
+    config = model.ArenaConfig() if config is None else config
+    box = np.column_stack([trajectory.box_x, trajectory.box_y])
+    robots = {name: np.column_stack([path.x, path.y, path.heading])
+              for name, path in trajectory.robots.items() if path.present}
+    return Track(box=box, robots=robots, arena_size=config.arena_size,
+                 box_size=config.box_size, robot_diameter=config.robot_diameter,
+                 stage=int(result.stage), fitness=float(result.fitness), steps=int(result.steps))
+
+
+def _figure(track: Track, title: Optional[str]):
+    import matplotlib
+    matplotlib.use('Agg')
+    from matplotlib.figure import Figure
+    from matplotlib.patches import Rectangle
+
+    fig = Figure(figsize=(8.4, 6.0), dpi=100)
+    ax = fig.add_axes((0.08, 0.09, 0.62, 0.84))
+    size = track.arena_size
+    margin = 0.04 * size
+    ax.set_xlim(-margin, size + margin)
+    ax.set_ylim(-margin, size + margin)
+    ax.set_aspect('equal')
+    ax.set_xlabel('x (units, about 1 cm)')
+    ax.set_ylabel('y (units)')
+    ax.add_patch(Rectangle((0, 0), size, size, fill=False, lw=2.0, ec='black', zorder=1))
+    if track.stage == 2:
+        # the team's target corner, opposite the robots' start corner
+        ax.plot([size], [size], ls='none', marker='*', ms=14, color='#d4a017', mec='black',
+                zorder=2, clip_on=False, label='target corner')
+    half = track.box_size / 2
+    x0, y0 = track.box[0]
+    ax.add_patch(Rectangle((x0 - half, y0 - half), track.box_size, track.box_size, fill=False,
+                           ls='--', lw=1.2, ec=BOX_COLOUR, zorder=2, label='box, start'))
+    ax.set_title(title or _default_title(track), fontsize=11)
+    return fig, ax
+
+
+def _default_title(track):
+    kind = 'team' if track.stage == 2 else 'stage 1, robot alone'
+    return (f'{kind}: fitness {track.fitness:.1f} after {track.steps} steps '
+            f'(box at {track.box[-1][0]:.1f}, {track.box[-1][1]:.1f})')
+
+
+def _robot_artists(ax, name, pose, diameter):
+    from matplotlib.patches import Circle
+    colour = ROBOT_COLOURS[name]
+    body = Circle(pose[:2], diameter / 2, fc=colour, ec='black', lw=0.6, zorder=6)
+    ax.add_patch(body)
+    (nose,) = ax.plot(*_nose(pose, diameter), color='black', lw=1.4, zorder=7)
+    return body, nose
+
+
+def _nose(pose, diameter):
+    x, y, heading = pose
+    reach = 1.6 * diameter
+    return [x, x + reach * math.cos(heading)], [y, y + reach * math.sin(heading)]
+
+
+def _legend(ax):
+    ax.legend(loc='upper left', bbox_to_anchor=(1.03, 1.0), fontsize=9, frameon=False)
+
+
+def draw_png(track: Track, path, title: Optional[str] = None) -> pathlib.Path:
+    """The whole trial on one picture: start and final box, every path, start markers."""
+    from matplotlib.patches import Rectangle
+
+    fig, ax = _figure(track, title)
+    half = track.box_size / 2
+    ax.plot(track.box[:, 0], track.box[:, 1], color=BOX_COLOUR, lw=1.8, zorder=3,
+            label='box path')
+    xf, yf = track.box[-1]
+    ax.add_patch(Rectangle((xf - half, yf - half), track.box_size, track.box_size,
+                           fc=BOX_COLOUR, alpha=0.55, ec='black', lw=1.0, zorder=4,
+                           label='box, final'))
+    for name, poses in track.robots.items():
+        colour = ROBOT_COLOURS[name]
+        ax.plot(poses[:, 0], poses[:, 1], color=colour, lw=1.0, zorder=5,
+                label=f'{ROBOT_LABELS[name]} path')
+        ax.plot(*poses[0, :2], marker='o', ms=9, mfc='white', mec=colour, mew=2, zorder=6,
+                label=f'{ROBOT_LABELS[name]} start')
+        _robot_artists(ax, name, poses[-1], track.robot_diameter)
+    _legend(ax)
+    path = pathlib.Path(path)
+    fig.savefig(path, format='png')
+    return path
+
+
+def draw_gif(track: Track, path, fps: float = 20.0, title: Optional[str] = None,
+             every: int = 1) -> pathlib.Path:
+    """An animation of the trial, one frame per `every` steps, ending on the final step."""
+    from matplotlib.animation import FuncAnimation, PillowWriter
+    from matplotlib.patches import Rectangle
+
+    if not (math.isfinite(fps) and 0.1 <= fps <= 100):
+        raise ValueError(f'fps = {fps} is out of range 0.1..100')
+    if every < 1:
+        raise ValueError(f'every = {every} must be 1 or more')
+    fig, ax = _figure(track, title)
+    half = track.box_size / 2
+    (box_path,) = ax.plot([], [], color=BOX_COLOUR, lw=1.8, zorder=3, label='box path')
+    box = Rectangle((0, 0), track.box_size, track.box_size, fc=BOX_COLOUR, alpha=0.55,
+                    ec='black', lw=1.0, zorder=4, label='box')
+    ax.add_patch(box)
+    robots = {}
+    for name, poses in track.robots.items():
+        (line,) = ax.plot([], [], color=ROBOT_COLOURS[name], lw=1.0, zorder=5,
+                          label=f'{ROBOT_LABELS[name]} path')
+        ax.plot(*poses[0, :2], marker='o', ms=9, mfc='white', mec=ROBOT_COLOURS[name], mew=2,
+                zorder=6)
+        robots[name] = (line,) + _robot_artists(ax, name, poses[0], track.robot_diameter)
+    step_text = ax.text(1.03, 0.0, '', transform=ax.transAxes, ha='left', va='bottom',
+                        fontsize=10)
+    _legend(ax)
+    frames = list(range(0, len(track.box), every))
+    if frames[-1] != len(track.box) - 1:
+        frames.append(len(track.box) - 1)
+
+    def update(i):
+        box_path.set_data(track.box[:i + 1, 0], track.box[:i + 1, 1])
+        box.set_xy((track.box[i, 0] - half, track.box[i, 1] - half))
+        for name, (line, body, nose) in robots.items():
+            poses = track.robots[name]
+            line.set_data(poses[:i + 1, 0], poses[:i + 1, 1])
+            body.center = tuple(poses[i, :2])
+            nose.set_data(*_nose(poses[i], track.robot_diameter))
+        step_text.set_text(f'step {i}/{len(track.box) - 1}')
+        return []
+
+    animation = FuncAnimation(fig, update, frames=frames, blit=False)
+    path = pathlib.Path(path)
+    animation.save(str(path), writer=PillowWriter(fps=fps), dpi=72)
+    return path
+
+
+def render_trial(team_or_result, path_png=None, path_gif=None, fps: float = 20.0,
+                 config=None, table=None, title: Optional[str] = None, every: int = 1):
+    """Draw a trial as a PNG and/or an animated GIF; returns its Track.
+
+    `team_or_result`: a team_io.TeamSpec (run here with `config` and `table`), the result of
+    model.run_trial(..., record=True), or a Track.
+    """
+    if path_png is None and path_gif is None:
+        raise ValueError('render_trial needs path_png or path_gif')
+    track = track_of(team_or_result, config=config, table=table)
+    if path_png is not None:
+        draw_png(track, path_png, title=title)
+    if path_gif is not None:
+        draw_gif(track, path_gif, fps=fps, title=title, every=every)
+    return track
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog='render',
+        description="Draw a team's trial like the paper's Figure 3: the arena, the box's "
+                    "start, path and final place, and both robots' paths. Input: a team YAML "
+                    'file (schema: servobot_sim/README.md, "Pictures").')
+    parser.add_argument('team', help='team YAML file (as the evolver writes its best team)')
+    parser.add_argument('--png', help='PNG to write (default: TEAM.png when no --gif)')
+    parser.add_argument('--gif', help='animated GIF to write')
+    parser.add_argument('--fps', type=float, default=20.0,
+                        help='GIF frames per second, 0.1..100 (default 20)')
+    parser.add_argument('--every', type=int, default=1,
+                        help='GIF: one frame every N steps, 1 or more (default 1)')
+    parser.add_argument('--gait-table', help='gait table YAML (default: the shipped table)')
+    parser.add_argument('--title', help='picture title (default: fitness and final box)')
+    return parser
+
+
+def _check_options(args):
+    # before any work: a bad option must not cost a whole render
+    if not (math.isfinite(args.fps) and 0.1 <= args.fps <= 100):
+        raise ValueError(f'--fps {args.fps} is out of range 0.1..100')
+    if args.every < 1:
+        raise ValueError(f'--every {args.every} must be 1 or more')
+    for option, out in (('--png', args.png), ('--gif', args.gif)):
+        if out and not pathlib.Path(out).resolve().parent.is_dir():
+            raise ValueError(f'{option} {out}: directory {pathlib.Path(out).parent} '
+                             f'does not exist')
+
+
+def main(argv=None):
+    args = build_parser().parse_args(sys.argv[1:] if argv is None else argv)
+    try:
+        from servobot_sim import model
+        from servobot_sim.team_io import load_team_yaml
+
+        _check_options(args)
+        team = load_team_yaml(args.team)
+        table = model.load_gait_table(args.gait_table) if args.gait_table else None
+        png = args.png
+        if png is None and args.gif is None:
+            png = pathlib.Path(args.team).with_suffix('.png').name
+        track = render_trial(team, path_png=png, path_gif=args.gif, fps=args.fps,
+                             table=table, title=args.title, every=args.every)
+    except (ValueError, OSError) as error:
+        print(f'render: {error}', file=sys.stderr)
+        return 2
+    for out in (png, args.gif):
+        if out:
+            print(f'wrote {out}')
+    print(f'fitness {track.fitness:.3f} steps {track.steps}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

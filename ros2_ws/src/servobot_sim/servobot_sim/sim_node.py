@@ -1,0 +1,622 @@
+"""The sim node: the paper's arena (model.ArenaModel) stepped in real time for people and RViz.
+
+A thin rclpy layer: every rule of the arena lives in model.py; this file only schedules steps,
+turns GaitCommand / Team messages into model inputs, and publishes what the model says.
+`ros2 run servobot_sim sim` (`./run servobot_sim sim` on the pip path).
+"""
+import argparse
+import dataclasses
+import math
+import sys
+import threading
+import time
+import traceback
+
+from geometry_msgs.msg import Point, PoseStamped
+from rcl_interfaces.msg import (
+    FloatingPointRange,
+    IntegerRange,
+    ParameterDescriptor,
+    SetParametersResult,
+)
+import rclpy
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.event_handler import SubscriptionEventCallbacks
+from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
+from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.utilities import remove_ros_args
+from std_msgs.msg import ColorRGBA
+from std_srvs.srv import Trigger
+from visualization_msgs.msg import Marker, MarkerArray
+
+from servobot_msgs.msg import ArenaState, GaitCommand, RobotState, Team
+from servobot_msgs.srv import RunTrial
+from servobot_sim import genes, team_io
+from servobot_sim import model as arena
+
+NODE_NAME = 'servobot_sim'
+FRAME = 'arena'
+CYCLE_SECONDS = genes.PULSES_PER_CYCLE * 0.025   # one gait cycle: 29 pulses of ~25 ms
+MIN_TICK = 0.02         # fastest timer; higher rates run several steps per tick
+MAX_STEPS_PER_TICK = 500  # beyond this the machine cannot keep up; the sim slows down instead
+RATE_MIN, RATE_MAX = 0.01, 1000.0
+ROBOT_IDS = {'a': 0, 'b': 1}
+
+# last-value topics: a late subscriber (RViz, a dashboard) gets the arena as it stands
+LATCHED = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
+                     reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+# every step's state: deep enough that a recorder keeps up at rate 1000; a late subscriber
+# with depth 1 still gets only the newest
+STATES = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                    reliability=ReliabilityPolicy.RELIABLE,
+                    durability=DurabilityPolicy.TRANSIENT_LOCAL)
+COMMANDS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
+
+_DEFAULT = arena.ArenaConfig()
+DEFAULTS = {
+    'rate': 1.0,
+    'command_timeout': 25.0,
+    'gait_table': '',
+    'stage': 2,
+    'solo_robot': 'a',
+    'arena_size': _DEFAULT.arena_size,
+    'box_size': _DEFAULT.box_size,
+    'box_start': list(_DEFAULT.box_start),
+    'robot_diameter': _DEFAULT.robot_diameter,
+    'robot_a_start': [_DEFAULT.start_a[0], _DEFAULT.start_a[1],
+                      math.degrees(_DEFAULT.start_a[2])],
+    'robot_b_start': [_DEFAULT.start_b[0], _DEFAULT.start_b[1],
+                      math.degrees(_DEFAULT.start_b[2])],
+    'max_steps': _DEFAULT.max_steps,
+    'team_topic': 'team',
+}
+
+
+def _float_range(low, high):
+    return [FloatingPointRange(from_value=float(low), to_value=float(high), step=0.0)]
+
+
+def _descriptors():
+    d = ParameterDescriptor
+    return {
+        'rate': d(description='Speed as a multiple of real time (1 = one gait cycle per '
+                              f'{CYCLE_SECONDS:.3f} s)',
+                  floating_point_range=_float_range(RATE_MIN, RATE_MAX)),
+        'command_timeout': d(description='Seconds (wall clock) after a GaitCommand arrives '
+                                         'when its robot stands even if repetitions remain; '
+                                         '0 = no timeout',
+                             floating_point_range=_float_range(0.0, 3600.0)),
+        'gait_table': d(description='Gait table YAML file (31 gaits); empty = the shipped '
+                                    'default table'),
+        'stage': d(description='Gait-command trials: 2 = both robots present, team fitness; '
+                               '1 = solo_robot alone, stage-1 fitness (teams carry their own)',
+                   integer_range=[IntegerRange(from_value=1, to_value=2, step=1)]),
+        'solo_robot': d(description="Gait-command trials in stage 1: the robot present, 'a' "
+                                    "or 'b'"),
+        'arena_size': d(description='Side of the square arena, units (~1 cm)',
+                        floating_point_range=_float_range(1.0, 100000.0)),
+        'box_size': d(description='Side of the square box, units',
+                      floating_point_range=_float_range(0.001, 100000.0)),
+        'box_start': d(description='Box centre at the start [x, y], units'),
+        'robot_diameter': d(description='Robot diameter (robot-robot contact), units',
+                            floating_point_range=_float_range(0.0, 100000.0)),
+        'robot_a_start': d(description='Robot A start pose [x, y, heading_deg] (heading '
+                                       'counter-clockwise from +x)'),
+        'robot_b_start': d(description='Robot B start pose [x, y, heading_deg]'),
+        'max_steps': d(description='Steps (gait cycles) after which a trial ends',
+                       integer_range=[IntegerRange(from_value=1, to_value=arena.MAX_STEPS_LIMIT,
+                                                   step=1)]),
+        'team_topic': d(description='Topic of servobot_msgs/Team to run (transient local), '
+                                    "e.g. the evolver's best_team", read_only=True),
+    }
+
+
+@dataclasses.dataclass(frozen=True)
+class Settings:
+    """Everything the parameters decide, validated as a whole."""
+
+    rate: float
+    command_timeout: float
+    stage: int
+    solo_robot: str
+    config: arena.ArenaConfig
+    table: arena.GaitTable
+    gait_table: str
+
+
+def _finite_list(values, name, labels):
+    values = list(values)
+    if len(values) != len(labels):
+        raise ValueError(f'{name} must be [{", ".join(labels)}], got {len(values)} values')
+    for value, label in zip(values, labels):
+        if not math.isfinite(value):
+            raise ValueError(f'{name}.{label} = {value} must be a finite number')
+    return values
+
+
+_CONFIG_FIELDS = (('start_a', 'robot_a_start'), ('start_b', 'robot_b_start'))
+
+
+def build_settings(values: dict, table_cache=None) -> Settings:
+    """Settings from parameter values; ValueError naming the parameter and the allowed range."""
+    rate = float(values['rate'])
+    if not (math.isfinite(rate) and RATE_MIN <= rate <= RATE_MAX):
+        raise ValueError(f'rate = {rate} is out of range {RATE_MIN}..{RATE_MAX} '
+                         f'(a multiple of real time, > 0)')
+    timeout = float(values['command_timeout'])
+    if not (math.isfinite(timeout) and 0.0 <= timeout <= 3600.0):
+        raise ValueError(f'command_timeout = {timeout} is out of range 0..3600 seconds')
+    stage = int(values['stage'])
+    if stage not in (arena.STAGE_APPROACH, arena.STAGE_TEAM):
+        raise ValueError(f'stage = {stage} is out of range 1..2')
+    solo = str(values['solo_robot'])
+    if solo not in ROBOT_IDS:
+        raise ValueError(f"solo_robot = {solo!r} must be 'a' or 'b'")
+    starts = {}
+    for field, name in _CONFIG_FIELDS:
+        x, y, heading = _finite_list(values[name], name, ('x', 'y', 'heading_deg'))
+        starts[field] = (x, y, math.radians(heading))
+    box_start = _finite_list(values['box_start'], 'box_start', ('x', 'y'))
+    try:
+        config = arena.ArenaConfig(arena_size=float(values['arena_size']),
+                               box_size=float(values['box_size']),
+                               box_start=tuple(box_start),
+                               robot_diameter=float(values['robot_diameter']),
+                               max_steps=int(values['max_steps']), **starts)
+    except ValueError as error:
+        message = str(error)
+        for field, name in _CONFIG_FIELDS:
+            message = message.replace(field, name)
+        raise ValueError(message) from None
+    path = str(values['gait_table'])
+    if table_cache is not None and table_cache[0] == path:
+        table = table_cache[1]
+    else:
+        try:
+            table = arena.load_gait_table(path or None)
+        except OSError as error:
+            raise ValueError(f'gait_table = {path!r}: cannot read: '
+                             f'{error.strerror or error}') from None
+        except ValueError as error:
+            raise ValueError(f'gait_table: {error}') from None
+    return Settings(rate, timeout, stage, solo, config, table, path)
+
+
+@dataclasses.dataclass
+class Command:
+    """A GaitCommand being run: gait `turn` for `remaining` more gait cycles."""
+
+    turn: int
+    remaining: int
+    received: float  # time.monotonic() at arrival
+
+
+def yaw_quaternion(heading):
+    return 0.0, 0.0, math.sin(heading / 2.0), math.cos(heading / 2.0)
+
+
+def _colour(r, g, b, a=1.0):
+    return ColorRGBA(r=float(r), g=float(g), b=float(b), a=float(a))
+
+
+ROBOT_COLOURS = {'a': _colour(0.12, 0.37, 0.75), 'b': _colour(0.78, 0.22, 0.12)}
+BOX_COLOUR = _colour(0.55, 0.43, 0.25, 0.9)
+
+
+class SimNode(Node):
+    """The arena in real time (or `rate` times faster), fed by GaitCommands or a Team."""
+
+    def __init__(self, team=None, **kwargs):
+        super().__init__(NODE_NAME, **kwargs)
+        descriptors = _descriptors()
+        for name, default in DEFAULTS.items():
+            self.declare_parameter(name, default, descriptors[name])
+        # Live state is shared by the live group and the parameter service's thread.
+        self._lock = threading.RLock()
+        values = {name: self.get_parameter(name).value for name in DEFAULTS}
+        self._settings = build_settings(values)  # ValueError: main() reports it and exits 2
+        self.add_on_set_parameters_callback(self._on_set_parameters)
+
+        # Live arena: touched only by callbacks of this mutually exclusive group.
+        self._live = MutuallyExclusiveCallbackGroup()
+        self._team = None
+        self._commands = {'a': None, 'b': None}
+        self._warned = set()
+        self._pub_pose = {name: self.create_publisher(PoseStamped, f'robot_{name}/pose', LATCHED)
+                          for name in arena.ROBOTS}
+        self._pub_box = self.create_publisher(PoseStamped, 'box/pose', LATCHED)
+        self._pub_state = self.create_publisher(ArenaState, 'arena_state', STATES)
+        self._pub_markers = self.create_publisher(MarkerArray, 'arena_markers', LATCHED)
+        for name in arena.ROBOTS:
+            self.create_subscription(GaitCommand, f'robot_{name}/gait_command',
+                                     lambda msg, name=name: self._on_gait_command(name, msg),
+                                     COMMANDS, callback_group=self._live)
+        team_topic = self.get_parameter('team_topic').value
+        self.create_subscription(
+            Team, team_topic, self._on_team, LATCHED, callback_group=self._live,
+            event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_team_qos))
+        self.create_service(Trigger, 'reset', self._on_reset, callback_group=self._live)
+        self.create_service(Trigger, 'clear_team', self._on_clear_team,
+                            callback_group=self._live)
+        # A whole trial at once: off the live group so the arena keeps stepping meanwhile.
+        self.create_service(RunTrial, 'run_trial', self._on_run_trial,
+                            callback_group=MutuallyExclusiveCallbackGroup())
+        self._timer = None
+        self._start_trial(team)
+        self._timer = self.create_timer(self._tick_period(), self._tick,
+                                        callback_group=self._live)
+        s = self._settings
+        self.get_logger().info(
+            f'arena {s.config.arena_size:g} units, rate {s.rate:g}x real time, '
+            f'{"team" if team else "gait commands"}; team topic {team_topic!r}')
+
+    # ---------------------------------------------------------------- parameters
+
+    def _on_set_parameters(self, params):
+        with self._lock:
+            values = {name: self.get_parameter(name).value for name in DEFAULTS}
+            for param in params:
+                if param.name in values:
+                    values[param.name] = param.value
+            current = self._settings
+            try:
+                settings = build_settings(values, (current.gait_table, current.table))
+            except ValueError as error:
+                return SetParametersResult(successful=False, reason=str(error))
+            self._settings = settings
+            if settings.rate != current.rate and self._timer is not None:
+                # restart the step clock so the new rate counts from now
+                self._clock_start(self._model.steps)
+                self._timer.timer_period_ns = int(self._tick_period() * 1e9)
+                self._timer.reset()
+        return SetParametersResult(successful=True)
+
+    def _tick_period(self):
+        return max(CYCLE_SECONDS / self._settings.rate, MIN_TICK)
+
+    # ---------------------------------------------------------------- the live trial
+
+    def _start_trial(self, team):
+        """A new live trial from the start poses, with the current settings."""
+        s = self._settings
+        self._team = team
+        self._commands = {'a': None, 'b': None}
+        if team is not None:
+            self._model = arena.ArenaModel(s.config, s.table, team.genes_a, team.genes_b,
+                                       team.stage)
+        else:
+            present = arena.ROBOTS if s.stage == arena.STAGE_TEAM else (s.solo_robot,)
+            self._model = arena.ArenaModel(s.config, s.table, stage=s.stage, present=present)
+        self._box_path = [(self._model.box_x, self._model.box_y)]
+        self._finish_logged = False
+        self._clock_start(0)
+        snapshot = self._model.snapshot()
+        self._publish_state(snapshot)
+        self._publish_scene(snapshot)
+
+    def _clock_start(self, steps):
+        self._clock_t0 = time.monotonic()
+        self._clock_base = steps
+
+    def _tick(self):
+        with self._lock:
+            self._step_due()
+
+    def _step_due(self):
+        model = self._model
+        if model.finished:
+            return
+        now = time.monotonic()
+        if self._team is None and not self._any_command():
+            self._clock_start(model.steps)  # an idle arena does not age
+            return
+        rate = self._settings.rate
+        target = math.floor((now - self._clock_t0) * rate / CYCLE_SECONDS + 0.25)
+        due = target - (model.steps - self._clock_base)
+        if due <= 0:
+            return
+        if due > MAX_STEPS_PER_TICK:
+            self._clock_start(model.steps + MAX_STEPS_PER_TICK)
+            due = MAX_STEPS_PER_TICK
+        snapshot = None
+        for _ in range(due):
+            gaits = None
+            if self._team is None:
+                if not self._any_command():
+                    break
+                gaits = self._next_gaits(now)
+            snapshot = model.step(gaits)
+            self._box_path.append((snapshot.box_x, snapshot.box_y))
+            self._publish_state(snapshot)
+            if snapshot.finished:
+                self._log_finish(snapshot)
+                break
+        if snapshot is not None:
+            self._publish_scene(snapshot)
+
+    def _any_command(self):
+        return any(c is not None for c in self._commands.values())
+
+    def _next_gaits(self, now):
+        """Gait per present robot for one gait cycle; ends commands done or timed out."""
+        timeout = self._settings.command_timeout
+        gaits = {}
+        for name, robot in self._model.robots.items():
+            if not robot.present:
+                continue
+            command = self._commands[name]
+            if command is not None and timeout > 0.0 and now - command.received >= timeout:
+                self.get_logger().info(f'robot_{name}: gait command timed out after '
+                                       f'{timeout:g} s; standing')
+                command = self._commands[name] = None
+            if command is None:
+                gaits[name] = genes.TURN_STAND_STILL
+                continue
+            gaits[name] = command.turn
+            command.remaining -= 1
+            if command.remaining <= 0:
+                self._commands[name] = None
+        return gaits
+
+    def _log_finish(self, snapshot):
+        if self._finish_logged:
+            return
+        self._finish_logged = True
+        what = 'team' if self._team is not None else 'gait-command'
+        self.get_logger().info(f'{what} trial finished after {snapshot.step} steps: '
+                               f'fitness {snapshot.fitness:.4f}, box at '
+                               f'({snapshot.box_x:.3f}, {snapshot.box_y:.3f})')
+
+    # ---------------------------------------------------------------- inputs
+
+    def _on_gait_command(self, name, msg):
+        with self._lock:
+            self._accept_gait_command(name, msg)
+
+    def _accept_gait_command(self, name, msg):
+        try:
+            turn = genes.check_turn(msg.turn, f'robot_{name}/gait_command turn')
+            repetitions = genes.check_repetitions(msg.repetitions,
+                                              f'robot_{name}/gait_command repetitions')
+        except ValueError as error:
+            self.get_logger().warning(f'{error}; command ignored')
+            return
+        reason = None
+        if self._team is not None:
+            reason = 'a team is running; call clear_team to drive the robots by gait commands'
+        elif not self._model.robots[name].present:
+            reason = f'robot {name} is absent in this stage-1 trial (solo_robot)'
+        elif self._model.finished:
+            reason = 'the trial has finished; call reset'
+        if reason is not None:
+            self._warn_once(f'cmd-{name}-{reason}', f'robot_{name}/gait_command ignored: {reason}')
+            return
+        if repetitions == 0:
+            self._commands[name] = None  # cancels: the robot stands
+            return
+        if not self._any_command():
+            self._clock_start(self._model.steps)
+        self._commands[name] = Command(turn, repetitions, time.monotonic())
+
+    def _warn_once(self, key, text):
+        if key not in self._warned:
+            self._warned.add(key)
+            self.get_logger().warning(text)
+
+    def _on_team(self, msg):
+        try:
+            team = team_io.team_from_msg(msg)
+            with self._lock:
+                self._start_trial(team)
+        except ValueError as error:
+            self.get_logger().error(f'team rejected: {error}')
+            return
+        self.get_logger().info(f'running team (stage {team.stage}, generation '
+                               f'{team.generation}, scheme {team.partner_scheme or "-"})')
+
+    def _on_team_qos(self, event):
+        self.get_logger().warning(
+            f'a Team publisher on {self.get_parameter("team_topic").value!r} has incompatible '
+            'QoS: publish it reliable and transient local (latched)')
+
+    def _on_reset(self, request, response):
+        with self._lock:
+            self._start_trial(self._team)
+        response.success = True
+        response.message = ('team restarted from the start poses' if self._team is not None
+                            else 'robots and box at the start poses')
+        return response
+
+    def _on_clear_team(self, request, response):
+        had = self._team is not None
+        with self._lock:
+            self._start_trial(None)
+        response.success = True
+        response.message = ('team cleared; ' if had else '') + \
+            'gait-command mode at the start poses'
+        return response
+
+    def _on_run_trial(self, request, response):
+        try:
+            team = team_io.team_from_msg(request.team)
+            with self._lock:
+                s = self._settings
+            result = arena.run_trial(team.genes_a, team.genes_b, stage=team.stage,
+                                 config=s.config, table=s.table)
+        except ValueError as error:
+            response.success = False
+            response.message = str(error)
+            return response
+        except Exception as error:  # a bad request must never take the node down
+            self.get_logger().error(f'run_trial failed: {traceback.format_exc()}')
+            response.success = False
+            response.message = f'internal error: {type(error).__name__}: {error}'
+            return response
+        response.success = True
+        response.fitness = float(result.fitness)
+        response.steps = int(result.steps)
+        response.final_state = self._arena_state(result.final, self.get_clock().now().to_msg())
+        return response
+
+    # ---------------------------------------------------------------- outputs
+
+    def _arena_state(self, snapshot, stamp):
+        msg = ArenaState()
+        msg.header.frame_id = FRAME
+        msg.header.stamp = stamp
+        msg.step = snapshot.step
+        msg.stage = snapshot.stage
+        msg.robot_a = self._robot_state(snapshot, 'a', stamp)
+        msg.robot_b = self._robot_state(snapshot, 'b', stamp)
+        msg.box_x = float(snapshot.box_x)
+        msg.box_y = float(snapshot.box_y)
+        msg.finished = bool(snapshot.finished)
+        msg.fitness = float(snapshot.fitness)
+        return msg
+
+    @staticmethod
+    def _robot_state(snapshot, name, stamp):
+        robot = snapshot.robots[name]
+        msg = RobotState()
+        msg.header.frame_id = FRAME
+        msg.header.stamp = stamp
+        msg.step = snapshot.step if robot.present else 0
+        msg.robot = ROBOT_IDS[name]
+        msg.present = bool(robot.present)
+        msg.x, msg.y, msg.heading = float(robot.x), float(robot.y), float(robot.heading)
+        msg.endurance = min(int(robot.endurance), 255)
+        msg.cycle = int(robot.cycle)
+        msg.gene = int(robot.gene)
+        msg.repetition = int(robot.repetition)
+        msg.turn = int(robot.gait)
+        msg.box_contact = bool(robot.box_contact)
+        return msg
+
+    def _publish_state(self, snapshot):
+        self._pub_state.publish(self._arena_state(snapshot, self.get_clock().now().to_msg()))
+
+    def _publish_scene(self, snapshot):
+        stamp = self.get_clock().now().to_msg()
+        for name, robot in snapshot.robots.items():
+            if robot.present:
+                self._pub_pose[name].publish(self._pose(stamp, robot.x, robot.y, robot.heading))
+        self._pub_box.publish(self._pose(stamp, snapshot.box_x, snapshot.box_y, 0.0))
+        self._pub_markers.publish(self._markers(snapshot, stamp))
+
+    @staticmethod
+    def _pose(stamp, x, y, heading):
+        msg = PoseStamped()
+        msg.header.frame_id = FRAME
+        msg.header.stamp = stamp
+        msg.pose.position.x, msg.pose.position.y = float(x), float(y)
+        q = msg.pose.orientation
+        q.x, q.y, q.z, q.w = yaw_quaternion(heading)
+        return msg
+
+    def _markers(self, snapshot, stamp):
+        config = self._model.config
+        size, box = config.arena_size, config.box_size
+        markers = []
+
+        def marker(ns, kind, colour, **scale):
+            m = Marker()
+            m.header.frame_id = FRAME
+            m.header.stamp = stamp
+            m.ns, m.id, m.type, m.action = ns, 0, kind, Marker.ADD
+            m.pose.orientation.w = 1.0
+            m.scale.x = scale.get('x', 1.0)
+            m.scale.y = scale.get('y', 1.0)
+            m.scale.z = scale.get('z', 1.0)
+            m.color = colour
+            markers.append(m)
+            return m
+
+        outline = marker('arena', Marker.LINE_STRIP, _colour(0.1, 0.1, 0.1), x=1.0)
+        outline.points = [Point(x=float(x), y=float(y)) for x, y in
+                          ((0, 0), (size, 0), (size, size), (0, size), (0, 0))]
+        x0, y0 = config.box_start
+        h = box / 2.0
+        start = marker('box_start', Marker.LINE_STRIP, _colour(0.55, 0.43, 0.25, 0.6), x=0.5)
+        start.points = [Point(x=float(x), y=float(y)) for x, y in
+                        ((x0 - h, y0 - h), (x0 + h, y0 - h), (x0 + h, y0 + h),
+                         (x0 - h, y0 + h), (x0 - h, y0 - h))]
+        cube = marker('box', Marker.CUBE, BOX_COLOUR, x=box, y=box, z=box / 2.0)
+        cube.pose.position.x, cube.pose.position.y = float(snapshot.box_x), float(snapshot.box_y)
+        cube.pose.position.z = box / 4.0
+        path = marker('box_path', Marker.LINE_STRIP, _colour(0.55, 0.43, 0.25), x=0.8)
+        points = self._box_path if len(self._box_path) > 1 else self._box_path * 2
+        path.points = [Point(x=float(x), y=float(y), z=0.1) for x, y in points]
+        diameter = config.robot_diameter
+        for name, robot in snapshot.robots.items():
+            colour = ROBOT_COLOURS[name]
+            body = marker(f'robot_{name}', Marker.CYLINDER, colour, x=diameter, y=diameter,
+                          z=diameter / 2.0)
+            arrow = marker(f'robot_{name}_heading', Marker.ARROW, _colour(0.05, 0.05, 0.05),
+                           x=0.6, y=1.2, z=1.2)
+            if not robot.present:
+                body.action = arrow.action = Marker.DELETE
+                continue
+            body.pose.position.x, body.pose.position.y = float(robot.x), float(robot.y)
+            body.pose.position.z = diameter / 4.0
+            reach = 1.5 * diameter
+            arrow.points = [
+                Point(x=float(robot.x), y=float(robot.y), z=diameter / 2.0),
+                Point(x=float(robot.x + reach * math.cos(robot.heading)),
+                      y=float(robot.y + reach * math.sin(robot.heading)), z=diameter / 2.0)]
+        return MarkerArray(markers=markers)
+
+
+def build_parser():
+    topics = ('publishes robot_a/pose, robot_b/pose, box/pose (geometry_msgs/PoseStamped, '
+              'frame arena), arena_state (servobot_msgs/ArenaState), arena_markers '
+              '(visualization_msgs/MarkerArray); subscribes robot_a/gait_command, '
+              'robot_b/gait_command (servobot_msgs/GaitCommand) and team (servobot_msgs/Team, '
+              'transient local); services run_trial (servobot_msgs/srv/RunTrial), reset and '
+              'clear_team (std_srvs/Trigger)')
+    params = ', '.join(DEFAULTS)
+    return argparse.ArgumentParser(
+        prog='sim',
+        description="The paper's box-pushing arena in real time (or at a rate multiple): "
+                    f'{topics}.',
+        epilog=f'ROS parameters (--ros-args -p NAME:=VALUE): {params}. '
+               'Example: sim --team best_team.yaml --ros-args -p rate:=10.0')
+
+
+def main(args=None):
+    argv = sys.argv if args is None else args
+    parser = build_parser()
+    parser.add_argument('--team', help='team YAML file to run at start (schema: README)')
+    options = parser.parse_args(remove_ros_args(argv)[1:])
+    team = None
+    if options.team:
+        try:
+            team = team_io.load_team_yaml(options.team)
+        except ValueError as error:
+            print(f'sim: {error}', file=sys.stderr)
+            return 2
+    rclpy.init(args=argv)
+    try:
+        node = SimNode(team=team)
+    except (InvalidParameterValueException, InvalidParameterTypeException,
+            ValueError) as error:
+        print(f'sim: {error}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return 2
+    try:
+        executor = MultiThreadedExecutor(num_threads=2)
+        executor.add_node(node)
+        executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    finally:
+        node.destroy_node()
+        rclpy.try_shutdown()
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

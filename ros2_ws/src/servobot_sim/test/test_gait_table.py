@@ -1,0 +1,98 @@
+"""The gait table: the shipped default is the pulse-count model's output, and files are checked."""
+import math
+
+import pytest
+
+from servobot_sim import gait_model, genes, model
+from servobot_sim.resources import config_file
+
+SOURCE_TABLE = config_file('servobot_sim', 'gait_table.yaml')
+
+
+def test_shipped_yaml_is_the_generators_output():
+    assert SOURCE_TABLE.read_text(encoding='utf-8') == gait_model.gait_table_yaml()
+
+
+def test_loaded_default_table_equals_the_derived_rows(table):
+    rows = gait_model.derive_gait_rows()
+    assert [r['gait'] for r in rows] == list(range(1, 32))
+    assert table.rows() == [(r['distance'], r['turn']) for r in rows]
+    assert (table.distance[0], table.turn[0]) == (0.0, 0.0)
+
+
+def test_default_table_is_physically_plausible(table):
+    straight = genes.TURN_STRAIGHT
+    assert table.distance[straight] == 5.0 and table.turn[straight] == 0.0
+    assert 30.0 <= table.turn[1] <= 45.0 and table.turn[31] == -table.turn[1]
+    left = table.turn[1:straight]
+    assert all(a > b > 0 for a, b in zip(left, left[1:]))    # sharpest (1) to gentlest (15)
+    right = table.turn[straight + 1:]
+    assert all(0 > a > b for a, b in zip(right, right[1:]))  # gentlest (17) to sharpest (31)
+    assert all(2.0 < d <= 5.0 for d in table.distance[1:])   # a few units, not tens
+    for gait in range(1, 32):                                # left/right mirror images
+        assert table.distance[gait] == table.distance[32 - gait]
+
+
+def test_cli_writes_the_table_and_refuses_bad_parameters(tmp_path, capsys):
+    out = tmp_path / 'table.yaml'
+    assert gait_model.main(['--stride', '4', '-o', str(out)]) == 0
+    table = model.load_gait_table(out)
+    assert table.distance[genes.TURN_STRAIGHT] == 4.0
+    assert gait_model.main(['--drag', '5']) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'drag' in err[0]
+
+
+def write_table(tmp_path, rows, extra=''):
+    text = extra + 'gaits:\n' + ''.join(f'  - {row}\n' for row in rows)
+    path = tmp_path / 'gaits.yaml'
+    path.write_text(text)
+    return path
+
+
+def rows_of(n=31, override=None):
+    rows = []
+    for g in range(1, n + 1):
+        fields = {'gait': g, 'distance': 4.0, 'turn': float(genes.TURN_STRAIGHT - g)}
+        fields.update((override or {}).get(g, {}))
+        rows.append('{' + ', '.join(f'{k}: {v}' for k, v in fields.items()) + '}')
+    return rows
+
+
+def test_a_table_with_30_rows_is_refused_naming_the_field_and_count(tmp_path):
+    with pytest.raises(ValueError, match=r'gaits must list exactly 31 gaits .*got 30'):
+        model.load_gait_table(write_table(tmp_path, rows_of(30)))
+    with pytest.raises(ValueError, match=r'gaits must list exactly 31 gaits .*got 30'):
+        model.GaitTable.from_rows([(1.0, 0.0)] * 30)
+
+
+@pytest.mark.parametrize('override, message', [
+    ({4: {'turn': 200}}, r'gaits\[3\]\.turn = 200\.0 is out of range -180\.\.180'),
+    ({4: {'turn': '.nan'}}, r'gaits\[3\]\.turn must be a finite number'),
+    ({9: {'distance': -1}}, r'gaits\[8\]\.distance = -1\.0 is out of range'),
+    ({9: {'distance': 'fast'}}, r'gaits\[8\]\.distance must be a finite number'),
+    ({2: {'speed': 3}}, r'gaits\[1\]\.speed is not a known key'),
+    ({2: {'gait': 7}}, r'gaits\[1\]\.gait = 7.*expected 2'),
+])
+def test_bad_rows_are_refused_naming_the_field(tmp_path, override, message):
+    with pytest.raises(ValueError, match=message):
+        model.load_gait_table(write_table(tmp_path, rows_of(override=override)))
+
+
+def test_unknown_top_level_keys_and_bad_yaml_are_refused(tmp_path):
+    with pytest.raises(ValueError, match=r'units is not a known key'):
+        model.load_gait_table(write_table(tmp_path, rows_of(), extra='units: cm\n'))
+    path = tmp_path / 'broken.yaml'
+    path.write_text('gaits: [\n')
+    with pytest.raises(ValueError, match='not valid YAML'):
+        model.load_gait_table(path)
+    path.write_text('- 1\n- 2\n')
+    with pytest.raises(ValueError, match='must be a mapping'):
+        model.load_gait_table(path)
+
+
+def test_from_rows_accepts_pairs_and_precomputes_half_turns():
+    table = model.GaitTable.from_rows([(3.0, 60.0)] * 31, source='test')
+    assert table.distance[5] == 3.0
+    assert table.cos_half[5] == math.cos(math.radians(60.0) / 2)
+    assert (table.cos_half[0], table.sin_half[0]) == (1.0, 0.0)

@@ -1,0 +1,627 @@
+"""The sim node as another OS process sees it: topics, gait commands, teams, RunTrial, reset,
+parameters. The node runs as its own process (the installed `sim` executable); this test is
+the other side, on its own rclpy.Context."""
+import functools
+import math
+import os
+import pathlib
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+from geometry_msgs.msg import PoseStamped
+import numpy as np
+import pytest
+from rcl_interfaces.srv import SetParameters, SetParametersAtomically
+import rclpy
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.parameter import Parameter
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_srvs.srv import Trigger
+from visualization_msgs.msg import Marker, MarkerArray
+import yaml
+
+from servobot_msgs.msg import ArenaState, GaitCommand, Gene, Team
+from servobot_msgs.srv import RunTrial
+from servobot_sim import genes as genes_mod
+from servobot_sim import model as arena
+from servobot_sim import sim_node, team_io
+from servobot_sim.resources import config_file
+
+ROOT = pathlib.Path(__file__).resolve().parents[4]
+SIM = ROOT / 'ros2_ws' / 'install' / 'servobot_sim' / 'lib' / 'servobot_sim' / 'sim'
+LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+EVERY_STATE = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
+                         durability=DurabilityPolicy.TRANSIENT_LOCAL)
+STARTUP = 60.0   # seconds for a node process to come up on a loaded 2-core machine
+DEADLINE = 30.0
+
+
+def sim_command(*args):
+    return [str(SIM), *args] if SIM.exists() else [sys.executable, '-m', 'servobot_sim.sim_node',
+                                                   *args]
+
+
+@functools.lru_cache(maxsize=None)
+def _evolved(seed, stage, robot):
+    """Distinct chromosomes that move the box (a short truncation-selection run on the kernel),
+    best first, so that fitness comparisons are not all 0 == 0."""
+    from servobot_sim.batch import BatchEvaluator
+    evaluator = BatchEvaluator()
+
+    def fitness(pop):
+        if stage == arena.STAGE_TEAM:
+            return evaluator.evaluate_team(pop[:, 0], pop[:, 1])
+        return evaluator.evaluate_solo(pop[:, 0], robot)
+
+    rng = np.random.default_rng(seed)
+    n, keep = 2048, 256
+    pop = rng.integers(0, 32, (n, 2) + genes_mod.GENOME_SHAPE).astype(np.uint8)
+    for _ in range(20):
+        elite = pop[np.argsort(-fitness(pop), kind='stable')[:keep]]
+        pop = elite[rng.integers(0, keep, n)].copy()
+        mask = rng.random(pop.shape) < 0.03
+        pop[mask] = rng.integers(0, 32, int(mask.sum()))
+        pop[:keep] = elite
+    pop, first = np.unique(pop, axis=0, return_index=True)
+    f = fitness(pop)
+    order = np.argsort(-f, kind='stable')
+    return pop[order[f[order] > 0]]
+
+
+def good_teams(count, seed, stage=arena.STAGE_TEAM, robot='a'):
+    found = []
+    for attempt in range(10):
+        found.extend(_evolved(seed + 1000 * attempt, stage, robot))
+        if len(found) >= count:
+            return np.array(found[:count])
+    raise AssertionError(f'no {count} teams that move the box in 10 short runs')
+
+
+class Peer:
+    """The test's side: a node on its own context that talks to the sim process."""
+
+    def __init__(self, namespace=''):
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node('sim_test_peer', namespace=namespace, context=self.context)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.states = []
+        self.last = {}
+        node = self.node
+        node.create_subscription(ArenaState, 'arena_state', self._on_state, EVERY_STATE)
+        for topic, cls in (('robot_a/pose', PoseStamped), ('robot_b/pose', PoseStamped),
+                           ('box/pose', PoseStamped), ('arena_markers', MarkerArray)):
+            node.create_subscription(cls, topic,
+                                     lambda msg, topic=topic: self.last.__setitem__(topic, msg),
+                                     LATCHED)
+        self.commands = {name: node.create_publisher(GaitCommand, f'robot_{name}/gait_command',
+                                                     10) for name in 'ab'}
+        self.team_pub = node.create_publisher(Team, 'team', LATCHED)
+        self.run_trial = node.create_client(RunTrial, 'run_trial')
+        self.reset = node.create_client(Trigger, 'reset')
+        self.clear_team = node.create_client(Trigger, 'clear_team')
+        target = f'{namespace.strip("/")}/{sim_node.NODE_NAME}'.lstrip('/')
+        self.set_params = node.create_client(SetParameters, f'/{target}/set_parameters')
+        self.set_atomic = node.create_client(SetParametersAtomically,
+                                             f'/{target}/set_parameters_atomically')
+
+    def _on_state(self, msg):
+        self.states.append(msg)
+        self.last['arena_state'] = msg
+
+    def spin_until(self, predicate, timeout=DEADLINE, what='condition'):
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if predicate():
+                return
+            self.executor.spin_once(timeout_sec=0.05)
+        assert predicate(), f'timed out after {timeout} s waiting for {what}'
+
+    def spin_for(self, seconds):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end:
+            self.executor.spin_once(timeout_sec=0.02)
+
+    def call(self, client, request, timeout=DEADLINE):
+        self.spin_until(client.service_is_ready, STARTUP, f'service {client.srv_name}')
+        future = client.call_async(request)
+        self.spin_until(future.done, timeout, f'response of {client.srv_name}')
+        return future.result()
+
+    def trigger(self, client):
+        return self.call(client, Trigger.Request())
+
+    def set(self, **values):
+        """Set parameters one by one (as `ros2 param set` does); one result each."""
+        request = SetParameters.Request(
+            parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        return self.call(self.set_params, request).results
+
+    def set_atomically(self, **values):
+        request = SetParametersAtomically.Request(
+            parameters=[Parameter(k, value=v).to_parameter_msg() for k, v in values.items()])
+        return [self.call(self.set_atomic, request).result]
+
+    def command(self, robot, turn, repetitions):
+        msg = GaitCommand(turn=turn, repetitions=repetitions)
+        msg.header.stamp = self.node.get_clock().now().to_msg()
+        self.commands[robot].publish(msg)
+
+    def restart(self):
+        """Back to a known arena: gait-command mode at the start poses (state step 0)."""
+        self.states.clear()
+        assert self.trigger(self.clear_team).success
+        self.spin_until(lambda: self.states and self.states[-1].step == 0, what='a reset state')
+
+    def close(self):
+        self.executor.shutdown()
+        self.node.destroy_node()
+        rclpy.try_shutdown(context=self.context)
+
+
+def start_sim(log, *args):
+    return subprocess.Popen(sim_command(*args), stdout=log, stderr=subprocess.STDOUT,
+                            env=dict(os.environ))
+
+
+def stop(proc):
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+    return proc.returncode
+
+
+@pytest.fixture(scope='module')
+def sim():
+    """One sim process for the module, at rate 200; each test starts from clear_team."""
+    log = tempfile.NamedTemporaryFile('w+', prefix='sim-node-', suffix='.log')
+    proc = start_sim(log, '--ros-args', '-p', 'rate:=200.0')
+    peer = Peer()
+    try:
+        peer.spin_until(lambda: proc.poll() is not None or peer.reset.service_is_ready(),
+                        STARTUP, 'the sim node')
+        assert proc.poll() is None, _tail(log)
+        peer.log = log
+        yield peer
+    finally:
+        peer.close()
+        code = stop(proc)
+        text = _tail(log)
+        log.close()
+    assert code == 0, text
+    assert 'Traceback' not in text, text
+
+
+def _tail(log, n=4000):
+    log.flush()
+    log.seek(0)
+    return log.read()[-n:]
+
+
+def team_msg(genes_a, genes_b, stage=2):
+    return team_io.team_to_msg(team_io.TeamSpec(genes_a, genes_b, stage))
+
+
+def finished_run(peer):
+    """Wait for the trial just started to finish; returns its final ArenaState."""
+    peer.spin_until(lambda: any(s.finished for s in peer.states if s.step > 0), DEADLINE,
+                    'the trial to finish')
+    return next(s for s in peer.states if s.finished and s.step > 0)
+
+
+# ------------------------------------------------------------------------------------------
+# Without a ROS graph
+
+def test_help_needs_no_ros_graph():
+    env = {k: v for k, v in os.environ.items() if not k.startswith('ROS_')}
+    proc = subprocess.run(sim_command('--help'), capture_output=True, text=True, timeout=60,
+                          env=env)
+    assert proc.returncode == 0, proc.stderr
+    assert 'usage' in proc.stdout.lower()
+    for word in ('arena_state', 'arena_markers', 'gait_command', 'run_trial', 'reset', 'rate'):
+        assert word in proc.stdout
+
+
+def test_config_file_holds_the_declared_defaults():
+    data = yaml.safe_load((ROOT / 'ros2_ws/src/servobot_sim/config/sim.yaml').read_text())
+    assert data == {sim_node.NODE_NAME: {'ros__parameters': sim_node.DEFAULTS}}
+
+
+def test_defaults_are_the_paper_arena():
+    settings = sim_node.build_settings(sim_node.DEFAULTS)
+    assert settings.config == arena.ArenaConfig()
+    assert settings.table == arena.load_gait_table()
+    assert sim_node.CYCLE_SECONDS == pytest.approx(0.725)
+
+
+@pytest.fixture
+def table_30_rows(tmp_path):
+    data = yaml.safe_load(config_file('servobot_sim', 'gait_table.yaml').read_text())
+    data['gaits'] = data['gaits'][:30]
+    path = tmp_path / 'table30.yaml'
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+@pytest.mark.parametrize('value,words', [
+    ({'rate': -1.0}, ['rate', '0.01', '1000']),
+    ({'rate': 0.0}, ['rate']),
+    ({'rate': math.nan}, ['rate']),
+    ({'robot_a_start': [10.0, math.nan, 0.0]}, ['robot_a_start', 'finite']),
+    ({'robot_b_start': [5.0, 10.0]}, ['robot_b_start']),
+    ({'robot_a_start': [300.0, 5.0, 0.0]}, ['robot_a_start.x', 'arena']),
+    ({'arena_size': -5.0}, ['arena_size']),
+    ({'stage': 3}, ['stage']),
+    ({'solo_robot': 'c'}, ['solo_robot']),
+    ({'command_timeout': -1.0}, ['command_timeout']),
+    ({'gait_table': '/no/such/table.yaml'}, ['gait_table', '/no/such/table.yaml']),
+])
+def test_build_settings_names_the_bad_parameter(value, words):
+    with pytest.raises(ValueError) as info:
+        sim_node.build_settings({**sim_node.DEFAULTS, **value})
+    for word in words:
+        assert word in str(info.value)
+
+
+def test_thirty_row_gait_table_is_refused(table_30_rows):
+    with pytest.raises(ValueError, match=r'gait_table.*31'):
+        sim_node.build_settings({**sim_node.DEFAULTS, 'gait_table': str(table_30_rows)})
+
+
+@pytest.mark.parametrize('args,word', [
+    (['-p', 'rate:=-1.0'], 'rate'),
+    (['-p', 'robot_a_start:=[10.0, .nan, 0.0]'], 'robot_a_start'),
+    (['-p', 'rate:=5'], 'rate'),
+    (['-p', 'gait_table:=TABLE30'], 'gait_table'),
+])
+def test_bad_startup_parameters_exit_2_naming_the_parameter(args, word, table_30_rows):
+    args = [a.replace('TABLE30', str(table_30_rows)) for a in args]
+    proc = subprocess.run(sim_command('--ros-args', *args), capture_output=True, text=True,
+                          timeout=STARTUP)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and word in lines[0], proc.stderr
+    assert 'Traceback' not in proc.stderr
+
+
+def test_bad_team_file_exits_2(tmp_path):
+    path = tmp_path / 'team.yaml'
+    path.write_text('stage: 2\nrobot_a: {approach_cycle: [[40, 1]]}\n')
+    proc = subprocess.run(sim_command('--team', str(path)), capture_output=True, text=True,
+                          timeout=STARTUP)
+    assert proc.returncode == 2
+    assert len(proc.stderr.strip().splitlines()) == 1 and 'robot_a' in proc.stderr
+
+
+# ------------------------------------------------------------------------------------------
+# Against the running node
+
+def test_publishes_poses_state_and_markers_at_the_start(sim):
+    sim.restart()
+    sim.spin_until(lambda: all(t in sim.last for t in (
+        'robot_a/pose', 'robot_b/pose', 'box/pose', 'arena_markers')), what='poses and markers')
+    config = arena.ArenaConfig()
+    for topic, (x, y, heading) in (('robot_a/pose', config.start_a),
+                                   ('robot_b/pose', config.start_b)):
+        pose = sim.last[topic]
+        assert pose.header.frame_id == 'arena'
+        assert (pose.pose.position.x, pose.pose.position.y) == (x, y)
+        q = pose.pose.orientation
+        assert 2.0 * math.atan2(q.z, q.w) == pytest.approx(heading)
+        assert (q.x, q.y) == (0.0, 0.0) and q.z ** 2 + q.w ** 2 == pytest.approx(1.0)
+    box = sim.last['box/pose']
+    assert box.header.frame_id == 'arena'
+    assert (box.pose.position.x, box.pose.position.y) == config.box_start
+
+    state = sim.states[-1]
+    assert state.header.frame_id == 'arena' and state.step == 0 and state.stage == 2
+    assert not state.finished and state.fitness == 0.0
+    assert (state.box_x, state.box_y) == config.box_start
+    for robot, msg, start in ((0, state.robot_a, config.start_a),
+                              (1, state.robot_b, config.start_b)):
+        assert msg.robot == robot and msg.present and msg.header.frame_id == 'arena'
+        assert (msg.x, msg.y) == start[:2] and msg.heading == pytest.approx(start[2])
+        assert (msg.endurance, msg.cycle, msg.gene, msg.repetition, msg.turn) == (0, 0, 0, 0, 0)
+
+    markers = {m.ns: m for m in sim.last['arena_markers'].markers}
+    assert {'arena', 'box', 'box_start', 'box_path', 'robot_a', 'robot_b', 'robot_a_heading',
+            'robot_b_heading'} <= set(markers)
+    assert all(m.header.frame_id == 'arena' for m in markers.values())
+    outline = [(p.x, p.y) for p in markers['arena'].points]
+    assert markers['arena'].type == Marker.LINE_STRIP and (250.0, 250.0) in outline
+    assert markers['box'].type == Marker.CUBE and markers['box'].scale.x == 18.0
+    for name, start in (('robot_a', config.start_a), ('robot_b', config.start_b)):
+        body = markers[name]
+        assert body.type == Marker.CYLINDER and (body.scale.x, body.scale.y) == (6.0, 6.0)
+        assert (body.pose.position.x, body.pose.position.y) == start[:2]
+        arrow = markers[f'{name}_heading']
+        assert arrow.type == Marker.ARROW
+        tail, tip = arrow.points
+        assert math.atan2(tip.y - tail.y, tip.x - tail.x) == pytest.approx(start[2])
+    assert markers['box_path'].type == Marker.LINE_STRIP
+
+
+def test_gait_command_runs_exactly_its_repetitions(sim):
+    sim.restart()
+    # slow enough (145 ms a cycle) that both commands arrive before the first step
+    assert all(r.successful for r in sim.set(rate=5.0))
+    try:
+        sim.command('a', genes_mod.TURN_STRAIGHT, 3)
+        sim.command('b', 1, 2)   # sharpest left, twice
+        sim.spin_until(lambda: sim.states[-1].step >= 3, what='three steps')
+        sim.spin_for(0.6)        # 4 more gait cycles' time: nothing more may happen
+    finally:
+        assert all(r.successful for r in sim.set(rate=200.0))
+    state = sim.states[-1]
+    assert state.step == 3
+    expected = arena.ArenaModel(stage=2)
+    for gaits in ({'a': 16, 'b': 1}, {'a': 16, 'b': 1}, {'a': 16, 'b': 0}):
+        snap = expected.step(gaits)
+    assert (state.robot_a.x, state.robot_a.y) == (snap.a.x, snap.a.y)
+    assert (state.robot_b.x, state.robot_b.y, state.robot_b.heading) == \
+        (snap.b.x, snap.b.y, snap.b.heading)
+    table = arena.load_gait_table()
+    assert state.robot_a.x == pytest.approx(10.0 + 3 * table.distance[16])
+    assert state.robot_a.turn == 16 and state.robot_b.turn == 0
+    pose = sim.last['robot_a/pose'].pose.position
+    assert (pose.x, pose.y) == (state.robot_a.x, state.robot_a.y)
+    markers = {m.ns: m for m in sim.last['arena_markers'].markers}
+    assert markers['robot_a'].pose.position.x == state.robot_a.x
+
+
+def test_robot_stands_after_the_command_timeout(sim):
+    sim.restart()
+    assert all(r.successful for r in sim.set(command_timeout=0.3, rate=20.0))
+    try:
+        sim.command('a', genes_mod.TURN_STRAIGHT, 31)   # 31 cycles = 1.1 s at rate 20
+        sim.spin_until(lambda: sim.states[-1].step >= 1, what='the first step')
+        sim.spin_for(1.8)
+        steps = sim.states[-1].step
+        x = sim.states[-1].robot_a.x
+        assert 1 <= steps < 31, f'{steps} steps: the 0.3 s timeout did not stop the command'
+        sim.spin_for(0.5)
+        assert sim.states[-1].step == steps and sim.states[-1].robot_a.x == x
+    finally:
+        assert all(r.successful for r in sim.set(command_timeout=25.0, rate=200.0))
+
+
+def test_zero_repetitions_cancel_and_bad_commands_are_ignored(sim):
+    sim.restart()
+    sim.command('a', 40, 3)           # turn out of range: ignored, logged
+    sim.command('b', 16, 0)           # nothing to cancel: stands
+    sim.spin_for(0.3)
+    assert sim.states[-1].step == 0
+    sim.command('a', 16, 2)
+    sim.spin_until(lambda: sim.states[-1].step == 2, what='two steps')
+    assert 'robot_a/gait_command turn = 40 is out of range 0..31' in _tail(sim.log, 100000)
+
+
+def test_reset_returns_to_the_start_poses(sim):
+    sim.restart()
+    sim.command('a', 12, 5)   # gentle left and right: both stay in the arena
+    sim.command('b', 20, 5)
+    sim.spin_until(lambda: sim.states[-1].step >= 5, what='five steps')
+    assert sim.states[-1].robot_a.x != 10.0
+    response = sim.trigger(sim.reset)
+    assert response.success
+    sim.spin_until(lambda: sim.states[-1].step == 0, what='the reset state')
+    state = sim.states[-1]
+    assert (state.robot_a.x, state.robot_a.y, state.robot_a.heading) == (10.0, 5.0, 0.0)
+    assert (state.robot_b.x, state.robot_b.y) == (5.0, 10.0)
+    assert (state.box_x, state.box_y) == (125.0, 125.0)
+    sim.spin_until(lambda: sim.last['robot_a/pose'].pose.position.x == 10.0, what='start pose')
+
+
+def test_team_from_the_topic_runs_like_the_evaluator(sim):
+    from servobot_sim.batch import BatchEvaluator
+    evaluator = BatchEvaluator()
+    teams = good_teams(2, seed=11)
+    for genes in teams:
+        sim.restart()
+        sim.team_pub.publish(team_msg(genes[0], genes[1], 2))
+        sim.states.clear()
+        state = finished_run(sim)
+        result = evaluator.run(genes[0], genes[1])
+        assert state.stage == 2
+        assert state.fitness == result.fitness[0]
+        assert state.step == result.steps[0]
+        assert (state.box_x, state.box_y) == (result.field('box_x')[0], result.field('box_y')[0])
+    assert any(evaluator.evaluate_team(t[0], t[1])[0] > 0 for t in teams)
+    # a team is running: reset replays it from the start
+    sim.states.clear()
+    assert sim.trigger(sim.reset).success
+    assert finished_run(sim).fitness == evaluator.evaluate_team(teams[-1][0], teams[-1][1])[0]
+
+
+def test_stage_1_team_from_the_topic(sim):
+    from servobot_sim.batch import BatchEvaluator
+    genes = good_teams(1, seed=5, stage=1, robot='b')[0][0]
+    sim.restart()
+    sim.states.clear()
+    sim.team_pub.publish(team_msg(None, genes, 1))
+    state = finished_run(sim)
+    assert state.stage == 1 and not state.robot_a.present and state.robot_b.present
+    assert state.fitness == BatchEvaluator().evaluate_solo(genes, 'b')[0]
+
+
+def test_invalid_team_on_the_topic_is_refused_and_the_node_lives(sim):
+    sim.restart()
+    bad = team_msg(*good_teams(1, seed=2)[0])
+    bad.robot_a.push_cycle[4] = Gene(turn=40, repetitions=1)
+    sim.team_pub.publish(bad)
+    sim.spin_for(0.5)
+    assert 'team rejected: team.robot_a.push_cycle[4].turn = 40' in _tail(sim.log, 100000)
+    assert sim.states[-1].step == 0       # nothing runs: gait-command mode stays
+    sim.command('a', 16, 1)
+    sim.spin_until(lambda: sim.states[-1].step == 1, what='a step after the bad team')
+
+
+def test_gait_commands_wait_for_clear_team(sim):
+    sim.restart()
+    genes = good_teams(1, seed=3)[0]
+    sim.states.clear()
+    sim.team_pub.publish(team_msg(genes[0], genes[1]))
+    finished_run(sim)
+    sim.command('a', 16, 3)
+    sim.spin_for(0.3)
+    assert sim.states[-1].finished      # ignored while a team is loaded
+    response = sim.trigger(sim.clear_team)
+    assert response.success and 'gait-command' in response.message
+    sim.command('a', 16, 3)
+    sim.spin_until(lambda: sim.states[-1].step == 3 and not sim.states[-1].finished,
+                   what='commands after clear_team')
+
+
+def test_rate_change_at_runtime_takes_effect_at_once(sim):
+    sim.restart()
+    assert all(r.successful for r in sim.set(rate=0.05))   # one gait cycle per 14.5 s
+    try:
+        sim.command('a', 16, 5)
+        sim.spin_for(1.0)
+        assert sim.states[-1].step == 0
+        assert all(r.successful for r in sim.set(rate=1000.0))
+        sim.spin_until(lambda: sim.states[-1].step == 5, 10.0, 'steps at the new rate')
+    finally:
+        sim.set(rate=200.0)
+
+
+@pytest.mark.parametrize('values,word', [
+    ({'rate': -1.0}, 'rate'),
+    ({'rate': math.nan}, 'rate'),
+    ({'rate': 5000.0}, 'rate'),
+    ({'robot_a_start': [math.nan, 5.0, 0.0]}, 'robot_a_start'),
+    ({'robot_b_start': [5.0, 130.0, 0.0], 'box_start': [0.0, 130.0]}, 'robot_b_start'),
+    ({'max_steps': 0}, 'max_steps'),
+    ({'stage': 0}, 'stage'),
+    ({'gait_table': 'TABLE30'}, 'gait_table'),
+    ({'team_topic': 'other'}, 'team_topic'),
+])
+def test_bad_parameters_are_refused_at_runtime(sim, values, word, table_30_rows):
+    from servobot_sim.batch import BatchEvaluator
+    values = {k: (str(table_30_rows) if v == 'TABLE30' else v) for k, v in values.items()}
+    results = sim.set_atomically(**values) if len(values) > 1 else sim.set(**values)
+    assert not results[0].successful
+    assert word in results[0].reason, results[0].reason
+    # nothing changed: the node still runs the paper's arena, exactly as the evaluator
+    genes = good_teams(1, seed=4)[0]
+    response = sim.call(sim.run_trial, _run_request(genes))
+    assert response.success
+    assert response.fitness == BatchEvaluator().evaluate_team(genes[0], genes[1])[0]
+
+
+def _run_request(genes, stage=2, robot='a'):
+    if stage == 1:
+        pair = (genes[0], None) if robot == 'a' else (None, genes[0])
+    else:
+        pair = (genes[0], genes[1])
+    return RunTrial.Request(team=team_msg(*pair, stage))
+
+
+def test_run_trial_from_another_process_equals_the_kernel(sim):
+    from servobot_sim.batch import BatchEvaluator
+    evaluator = BatchEvaluator()
+    rng = np.random.default_rng(2024)
+    random_teams = rng.integers(0, 32, (40, 2) + genes_mod.GENOME_SHAPE).astype(np.uint8)
+    cases = [(t, 2, 'a') for t in random_teams]
+    cases += [(t, 2, 'a') for t in good_teams(40, seed=1)]
+    cases += [(t, 1, 'a') for t in good_teams(15, seed=6, stage=1, robot='a')]
+    cases += [(t, 1, 'b') for t in good_teams(15, seed=7, stage=1, robot='b')]
+    cases += [(rng.integers(0, 32, (2,) + genes_mod.GENOME_SHAPE).astype(np.uint8), 1, r)
+              for r in 'ab' for _ in range(10)]
+    nonzero = 0
+    for genes, stage, robot in cases:
+        response = sim.call(sim.run_trial, _run_request(genes, stage, robot))
+        assert response.success, response.message
+        if stage == 2:
+            result = evaluator.run(genes[0], genes[1])
+        elif robot == 'a':
+            result = evaluator.run(genes[0], None, stage=1)
+        else:
+            result = evaluator.run(None, genes[0], stage=1)
+        assert response.fitness == result.fitness[0]
+        assert response.steps == result.steps[0]
+        state = response.final_state
+        assert state.fitness == response.fitness and state.step == response.steps
+        assert state.finished and state.stage == stage
+        assert (state.box_x, state.box_y) == (result.field('box_x')[0], result.field('box_y')[0])
+        assert state.robot_a.present == (stage == 2 or robot == 'a')
+        assert state.robot_b.present == (stage == 2 or robot == 'b')
+        nonzero += response.fitness > 0
+    assert nonzero >= 50, f'only {nonzero} of {len(cases)} trials moved the box: a weak test'
+
+
+def test_run_trial_refuses_invalid_teams_naming_the_field(sim):
+    genes = good_teams(1, seed=8)[0]
+
+    def request(edit):
+        msg = team_msg(genes[0], genes[1])
+        edit(msg)
+        return RunTrial.Request(team=msg)
+
+    def set_gene(cycle, index, gene):
+        def edit(msg):
+            getattr(msg.robot_b, cycle)[index] = gene
+        return edit
+
+    cases = [
+        (set_gene('approach_cycle', 2, Gene(turn=40, repetitions=1)),
+         'team.robot_b.approach_cycle[2].turn'),
+        (set_gene('push_cycle', 0, Gene(turn=3, repetitions=32)),
+         'team.robot_b.push_cycle[0].repetitions'),
+        (lambda m: setattr(m.robot_a, 'approach_cycle', [Gene(turn=16, repetitions=1)] * 100),
+         'team.robot_a.approach_cycle must have 9 genes'),
+        (lambda m: setattr(m, 'stage', 3), 'team.stage'),
+        (lambda m: setattr(m, 'stage', 1), 'stage 1 needs exactly one robot'),
+        (lambda m: setattr(m.robot_b, 'robot', 0), 'team.robot_b.robot'),
+        (lambda m: (setattr(m.robot_b, 'approach_cycle', []),
+                    setattr(m.robot_b, 'push_cycle', [])), 'stage 2 needs both'),
+    ]
+    for edit, words in cases:
+        response = sim.call(sim.run_trial, request(edit))
+        assert not response.success and words in response.message, response.message
+    response = sim.call(sim.run_trial, request(lambda m: None))
+    assert response.success
+
+
+# ------------------------------------------------------------------------------------------
+# A second process: a team file at start, in a namespace, and shutdown on SIGINT
+
+def test_team_file_at_start_in_a_namespace_and_clean_sigint(tmp_path):
+    from servobot_sim.batch import BatchEvaluator
+    genes = good_teams(1, seed=9)[0]
+    path = tmp_path / 'best_team.yaml'
+    team_io.save_team_yaml(team_io.TeamSpec(genes[0], genes[1], 2), path)
+    with tempfile.NamedTemporaryFile('w+', suffix='.log') as log:
+        # rate 0.02: one gait cycle per 36 s, so the team only finishes if the rate set below
+        # shortens the running timer's period at once
+        proc = start_sim(log, '--team', str(path), '--ros-args', '-r', '__ns:=/second',
+                         '-p', 'rate:=0.02')
+        peer = Peer(namespace='/second')
+        try:
+            _wait_first_state(peer, proc, log)
+            peer.spin_for(0.5)
+            assert peer.states[-1].step == 0
+            assert peer.set(rate=1000.0)[0].successful
+            state = finished_run(peer)
+            assert state.fitness == BatchEvaluator().evaluate_team(genes[0], genes[1])[0]
+        finally:
+            peer.close()
+            code = stop(proc)
+        text = _tail(log)
+    assert code == 0, text
+    assert 'Traceback' not in text, text
+
+
+def _wait_first_state(peer, proc, log):
+    peer.spin_until(lambda: proc.poll() is not None or peer.states, STARTUP, 'the second sim')
+    assert proc.poll() is None, _tail(log)
+    return True
