@@ -14,7 +14,7 @@ run: setup
 	  echo "make run: the main job (ros2 run pal_evolver evolve) is not built yet: pal_evolver has no evolve node" >&2; \
 	  exit 1; \
 	fi
-	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/evolve $(ARGS)
+	@SERVOBOT_JOIN_DOMAIN=1 $(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/evolve $(ARGS)
 
 test: setup
 	@$(ENV) python -m pytest $(PYTEST_ARGS)

@@ -18,6 +18,11 @@ export ROS_LOG_DIR="${ROS_LOG_DIR:-${TMPDIR:-/tmp}/servobot-ros-log}"
 export MPLBACKEND="${MPLBACKEND:-Agg}"
 export NUMBA_CACHE_DIR="${NUMBA_CACHE_DIR:-$root/.venv/.numba-cache}"
 
+# Interactive commands (./run, make run) join a ROS_DOMAIN_ID the user exported, so that several
+# shells share one graph; tests and benchmarks always take a private one.
+if [ -n "${SERVOBOT_JOIN_DOMAIN:-}" ] && [ -n "${ROS_DOMAIN_ID:-}" ]; then
+  export SERVOBOT_DOMAIN_HELD=1
+fi
 # 0..101 are the domain ids that are safe on Linux; take one by holding its lock for this run.
 if [ -z "${SERVOBOT_DOMAIN_HELD:-}" ]; then
   lockdir="${TMPDIR:-/tmp}/servobot-domains"
@@ -33,5 +38,9 @@ if [ -z "${SERVOBOT_DOMAIN_HELD:-}" ]; then
     exec {lockfd}>&-
   done
   [ -n "${SERVOBOT_DOMAIN_HELD:-}" ] || { echo "no free ROS_DOMAIN_ID in 1..101 on this machine" >&2; exit 1; }
+  if [ -n "${SERVOBOT_JOIN_DOMAIN:-}" ]; then
+    echo "servobot: ROS_DOMAIN_ID=$ROS_DOMAIN_ID on loopback (export it in another shell to join this graph)" >&2
+  fi
 fi
+unset SERVOBOT_JOIN_DOMAIN
 exec "$@"

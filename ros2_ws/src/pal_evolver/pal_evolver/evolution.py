@@ -51,6 +51,9 @@ class RunError(ValueError):
     """A run cannot start or resume (bad folder, mismatched checkpoint): one-line message."""
 
 
+PARALLEL_MIN_TRIALS = 1024
+
+
 def make_evaluator(config):
     """servobot_sim's batch evaluator for this config (in-process, never through topics)."""
     from servobot_sim.batch import BatchEvaluator
@@ -58,7 +61,45 @@ def make_evaluator(config):
     if config['evaluator.gait_table']:
         from servobot_sim.model import load_gait_table
         table = load_gait_table(config['evaluator.gait_table'])
-    return BatchEvaluator(table=table)
+    return ThreadsBySize(BatchEvaluator(table=table))
+
+
+class ThreadsBySize:
+    """The batch evaluator, run on one thread for batches below PARALLEL_MIN_TRIALS.
+
+    Waking the kernel's thread pool costs milliseconds on a loaded machine, more than a 2k
+    batch of trials takes on one core; the k x k batches of punctuated generations use every
+    thread the process has. Results do not depend on the thread count (the kernel's promise).
+    """
+
+    def __init__(self, inner):
+        self.inner = inner
+        import numba
+        self._numba = numba
+
+    @property
+    def trials(self):
+        return self.inner.trials
+
+    def warmup(self):
+        self.inner.warmup()
+
+    def _call(self, n, fn, *args, **kwargs):
+        if n >= PARALLEL_MIN_TRIALS:
+            return fn(*args, **kwargs)
+        before = self._numba.get_num_threads()
+        self._numba.set_num_threads(1)
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            self._numba.set_num_threads(before)
+
+    def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None):
+        n = len(index_a) if index_a is not None else max(len(genes_a), len(genes_b))
+        return self._call(n, self.inner.evaluate_team, genes_a, genes_b, index_a, index_b)
+
+    def evaluate_solo(self, genes, robot='a'):
+        return self._call(len(genes), self.inner.evaluate_solo, genes, robot=robot)
 
 
 def _float(x):

@@ -4,6 +4,8 @@ Used by replicate and compare. Each run is a plain Evolution (no rclpy) with its
 output folder; a run folder that already holds a checkpoint is resumed, one that holds a
 result is read back, so an interrupted batch of runs continues where it stopped.
 """
+from concurrent.futures import FIRST_EXCEPTION, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 import multiprocessing
 import os
 import pathlib
@@ -20,15 +22,23 @@ _progress_queue = None
 _stop_event = None
 
 
+def set_numba_threads(threads):
+    """Threads of the batch kernel in this process (at most numba's maximum)."""
+    try:
+        import numba
+        numba.set_num_threads(max(1, min(threads, numba.config.NUMBA_NUM_THREADS)))
+    except (ImportError, ValueError):
+        pass
+
+
+def single_threaded_numba():
+    set_numba_threads(1)
+
+
 def _init_worker(threads, progress_queue, stop_event):
     global _progress_queue, _stop_event
     _progress_queue, _stop_event = progress_queue, stop_event
-    if threads:
-        try:
-            import numba
-            numba.set_num_threads(min(threads, numba.config.NUMBA_NUM_THREADS))
-        except (ImportError, ValueError):
-            pass
+    set_numba_threads(threads)
     # Ctrl-C goes to the parent, which sets the stop event: runs end at a generation boundary.
     import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)
@@ -77,32 +87,39 @@ def run_local(jobs, processes, progress=None):
     """Run jobs in `processes` worker processes; returns summaries in job order.
 
     Numba's threads are split between the workers so they do not oversubscribe the cores.
-    Ctrl-C stops every run after its current generation (each keeps its checkpoint).
+    Ctrl-C stops every run after its current generation (each keeps its checkpoint). A worker
+    that dies (killed, out of memory) raises RuntimeError instead of hanging the batch.
     """
     cores = len(os.sched_getaffinity(0)) if hasattr(os, 'sched_getaffinity') else \
         (os.cpu_count() or 1)
     processes = max(1, min(processes, len(jobs)))
     threads = max(1, cores // processes)
     ctx = multiprocessing.get_context('spawn')   # fork would copy numba's thread pool state
-    manager_queue, stop = ctx.Queue(maxsize=10000), ctx.Event()
-    with ctx.Pool(processes, initializer=_init_worker,
-                  initargs=(threads, manager_queue, stop)) as pool:
-        pending = pool.map_async(run_one, jobs, chunksize=1)
-        try:
-            while not pending.ready():
-                _drain(manager_queue, progress)
-                pending.wait(0.2)
-        except KeyboardInterrupt:
-            stop.set()
-            print('\nstopping: every run ends after its current generation', file=sys.stderr)
-            while True:
-                try:
-                    pending.wait()
+    progress_queue, stop = ctx.Queue(maxsize=10000), ctx.Event()
+    pool = ProcessPoolExecutor(processes, mp_context=ctx, initializer=_init_worker,
+                               initargs=(threads, progress_queue, stop))
+    try:
+        futures = [pool.submit(run_one, job) for job in jobs]
+        pending = set(futures)
+        while pending:
+            try:
+                _drain(progress_queue, progress)
+                _, pending = wait(pending, timeout=0.2, return_when=FIRST_EXCEPTION)
+                if any(f.done() and f.exception() is not None for f in futures):
                     break
-                except KeyboardInterrupt:
-                    continue
-        _drain(manager_queue, progress)
-        return pending.get()
+            except KeyboardInterrupt:
+                stop.set()
+                print('\nstopping: every run ends after its current generation',
+                      file=sys.stderr)
+        _drain(progress_queue, progress)
+        try:
+            return [f.result() for f in futures]
+        except BrokenProcessPool:
+            raise RuntimeError('a worker process died (killed or out of memory); the '
+                               'runs keep their checkpoints: run again to resume') from None
+    finally:
+        stop.set()   # after an error, the other runs stop at a generation boundary too
+        pool.shutdown(wait=True, cancel_futures=True)
 
 
 def _drain(q, progress):

@@ -37,8 +37,8 @@ from .link import StampLink
 
 ROBOTS = {'a': Chromosome.ROBOT_A, 'b': Chromosome.ROBOT_B}
 DEFAULTS = {'port': '/dev/ttyUSB0', 'baud': 9600, 'robot': 'a', 'command_timeout': 2.0,
-            'reconnect_backoff_max': 0.5}
-READ_ONLY = ('port', 'baud', 'robot', 'reconnect_backoff_max')
+            'reconnect_backoff_max': 0.5, 'realtime_priority': 10}
+READ_ONLY = ('port', 'baud', 'robot', 'reconnect_backoff_max', 'realtime_priority')
 ERROR_RECENT = 5.0   # s: a serial error this recent makes the diagnostics WARN
 
 
@@ -53,6 +53,12 @@ def check_backoff(value, field='reconnect_backoff_max') -> float:
             or not 0.05 <= float(value) <= 2.0:
         raise ValueError(f'{field} = {value!r} is out of range 0.05..2 s')
     return float(value)
+
+
+def check_priority(value, field='realtime_priority') -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 99:
+        raise ValueError(f'{field} = {value!r} is out of range 0..99')
+    return value
 
 
 class StampBridge(Node):
@@ -82,6 +88,11 @@ class StampBridge(Node):
             description='Longest wait between reopen attempts after a serial fault, s',
             floating_point_range=[FloatingPointRange(from_value=0.05, to_value=2.0)],
             read_only=True))
+        self.declare_parameter('realtime_priority', DEFAULTS['realtime_priority'],
+                               ParameterDescriptor(
+            description='SCHED_FIFO priority of the serial thread, if the OS allows it '
+                        '(0 = normal scheduling)',
+            integer_range=[IntegerRange(from_value=0, to_value=99, step=1)], read_only=True))
         param = self.get_parameter
         self.port = param('port').value
         if not isinstance(self.port, str) or not self.port:
@@ -91,6 +102,7 @@ class StampBridge(Node):
         self.robot_id = ROBOTS[self.robot]
         timeout = check_command_timeout(param('command_timeout').value)
         backoff = check_backoff(param('reconnect_backoff_max').value)
+        priority = check_priority(param('realtime_priority').value)
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.gaits = load_gait_table()
@@ -121,7 +133,8 @@ class StampBridge(Node):
         log = self.get_logger()
         self.link = StampLink(self.port, self.baud, self.commander.next_frame,
                               self.gaits.stand_still, on_frame=self._on_frame_sent,
-                              on_event=self._on_link_event, backoff_max=backoff)
+                              on_event=self._on_link_event, backoff_max=backoff,
+                              realtime_priority=priority)
         self.link.start()
         log.info(f'robot {self.robot} on {self.port} at {self.baud} baud; one frame every '
                  f'{protocol.PULSE_PERIOD * 1000:g} ms; command_timeout {timeout:g} s')
@@ -235,7 +248,16 @@ class StampBridge(Node):
 
     def destroy_node(self):
         """Ctrl-C: one stand-still frame to the Stamp, then close the port."""
-        self.link.stop()
+        link = getattr(self, 'link', None)   # None if __init__ rejected the parameters
+        if link is None:
+            return super().destroy_node()
+        link.stop()
+        self.link = None
+        if link.final_stand_still_sent:
+            self._on_link_event('info', 'sent a stand-still frame; port closed')
+        else:
+            self._on_link_event('warn', 'could not send a stand-still frame (no Stamp); '
+                                        'port closed')
         super().destroy_node()
 
 
@@ -252,6 +274,9 @@ def build_parser():
     parser.add_argument('--command-timeout', dest='command_timeout', type=float,
                         help='seconds a chromosome keeps running without a chromosome, team or '
                              'box_contact message (default 2)')
+    parser.add_argument('--realtime-priority', dest='realtime_priority', type=int, metavar='P',
+                        help='SCHED_FIFO priority of the serial thread when the OS allows it '
+                             '(default 10; 0 = normal scheduling)')
     parser.add_argument('--dry-run', action='store_true',
                         help='start the Stamp emulator (stamp_emulator) in this process and '
                              'drive it instead of a serial port')
@@ -267,6 +292,8 @@ def check_options(options):
         protocol.check_baud(options.baud)
     if options.command_timeout is not None:
         check_command_timeout(options.command_timeout, '--command-timeout')
+    if options.realtime_priority is not None:
+        check_priority(options.realtime_priority, '--realtime-priority')
     if options.dry_run and options.port:
         raise ValueError('--dry-run drives the built-in emulator: give --port or --dry-run')
     if options.gait is not None:
@@ -283,6 +310,7 @@ def main(args=None):
     except ValueError as exc:
         print(f'stamp_bridge: {exc}', file=sys.stderr)
         return 2
+    sys.setswitchinterval(0.0005)   # the frame clock's thread never waits long for the GIL
     rclpy.init(args=args)
     emulator = node = None
     try:

@@ -25,6 +25,7 @@ import tty
 
 from . import protocol
 from .frames import bits_of
+from .link import set_realtime
 
 
 @dataclass(frozen=True)
@@ -42,7 +43,7 @@ class StampEmulator:
 
     def __init__(self, link=None, baud=9600, stand_still=None, listen_ms=protocol.LISTEN_MS,
                  lost_limit=protocol.LOST_LIMIT, pulse_phase=None, log_path=None,
-                 clock=time.monotonic):
+                 realtime_priority=0, clock=time.monotonic):
         self.link = os.path.abspath(link) if link else None
         self.byte_time = protocol.byte_time(protocol.check_baud(baud))
         if stand_still is None:
@@ -54,6 +55,7 @@ class StampEmulator:
         self.pulse_phase = (protocol.STAMP_PULSE_PHASE_S + protocol.STAMP_OVERHEAD_S
                             if pulse_phase is None else pulse_phase)
         self.clock = clock
+        self.realtime_priority = realtime_priority  # like real hardware: its timing is its own
         self.slave_path = None
         self.frames = []
         self.servos = stand_still
@@ -165,6 +167,8 @@ class StampEmulator:
 
     # --- the firmware loop (emulator thread)
     def _run(self):
+        if self.realtime_priority:
+            set_realtime(self.realtime_priority)
         flags = 0
         lost = 0
         last_seq = protocol.NO_SEQ
@@ -296,12 +300,19 @@ def main(argv=None):
     parser.add_argument('--log', help='append every executed frame and event as JSON lines')
     parser.add_argument('--frames', type=int, default=0,
                         help='exit after executing this many frames (default: run until Ctrl-C)')
+    parser.add_argument('--realtime-priority', type=int, default=0, metavar='P',
+                        help='run the emulated Stamp under SCHED_FIFO priority P (1..99) if '
+                             "allowed, so its timing is not the host's load (default 0: off)")
     args = parser.parse_args(argv)
     try:
         protocol.check_baud(args.baud)
         if args.frames < 0:
             raise ValueError(f'--frames = {args.frames} must be 0 or more')
-        emulator = StampEmulator(link=args.link, baud=args.baud, log_path=args.log)
+        if not 0 <= args.realtime_priority <= 99:
+            raise ValueError(f'--realtime-priority = {args.realtime_priority} is out of range '
+                             '0..99')
+        emulator = StampEmulator(link=args.link, baud=args.baud, log_path=args.log,
+                                 realtime_priority=args.realtime_priority)
         emulator.start()
     except (ValueError, OSError) as exc:
         print(f'stamp_emulator: {exc}', file=sys.stderr)

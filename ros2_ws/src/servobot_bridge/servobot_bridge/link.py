@@ -9,6 +9,7 @@ the port is closed and reopened with exponential backoff, and the clock and the 
 resume where they were.
 """
 import collections
+import os
 import select
 import threading
 import time
@@ -30,8 +31,9 @@ class StampLink:
 
     def __init__(self, port, baud, next_frame, stand_still, on_frame=None, on_event=None,
                  backoff_initial=0.05, backoff_max=0.5, period=protocol.PULSE_PERIOD,
-                 clock=time.monotonic):
+                 realtime_priority=0, clock=time.monotonic):
         self.port = port
+        self.realtime_priority = realtime_priority   # SCHED_FIFO priority of the thread; 0 off
         self.baud = protocol.check_baud(baud)
         self.next_frame = next_frame        # next_frame(now) -> Frame
         self.stand_still = stand_still
@@ -104,6 +106,10 @@ class StampLink:
 
     # --- the thread
     def _run(self):
+        if self.realtime_priority:
+            error = set_realtime(self.realtime_priority)
+            if error:
+                self._event('info', f'frame clock without real-time priority: {error}')
         backoff = self.backoff_initial
         sessions = 0
         while not self._stop.is_set():
@@ -227,18 +233,17 @@ class StampLink:
 
     def _final_stand_still(self):
         """Ctrl-C: leave the robot standing. A few tries within ~0.3 s, then give up."""
-        frame = Frame(self.stand_still, 0, 0, 'shutdown')
+        end = self.clock() + 0.3
+        ready_t = self._take_ready(0.1)   # settles the frame in flight, if any
         # a fresh seq: the Stamp may yet report the frame in flight as executed
         seq = self._seq if self._pending is None else (self._pending[1] + 1) % protocol.SEQ_MODULO
-        self._pending = (frame, seq, self.clock())
-        end = self.clock() + 0.3
-        while self.clock() < end:
-            if self._take_ready(0.1) is None:
-                continue
+        self._pending = (Frame(self.stand_still, 0, 0, 'shutdown'), seq, self.clock())
+        while ready_t is not None and self.clock() < end:
+            self._send(self.clock())
+            ready_t = self._take_ready(0.1)
             if self._pending is None:
                 self.final_stand_still_sent = True
                 return
-            self._send(self.clock())
 
     # --- reading
     def _poll(self, timeout):
@@ -275,3 +280,12 @@ class StampLink:
                 return
             if remaining > SPIN:
                 time.sleep(remaining - SPIN)
+
+
+def set_realtime(priority: int) -> str:
+    """Put the calling thread under SCHED_FIFO `priority`; '' on success, else why not."""
+    try:
+        os.sched_setscheduler(0, os.SCHED_FIFO, os.sched_param(priority))
+    except (AttributeError, OSError, ValueError) as exc:   # not Linux, or no CAP_SYS_NICE
+        return str(exc)
+    return ''

@@ -29,12 +29,11 @@ from rosbags.rosbag2 import Reader, StoragePlugin, Writer
 from rosbags.rosbag2.metadata import dump_qos_v9
 import yaml
 
+from servobot_inspect.errors import BagError
+
 METADATA = 'metadata.yaml'
 VERSION = 9
-
-
-class BagError(ValueError):
-    """A bag cannot be created, written or read."""
+_DUMPER = getattr(yaml, 'CSafeDumper', yaml.SafeDumper)  # rewritten at every flush: libyaml
 
 
 class Topic:
@@ -104,7 +103,6 @@ class BagWriter:
         self._segment = 0
         self._segment_parts = []
         self._segment_started = None
-        self._received = 0
         self.error = None  # first exception of a background thread; the bag stays readable
         self._closed = False
         self._write_metadata()
@@ -134,11 +132,6 @@ class BagWriter:
             if topic not in self._topics:
                 raise BagError(f'topic {topic} was not added to the bag')
             self._pending.append((topic, int(timestamp), bytes(data)))
-            self._received += 1
-
-    @property
-    def received(self):
-        return self._received
 
     @property
     def files(self):
@@ -226,11 +219,14 @@ class BagWriter:
 
     def _merge(self, segment, parts):
         name = f'{self.name}_{segment}.mcap'
+        merged = None
         if len(parts) == 1:
             # a second name for the same complete file: nothing to rewrite
-            os.link(self.path / parts[0].name, self.path / name)
-            merged = FileEntry(name, parts[0].start, parts[0].end, dict(parts[0].topic_counts))
-        else:
+            with contextlib.suppress(OSError):  # no hard links here: rewrite it instead
+                os.link(self.path / parts[0].name, self.path / name)
+                merged = FileEntry(name, parts[0].start, parts[0].end,
+                                   dict(parts[0].topic_counts))
+        if merged is None:
             merged = self._write_file(name, [self._read_file(p.name) for p in parts],
                                       self.topics)
         if self.fsync:
@@ -321,8 +317,8 @@ class BagWriter:
             'custom_data': dict(self.custom_data),
             'ros_distro': self.ros_distro,
         }
-        text = yaml.safe_dump({'rosbag2_bagfile_information': info}, sort_keys=False,
-                              default_flow_style=False)
+        text = yaml.dump({'rosbag2_bagfile_information': info}, Dumper=_DUMPER,
+                         sort_keys=False, default_flow_style=False)
         tmp = self.path / (METADATA + '.tmp')
         with open(tmp, 'w') as out:
             out.write(text)

@@ -12,9 +12,7 @@ import math
 import os
 import sys
 
-from servobot_inspect.bag import BagError
-from servobot_inspect.graph import InspectError
-from servobot_inspect.msgdefs import DefinitionError
+from servobot_inspect.errors import InspectError
 
 EXIT_USAGE = 2
 
@@ -165,9 +163,19 @@ def main(argv=None):
     args = build_parser().parse_args(remove_ros_args(args=argv)[1:])
     try:
         return VERBS[args.verb](args, argv)
-    except (InspectError, BagError, DefinitionError) as err:
+    except InspectError as err:  # with DefinitionError and BagError
         print(f'inspect {args.verb}: {err}', file=sys.stderr)
         return EXIT_USAGE
+    except ModuleNotFoundError as err:
+        if (err.name or '').split('.')[0] != 'rosbags':
+            raise
+        print(f'inspect {args.verb}: the rosbags library is not installed: pip install '
+              f'rosbags (the version pinned in requirements.txt)', file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        # a second Ctrl-C while a bag is being closed: every file metadata.yaml lists is whole
+        print(f'inspect {args.verb}: interrupted', file=sys.stderr)
+        return 130
     except BrokenPipeError:
         # `inspect echo ... | head`: the reader left; that is not an error
         devnull = os.open(os.devnull, os.O_WRONLY)

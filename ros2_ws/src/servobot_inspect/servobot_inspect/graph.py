@@ -9,20 +9,9 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.expand_topic_name import expand_topic_name
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rosbags.interfaces import (
-    Qos,
-    QosDurability,
-    QosHistory,
-    QosLiveliness,
-    QosReliability,
-    QosTime,
-)
 
-from servobot_inspect.msgdefs import normalize_type
-
-
-class InspectError(Exception):
-    """Bad input or a graph that does not answer: one line on stderr and exit code 2."""
+from servobot_inspect.errors import InspectError
+from servobot_inspect.names import normalize_type
 
 
 def message_class(msgtype):
@@ -88,13 +77,17 @@ def subscription_qos(infos, depth=10):
         durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
 
 
+# rosbags is imported only where a bag is involved: echo and list run without it
+
 def _qos_time(duration):
+    from rosbags.interfaces import QosTime
     nanoseconds = duration.nanoseconds
     return QosTime(nanoseconds // 10**9, nanoseconds % 10**9)
 
 
 def to_bag_qos(profile):
     """rclpy QoSProfile (as the graph reports a publisher's) -> rosbags Qos for metadata."""
+    from rosbags.interfaces import Qos, QosDurability, QosHistory, QosLiveliness, QosReliability
     # rclpy's and rosbags' enums both carry the rmw values
     return Qos(
         history=QosHistory(int(profile.history)),
@@ -114,6 +107,7 @@ def playback_qos(offered):
     Reliability and durability are kept when every recorded publisher agreed on them
     (transient-local for last-value topics such as the elite team); the depth when known.
     """
+    from rosbags.interfaces import QosDurability, QosHistory, QosReliability
     offered = list(offered)
     reliable = not offered or all(q.reliability == QosReliability.RELIABLE for q in offered)
     latched = bool(offered) and all(

@@ -16,25 +16,12 @@ import re
 from rosbags.interfaces import Nodetype
 from rosbags.typesys import Stores, get_types_from_idl, get_types_from_msg, get_typestore
 
+from servobot_inspect.errors import DefinitionError
+from servobot_inspect.names import normalize_type
+
 SEPARATOR = '=' * 80
-_NAME = r'[A-Za-z][A-Za-z0-9_]*'
-_TYPE_NAME = re.compile(rf'^({_NAME})/(?:({_NAME})/)?({_NAME})$')
 _IDL_INCLUDE = re.compile(r'^#include\s+["<]([A-Za-z0-9_/]+)\.idl[">][ \t]*$', re.MULTILINE)
 _MAX_DEPTH = 50
-
-
-class DefinitionError(ValueError):
-    """A type's definition cannot be found or parsed."""
-
-
-def normalize_type(msgtype):
-    """'pkg/Type' or 'pkg/msg/Type' -> 'pkg/msg/Type'; ValueError for anything else."""
-    match = _TYPE_NAME.match(msgtype or '')
-    if not match:
-        raise DefinitionError(
-            f"type '{msgtype}' is not a ROS interface name (expected pkg/msg/Type)")
-    package, namespace, name = match.groups()
-    return f'{package}/{namespace or "msg"}/{name}'
 
 
 def ament_prefixes():

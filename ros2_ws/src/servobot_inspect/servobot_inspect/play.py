@@ -114,6 +114,7 @@ def _play(args, reader, by_topic, publishers, executor):
     for publisher in publishers.values():
         if publisher.qos_profile.reliability == ReliabilityPolicy.RELIABLE:
             publisher.wait_for_all_acked(Duration(seconds=2))
-    _say(f'published {count} messages on {len(publishers)} topics'
+    _say(f'published {count} message{"s" * (count != 1)} on {len(publishers)} '
+         f'topic{"s" * (len(publishers) != 1)}'
          + (f' in {time.monotonic() - start:.2f} s' if start is not None else ''))
     return 0

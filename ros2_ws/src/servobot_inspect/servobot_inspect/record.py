@@ -135,6 +135,7 @@ def run_record(args, ros_args):
             _say(f'{failure} ({kept})')
             return 1
         files = writer.files
-        _say(f'wrote {writer.path}: {writer.message_count} messages on {len(writer.topics)} '
-             f'topics in {len(files)} file{"s" * (len(files) != 1)}')
+        count, topics = writer.message_count, len(writer.topics)
+        _say(f'wrote {writer.path}: {count} message{"s" * (count != 1)} on {topics} '
+             f'topic{"s" * (topics != 1)} in {len(files)} file{"s" * (len(files) != 1)}')
     return 0

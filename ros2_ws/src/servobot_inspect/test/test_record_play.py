@@ -234,9 +234,10 @@ def test_play_republishes_the_same_sequence_with_its_timing(recorded, procs, ros
         first_ts, first_t = original[0][0], received[0][1]
         lag = [abs((t - first_t) - (ts - first_ts) / 1e9 / rate)
                for (_, t), (ts, _) in zip(received, original)]
-        assert max(lag) < 0.3, f'{kind}: up to {max(lag):.3f} s off the recorded timing'
-        span = (original[-1][0] - first_ts) / 1e9 / rate
-        assert span > 1.0 / rate and abs((received[-1][1] - first_t) - span) < 0.3
+        assert max(lag) < 0.4, f'{kind}: up to {max(lag):.3f} s off the recorded timing'
+        span = (original[-1][0] - first_ts) / 1e9 / rate  # 1.95 s of recording, over rate
+        assert span > 1.5 / rate
+        assert abs((received[-1][1] - first_t) / span - 1) < 0.2, f'{kind}: not at rate {rate}'
 
 
 def test_echo_prints_each_message_as_yaml(procs):

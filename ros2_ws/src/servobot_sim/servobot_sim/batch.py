@@ -13,10 +13,9 @@ import inspect
 import numba
 import numpy as np
 
-from . import genes as G
-from . import model as M
+from . import genes, model
 
-SEQUENCE_MAX = G.GENES_PER_CYCLE * G.REPETITIONS_MAX  # gait cycles in one pass of a cycle
+SEQUENCE_MAX = genes.GENES_PER_CYCLE * genes.REPETITIONS_MAX  # gait cycles in one pass of a cycle
 STATE_FIELDS = ('box_x', 'box_y',
                 'a_x', 'a_y', 'a_hx', 'a_hy', 'a_endurance', 'a_cycle', 'a_pushes',
                 'b_x', 'b_y', 'b_hx', 'b_hy', 'b_endurance', 'b_cycle', 'b_pushes',
@@ -27,35 +26,36 @@ SERIAL_BELOW = 8  # smaller batches skip the thread pool: its wake-up costs more
 # numba's cache keys a function on its own bytecode and closure values, not on the functions it
 # calls, so every compiled function closes over a digest of the code it depends on: an edit to
 # model.py's helpers or genes.py's constants then recompiles instead of loading a stale kernel.
-_SOURCES = [inspect.getsource(f) for f in M.KERNEL_HELPERS]
-_SOURCES.append(repr((G.GENES_PER_CYCLE, G.CYCLES, G.TURN, G.REPETITIONS, G.APPROACH, G.PUSH,
-                      G.REPETITIONS_MAX, M.AXIS_NONE, M.STAGE_APPROACH)))
+_SOURCES = [inspect.getsource(f) for f in model.KERNEL_HELPERS]
+_SOURCES.append(repr((genes.GENES_PER_CYCLE, genes.CYCLES, genes.TURN, genes.REPETITIONS,
+                      genes.APPROACH, genes.PUSH, genes.REPETITIONS_MAX, model.AXIS_NONE,
+                      model.STAGE_APPROACH)))
 _SALT = int(hashlib.sha256('\0'.join(_SOURCES).encode()).hexdigest()[:15], 16)
 
-_move = numba.njit(M.move)
-_robots_collide = numba.njit(M.robots_collide)
-_box_entry = numba.njit(M.box_entry)
-_push_box = numba.njit(M.push_box)
-_place_pusher = numba.njit(M.place_pusher)
-_put_back = numba.njit(M.put_back)
-_outside = numba.njit(M.outside)
-_trial_fitness = numba.njit(M.trial_fitness)
+_move = numba.njit(model.move)
+_robots_collide = numba.njit(model.robots_collide)
+_box_entry = numba.njit(model.box_entry)
+_push_box = numba.njit(model.push_box)
+_place_pusher = numba.njit(model.place_pusher)
+_put_back = numba.njit(model.put_back)
+_outside = numba.njit(model.outside)
+_trial_fitness = numba.njit(model.trial_fitness)
 
 
 def _make_expand(salt):
-    def expand_cycles(genes):
+    def expand_cycles(chromosomes):
         """(k, 2, 9, 2) chromosomes -> each cycle's gait sequence (k, 2, 279) and length."""
-        k = genes.shape[0]
-        sequence = np.zeros((k, G.CYCLES, SEQUENCE_MAX), np.uint8)
-        length = np.zeros((k, G.CYCLES), np.int64)
+        k = chromosomes.shape[0]
+        sequence = np.zeros((k, genes.CYCLES, SEQUENCE_MAX), np.uint8)
+        length = np.zeros((k, genes.CYCLES), np.int64)
         if salt < 0:
             return sequence, length
         for j in range(k):
-            for c in range(G.CYCLES):
+            for c in range(genes.CYCLES):
                 n = 0
-                for g in range(G.GENES_PER_CYCLE):
-                    turn = genes[j, c, g, G.TURN]
-                    for _ in range(genes[j, c, g, G.REPETITIONS]):
+                for g in range(genes.GENES_PER_CYCLE):
+                    turn = chromosomes[j, c, g, genes.TURN]
+                    for _ in range(chromosomes[j, c, g, genes.REPETITIONS]):
                         sequence[j, c, n] = turn
                         n += 1
                 length[j, c] = n
@@ -242,13 +242,13 @@ class BatchResult:
         return self.state[:, _FIELD[name]]
 
 
-def reference_state(model):
+def reference_state(arena):
     """The final state of a reference model.ArenaModel in BatchResult.state's layout."""
-    row = [model.box_x, model.box_y]
-    for name in M.ROBOTS:
-        r = model.robots[name]
+    row = [arena.box_x, arena.box_y]
+    for name in model.ROBOTS:
+        r = arena.robots[name]
         row += [r.x, r.y, r.hx, r.hy, r.endurance, r.cycle, r.pushes]
-    row.append(model.joint_pushes)
+    row.append(arena.joint_pushes)
     return np.array(row, dtype=np.float64)
 
 
@@ -261,42 +261,42 @@ class BatchEvaluator:
     """
 
     def __init__(self, config=None, table=None):
-        self.config = M.ArenaConfig() if config is None else config
-        if not isinstance(self.config, M.ArenaConfig):
+        self.config = model.ArenaConfig() if config is None else config
+        if not isinstance(self.config, model.ArenaConfig):
             raise ValueError(f'config must be an ArenaConfig, got {type(config).__name__}')
-        self.table = M.load_gait_table() if table is None else table
-        if not isinstance(self.table, M.GaitTable):
+        self.table = model.load_gait_table() if table is None else table
+        if not isinstance(self.table, model.GaitTable):
             raise ValueError(f'table must be a GaitTable, got {type(table).__name__}')
         cfg = self.config
         geometry = [cfg.arena_size, cfg.half_box, cfg.robot_diameter * cfg.robot_diameter,
                     cfg.box_start[0], cfg.box_start[1]]
-        for name in M.ROBOTS:
+        for name in model.ROBOTS:
             x, y, angle = cfg.start(name)
-            geometry += [x, y, *M.heading_vector(angle)]
+            geometry += [x, y, *model.heading_vector(angle)]
         self._geometry = np.array(geometry, dtype=np.float64)
-        self._absent = (np.zeros((1, G.CYCLES, SEQUENCE_MAX), np.uint8),
-                        np.zeros((1, G.CYCLES), np.int64))
+        self._absent = (np.zeros((1, genes.CYCLES, SEQUENCE_MAX), np.uint8),
+                        np.zeros((1, genes.CYCLES), np.int64))
         self.trials = 0
 
     def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None):
         """Stage-2 team fitness of each trial, float64 (N,)."""
-        return self.run(genes_a, genes_b, index_a, index_b, stage=M.STAGE_TEAM).fitness
+        return self.run(genes_a, genes_b, index_a, index_b, stage=model.STAGE_TEAM).fitness
 
     def evaluate_solo(self, genes, robot='a', index=None):
         """Stage-1 fitness of each chromosome run alone as robot 'a' or 'b', float64 (N,)."""
-        robot = M._robot_name(robot)
+        robot = model._robot_name(robot)
         if robot == 'a':
-            return self.run(genes, None, index, None, stage=M.STAGE_APPROACH).fitness
-        return self.run(None, genes, None, index, stage=M.STAGE_APPROACH).fitness
+            return self.run(genes, None, index, None, stage=model.STAGE_APPROACH).fitness
+        return self.run(None, genes, None, index, stage=model.STAGE_APPROACH).fitness
 
-    def run(self, genes_a, genes_b, index_a=None, index_b=None, stage=M.STAGE_TEAM):
+    def run(self, genes_a, genes_b, index_a=None, index_b=None, stage=model.STAGE_TEAM):
         """Run the trials and return a BatchResult. Stage 1: exactly one of genes_a, genes_b
         is None (that robot is absent)."""
-        if stage not in (M.STAGE_APPROACH, M.STAGE_TEAM):
+        if stage not in (model.STAGE_APPROACH, model.STAGE_TEAM):
             raise ValueError(f'stage = {stage!r} is out of range: 1 (robot alone) or 2 (team)')
-        if stage == M.STAGE_TEAM and (genes_a is None or genes_b is None):
+        if stage == model.STAGE_TEAM and (genes_a is None or genes_b is None):
             raise ValueError('stage 2 needs both genes_a and genes_b')
-        if stage == M.STAGE_APPROACH and (genes_a is None) == (genes_b is None):
+        if stage == model.STAGE_APPROACH and (genes_a is None) == (genes_b is None):
             raise ValueError('stage 1 runs one robot alone: give exactly one of genes_a, genes_b')
         side_a = _side(genes_a, index_a, 'genes_a', 'index_a')
         side_b = _side(genes_b, index_b, 'genes_b', 'index_b')
@@ -316,46 +316,51 @@ class BatchEvaluator:
     def _prepare(self, side, n):
         if side is None:
             return (*self._absent, np.zeros(n, np.int64))
-        genes, index = side
-        sequence, length = expand_cycles(genes)
+        chromosomes, index = side
+        sequence, length = expand_cycles(chromosomes)
         if index is None:
-            index = np.zeros(n, np.int64) if genes.shape[0] == 1 else np.arange(n, dtype=np.int64)
+            if chromosomes.shape[0] == 1:
+                index = np.zeros(n, np.int64)
+            else:
+                index = np.arange(n, dtype=np.int64)
         return sequence, length, index
 
     def warmup(self):
         """Compile (or load from numba's cache) every kernel variant now, not on first use."""
-        genes = np.zeros((SERIAL_BELOW,) + G.GENOME_SHAPE, np.uint8)
-        self.run(genes, genes)
-        self.run(genes[:1], genes[:1])
-        self.run(genes, None, stage=M.STAGE_APPROACH)
-        self.run(genes[:1], None, stage=M.STAGE_APPROACH)
+        zeros = np.zeros((SERIAL_BELOW,) + genes.GENOME_SHAPE, np.uint8)
+        self.run(zeros, zeros)
+        self.run(zeros[:1], zeros[:1])
+        self.run(zeros, None, stage=model.STAGE_APPROACH)
+        self.run(zeros[:1], None, stage=model.STAGE_APPROACH)
         self.trials = 0
 
 
-def _side(genes, index, field, index_field):
-    if genes is None:
+def _side(chromosomes, index, field, index_field):
+    if chromosomes is None:
         if index is not None:
             raise ValueError(f'{index_field} given without {field}')
         return None
-    genes = G.validate_genes(genes, field)
-    if genes.ndim == 3:
-        genes = genes[np.newaxis]
-    elif genes.ndim != 4:
-        raise ValueError(f'{field} must have shape (N, 2, 9, 2) or (2, 9, 2), got {genes.shape}')
-    genes = np.ascontiguousarray(genes)
-    if genes.shape[0] == 0:
+    chromosomes = genes.validate_genes(chromosomes, field)
+    if chromosomes.ndim == 3:
+        chromosomes = chromosomes[np.newaxis]
+    elif chromosomes.ndim != 4:
+        raise ValueError(f'{field} must have shape (N, 2, 9, 2) or (2, 9, 2), '
+                         f'got {chromosomes.shape}')
+    chromosomes = np.ascontiguousarray(chromosomes)
+    if chromosomes.shape[0] == 0:
         raise ValueError(f'{field} holds no chromosomes')
     if index is not None:
         index = np.asarray(index)
         if index.ndim != 1 or index.dtype.kind not in 'iu':
             raise ValueError(f'{index_field} must be a 1-D integer array, got '
                              f'{index.dtype} of shape {index.shape}')
-        if index.size and (index.min() < 0 or index.max() >= genes.shape[0]):
-            bad = int(index[(index < 0) | (index >= genes.shape[0])][0])
-            raise ValueError(f'{index_field} holds {bad}, out of range '
-                             f'0..{genes.shape[0] - 1} ({field} has {genes.shape[0]})')
+        k = chromosomes.shape[0]
+        if index.size and (index.min() < 0 or index.max() >= k):
+            bad = int(index[(index < 0) | (index >= k)][0])
+            raise ValueError(f'{index_field} holds {bad}, out of range 0..{k - 1} ({field} '
+                             f'has {k})')
         index = np.ascontiguousarray(index, dtype=np.int64)
-    return genes, index
+    return chromosomes, index
 
 
 def _batch_size(*sides):
@@ -363,8 +368,8 @@ def _batch_size(*sides):
     for side in sides:
         if side is None:
             continue
-        genes, index = side
-        sizes.append((len(index), True) if index is not None else (genes.shape[0], False))
+        chromosomes, index = side
+        sizes.append((len(index), True) if index is not None else (chromosomes.shape[0], False))
     indexed = {n for n, has_index in sizes if has_index}
     if len(indexed) > 1:
         raise ValueError(f'index_a and index_b must have the same length, got {sorted(indexed)}')

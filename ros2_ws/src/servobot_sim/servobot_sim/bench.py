@@ -10,8 +10,7 @@ import time
 
 import numpy as np
 
-from . import genes as G
-from . import model as M
+from . import genes, model
 from .batch import BatchEvaluator
 
 BATCH = 4096
@@ -19,8 +18,8 @@ BATCH = 4096
 
 def random_genes(rng, n):
     """n uniformly random chromosomes (N, 2, 9, 2)."""
-    genes = rng.integers(0, G.TURN_MAX + 1, (n,) + G.GENOME_SHAPE)
-    return genes.astype(np.uint8)
+    chromosomes = rng.integers(0, genes.TURN_MAX + 1, (n,) + genes.GENOME_SHAPE)
+    return chromosomes.astype(np.uint8)
 
 
 def approach_genes(rng, n, robot, config=None, table=None, jitter=3.0):
@@ -31,46 +30,46 @@ def approach_genes(rng, n, robot, config=None, table=None, jitter=3.0):
     other approach genes walk mostly straight for random repetitions. Push cycles are random
     near-straight gaits. Used by tests (to exercise box contact) and by the benchmark.
     """
-    config = M.ArenaConfig() if config is None else config
-    table = M.load_gait_table() if table is None else table
+    config = model.ArenaConfig() if config is None else config
+    table = model.load_gait_table() if table is None else table
+    straight, turn, per_cycle = genes.TURN_STRAIGHT, genes.TURN, genes.GENES_PER_CYCLE
     x, y, heading = config.start(robot)
     bx, by = config.box_start
     h = config.half_box
-    genes = random_genes(rng, n)
+    chromosomes = random_genes(rng, n)
     for j in range(n):
         along = rng.uniform(-h, h)
         tx, ty = (bx + along, by - h - 3.0) if robot == 'a' else (bx - h - 3.0, by + along)
         want = math.degrees(math.atan2(ty - y, tx - x) - heading) + rng.normal(0.0, jitter)
-        gaits = np.arange(1, G.TURN_STRAIGHT) if want > 0 else np.arange(G.TURN_STRAIGHT + 1,
-                                                                         G.TURN_MAX + 1)
+        if want > 0:
+            gaits = np.arange(1, straight)
+        else:
+            gaits = np.arange(straight + 1, genes.TURN_MAX + 1)
         # One or two repetitions of the sharpest fitting gait: turning on the spot, nearly.
         reps = np.clip(np.round(want / table.turn[gaits]), 1, 2)
         best = int(np.argmin(np.abs(reps * table.turn[gaits] - want)))
-        gait, reps = int(gaits[best]), int(reps[best])
-        genes[j, G.APPROACH, 0] = (gait, reps)
-        straight = rng.random(G.GENES_PER_CYCLE - 1) < 0.8
-        genes[j, G.APPROACH, 1:, G.TURN] = np.where(
-            straight, G.TURN_STRAIGHT, rng.integers(G.TURN_STRAIGHT - 2, G.TURN_STRAIGHT + 3,
-                                                    G.GENES_PER_CYCLE - 1))
-        genes[j, G.PUSH, :, G.TURN] = rng.integers(G.TURN_STRAIGHT - 6, G.TURN_STRAIGHT + 7,
-                                                   G.GENES_PER_CYCLE)
-    return genes
+        chromosomes[j, genes.APPROACH, 0] = (int(gaits[best]), int(reps[best]))
+        ahead = rng.random(per_cycle - 1) < 0.8
+        drift = rng.integers(straight - 2, straight + 3, per_cycle - 1)
+        chromosomes[j, genes.APPROACH, 1:, turn] = np.where(ahead, straight, drift)
+        chromosomes[j, genes.PUSH, :, turn] = rng.integers(straight - 6, straight + 7, per_cycle)
+    return chromosomes
 
 
 def full_length_teams(evaluator, rng, n):
-    """n teams (genes_a, genes_b) that run all max_steps steps, most of them pushing the box:
-    drawn from box-approaching teams whose push cycles wander (so they stay in the arena), and
-    kept only if the kernel runs them to the end."""
+    """n teams (genes_a, genes_b) that run all max_steps steps, about a third of them pushing
+    the box: drawn from box-approaching teams, half of whose push cycles wander (so they stay
+    in the arena), and kept only if the kernel runs them to the end."""
     found_a, found_b, count = [], [], 0
     while count < n:
         m = 4 * n
         genes_a = approach_genes(rng, m, 'a', evaluator.config, evaluator.table)
         genes_b = approach_genes(rng, m, 'b', evaluator.config, evaluator.table)
-        for genes in (genes_a, genes_b):
+        for chromosomes in (genes_a, genes_b):
             wander = rng.random(m) < 0.5
-            genes[wander, G.PUSH, :, G.TURN] = rng.integers(1, G.TURN_MAX + 1,
-                                                            (int(wander.sum()),
-                                                             G.GENES_PER_CYCLE))
+            shape = (int(wander.sum()), genes.GENES_PER_CYCLE)
+            chromosomes[wander, genes.PUSH, :, genes.TURN] = rng.integers(1, genes.TURN_MAX + 1,
+                                                                          shape)
         full = evaluator.run(genes_a, genes_b).steps == evaluator.config.max_steps
         found_a.append(genes_a[full])
         found_b.append(genes_b[full])
@@ -110,13 +109,14 @@ def main(argv=None):
     rates = {}
     for batch, repeats, budget in ((BATCH, 15, 3.0), (64, 200, 1.5), (1, 2000, 1.5)):
         a, b = genes_a[:batch], genes_b[:batch]
-        rates[batch] = _best_rate(lambda: evaluator.evaluate_team(a, b), batch, repeats, budget)
+        rates[batch] = _best_rate(lambda a=a, b=b: evaluator.evaluate_team(a, b), batch,
+                                  repeats, budget)
 
     n_ref = max(1, min(args.reference_trials, BATCH))
     picks = np.linspace(0, BATCH - 1, n_ref).astype(int)
     t0 = time.perf_counter()
     for i in picks:
-        trial = M.run_trial(genes_a[i], genes_b[i], config=evaluator.config,
+        trial = model.run_trial(genes_a[i], genes_b[i], config=evaluator.config,
                             table=evaluator.table)
         assert trial.steps == max_steps and trial.fitness == result.fitness[i]
     reference = n_ref / (time.perf_counter() - t0)

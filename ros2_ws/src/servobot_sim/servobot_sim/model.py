@@ -13,11 +13,11 @@ import math
 import numpy as np
 import yaml
 
-from . import genes as G
+from . import genes
 from .resources import config_file
 
 ROBOTS = ('a', 'b')
-GAITS = G.TURN_MAX            # gaits in a table; gait 0 (stand still) is implicit
+GAITS = genes.TURN_MAX            # gaits in a table; gait 0 (stand still) is implicit
 STAGE_APPROACH = 1
 STAGE_TEAM = 2
 MAX_STEPS_LIMIT = 100000
@@ -220,7 +220,7 @@ class GaitTable:
                 and np.array_equal(self.turn, other.turn))
 
     def __repr__(self):
-        return f'GaitTable(source={self.source!r}, straight={self.distance[G.TURN_STRAIGHT]})'
+        return f'GaitTable(source={self.source!r}, straight={self.distance[genes.TURN_STRAIGHT]})'
 
 
 def _check_row(distance, turn, field):
@@ -472,7 +472,7 @@ class Robot:
         self.x, self.y = float(pose[0]), float(pose[1])
         self.hx, self.hy = heading_vector(pose[2])
         self.endurance = 0       # E: consecutive unaided pushes
-        self.gait = G.TURN_STAND_STILL  # gait of the last step
+        self.gait = genes.TURN_STAND_STILL  # gait of the last step
         self.box_contact = False  # touched the box in the last step (pushed, or moved by it)
         self.pushing = False     # pushed the box in the last step
         self.pushes = 0          # steps in which it pushed, this trial
@@ -485,7 +485,7 @@ class Robot:
 
     @property
     def cycle(self):
-        return self.controller.cycle if self.controller is not None else G.APPROACH
+        return self.controller.cycle if self.controller is not None else genes.APPROACH
 
     def snapshot(self):
         c = self.controller
@@ -575,7 +575,8 @@ class ArenaModel:
             if given[name] is not None:
                 if name not in present:
                     raise ValueError(f'genes_{name}: robot {name} is absent in this trial')
-                controller = G.CycleController(G.validate_genes(given[name], f'genes_{name}'))
+                checked = genes.validate_genes(given[name], f'genes_{name}')
+                controller = genes.CycleController(checked)
             self.robots[name] = Robot(name, name in present, self.config.start(name),
                                       controller)
         self.reset()
@@ -701,7 +702,7 @@ class ArenaModel:
             if r.controller is not None:
                 raise ValueError(f'gaits[{name}]: robot {name} runs its genes; gait commands '
                                  f'drive only a robot without genes')
-            commands[name] = G.check_turn(gait, f'gaits[{name}]')
+            commands[name] = genes.check_turn(gait, f'gaits[{name}]')
         return commands
 
     def fitness(self):

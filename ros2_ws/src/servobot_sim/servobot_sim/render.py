@@ -73,8 +73,7 @@ def _track_from_result(result, config):
 
 
 def _figure(track: Track, title: Optional[str]):
-    import matplotlib
-    matplotlib.use('Agg')
+    # a bare Figure (no pyplot) renders off-screen and leaves the caller's backend alone
     from matplotlib.figure import Figure
     from matplotlib.patches import Rectangle
 

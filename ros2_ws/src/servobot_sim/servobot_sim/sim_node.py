@@ -285,6 +285,7 @@ class SimNode(Node):
         s = self._settings
         self._team = team
         self._commands = {'a': None, 'b': None}
+        self._warned = set()  # warn again about ignored commands in each new trial
         if team is not None:
             self._model = arena.ArenaModel(s.config, s.table, team.genes_a, team.genes_b,
                                        team.stage)

@@ -185,15 +185,17 @@ def sim():
     """One sim process for the module, at rate 200; each test starts from clear_team."""
     log = tempfile.NamedTemporaryFile('w+', prefix='sim-node-', suffix='.log')
     proc = start_sim(log, '--ros-args', '-p', 'rate:=200.0')
-    peer = Peer()
+    peer = None
     try:
+        peer = Peer()
         peer.spin_until(lambda: proc.poll() is not None or peer.reset.service_is_ready(),
                         STARTUP, 'the sim node')
         assert proc.poll() is None, _tail(log)
         peer.log = log
         yield peer
     finally:
-        peer.close()
+        if peer is not None:
+            peer.close()
         code = stop(proc)
         text = _tail(log)
         log.close()
@@ -605,8 +607,9 @@ def test_team_file_at_start_in_a_namespace_and_clean_sigint(tmp_path):
         # shortens the running timer's period at once
         proc = start_sim(log, '--team', str(path), '--ros-args', '-r', '__ns:=/second',
                          '-p', 'rate:=0.02')
-        peer = Peer(namespace='/second')
+        peer = None
         try:
+            peer = Peer(namespace='/second')
             _wait_first_state(peer, proc, log)
             peer.spin_for(0.5)
             assert peer.states[-1].step == 0
@@ -614,7 +617,8 @@ def test_team_file_at_start_in_a_namespace_and_clean_sigint(tmp_path):
             state = finished_run(peer)
             assert state.fitness == BatchEvaluator().evaluate_team(genes[0], genes[1])[0]
         finally:
-            peer.close()
+            if peer is not None:
+                peer.close()
             code = stop(proc)
         text = _tail(log)
     assert code == 0, text
