@@ -7,7 +7,7 @@ scheme: pal                 # pal | pal-sampled | cca | single | random
 population_size: 64         # k
 stage1:
   generations: 200          # approach cycles, each robot alone
-  push_cycle: stand         # stand | approach | random: the lone robot's push cycle
+  push_cycle: approach      # stand | approach | random: the lone robot's push cycle
 stage2:
   generations: 5000         # push cycles, team fitness; generations 0..5000 are evaluated
 pal:
@@ -18,7 +18,7 @@ ga:
   selection: sus            # sus | roulette
   crossover: two_point      # one_point | two_point | uniform
   crossover_rate: 0.7
-  mutation_rate: 0.01       # per evolving bit
+  mutation_rate: 0.02       # per evolving bit
   elitism: 1
 output:
   checkpoint_every: 100     # generations; 0: only at the end or on Ctrl-C

@@ -90,16 +90,24 @@ def main(argv=None):
         base = cli.config_from(args)
     except ValueError as exc:
         return cli.fail(prog, str(exc))
+    if args.ray:
+        try:
+            import ray  # noqa: F401 - optional extra, checked before any work
+        except ImportError:
+            return cli.fail(prog, '--ray needs the optional ray package: pip install ray')
     output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
         'compare-' + datetime.datetime.now().strftime('%Y%m%d-%H%M%S'))
-    output.mkdir(parents=True, exist_ok=True)
     jobs = []
-    for scheme in schemes:
-        for i in range(args.seeds):
-            seed = (base['seed'] + i) % (config_mod.SEED_MAX + 1)
-            cfg = config_mod.validate(dict(base, scheme=scheme, seed=seed))
-            jobs.append({'name': f'{scheme}-seed{seed}', 'config': cfg,
-                         'output': str(output / 'runs' / f'{scheme}-seed{seed}')})
+    try:
+        for scheme in schemes:
+            for i in range(args.seeds):
+                seed = (base['seed'] + i) % (config_mod.SEED_MAX + 1)
+                cfg = config_mod.validate(dict(base, scheme=scheme, seed=seed))
+                jobs.append({'name': f'{scheme}-seed{seed}', 'config': cfg,
+                             'output': str(output / 'runs' / f'{scheme}-seed{seed}')})
+    except ValueError as exc:
+        return cli.fail(prog, f'scheme {scheme}: {exc}')
+    output.mkdir(parents=True, exist_ok=True)
     with open(output / 'compare.yaml', 'w') as f:
         yaml.safe_dump({'schemes': schemes, 'seeds': args.seeds,
                         'config': config_mod.nest(base)}, f, sort_keys=False)

@@ -116,7 +116,8 @@ def flatten(data, source='config'):
     if data is None:
         return {}
     if not isinstance(data, dict):
-        raise ValueError(f'{source}: a config must be a mapping of keys, got {type(data).__name__}')
+        raise ValueError(f'{source}: a config must be a mapping of keys, '
+                         f'got {type(data).__name__}')
     flat = {}
     sections = {k.split('.')[0] for k in SCHEMA if '.' in k}
 

@@ -374,7 +374,9 @@ class Evolution:
         output = pathlib.Path(output)
         path = output / CHECKPOINT
         if not path.exists():
-            raise RunError(f'{output} has no {CHECKPOINT}: nothing to resume')
+            hint = (' (it stopped before its first checkpoint: start it again with another '
+                    '--output)' if (output / 'generations.csv').exists() else '')
+            raise RunError(f'{output} has no {CHECKPOINT}: nothing to resume{hint}')
         try:
             with np.load(path) as data:
                 arrays = {name: data[name] for name in data.files}

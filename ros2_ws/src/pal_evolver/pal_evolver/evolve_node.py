@@ -200,9 +200,13 @@ def __getattr__(name):
 
 
 def main(argv=None):
-    from rclpy.utilities import remove_ros_args
     argv = list(sys.argv if argv is None else argv)
-    args = cli.evolve_parser().parse_args(remove_ros_args(argv)[1:])
+    try:
+        from rclpy.utilities import remove_ros_args
+        plain = remove_ros_args(argv)
+    except ImportError:   # no ROS here: --help and --no-ros still work
+        plain = argv
+    args = cli.evolve_parser().parse_args(plain[1:])
     if args.no_ros:
         return cli.run_plain(args)
 

@@ -30,7 +30,8 @@ def parser():
     cli.add_config_flags(p)
     p.add_argument('--runs', type=int, default=5, help='independent runs (default 5)')
     p.add_argument('--jobs', type=int, default=None,
-                   help='runs at a time (default: the number of cores)')
+                   help='runs at a time (default: all of them, sharing the cores, so no core '
+                   'idles while the last run finishes)')
     p.add_argument('--output', metavar='DIR',
                    help='output folder (default runs/replicate-<time>/)')
     p.add_argument('--resume', metavar='DIR', help='continue an interrupted replicate')
@@ -101,7 +102,7 @@ def main(argv=None):
     except ValueError as exc:
         return cli.fail(prog, str(exc))
     jobs = jobs_for(config, runs, output)
-    processes = args.jobs or cli.cpu_count()
+    processes = args.jobs or len(jobs)
     progress = MultiProgress(jobs, config['stage2.generations'] + 1,
                              enabled=False if args.quiet else None)
     results = run_local(jobs, processes, progress)

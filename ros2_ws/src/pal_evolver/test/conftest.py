@@ -1,5 +1,4 @@
 """Shared test helpers: a stand-in evaluator for the GA-only unit tests (never shipped)."""
-import numpy as np
 import pytest
 
 from pal_evolver import cga
@@ -39,20 +38,7 @@ class FakeEvaluator:
         return 250.0 * self._share(genes, 0)
 
 
+
 @pytest.fixture
 def fake_evaluator():
     return FakeEvaluator()
-
-
-def small_config(**overrides):
-    from pal_evolver import config
-    cfg = config.default_config()
-    cfg.update({'population_size': 8, 'stage1.generations': 3, 'stage2.generations': 12,
-                'pal.period': 4, 'pal.sample_size': 3, 'output.checkpoint_every': 5})
-    cfg.update(overrides)
-    return config.validate(cfg)
-
-
-@pytest.fixture
-def small():
-    return small_config

@@ -11,7 +11,7 @@ from pal_evolver import bench, compare, replicate
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 LIB = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver'
 TINY = ['--population', '6', '--stage1-generations', '3', '--generations', '60',
-        '--period', '5', '--quiet']
+        '--period', '5', '--sample-size', '3', '--quiet']
 
 
 def test_replicate_writes_table_figure_and_verdict(tmp_path, capsys):
@@ -57,7 +57,6 @@ def test_compare_runs_every_scheme_on_the_same_seeds(tmp_path, capsys):
 
 
 def test_compare_without_ray_says_how_to_get_it(tmp_path):
-    pytest.importorskip('numpy')
     try:
         import ray  # noqa: F401
         pytest.skip('ray is installed here')
@@ -68,11 +67,13 @@ def test_compare_without_ray_says_how_to_get_it(tmp_path):
                             timeout=60, env=os.environ.copy())
     assert result.returncode == 2 and 'pip install ray' in result.stderr
     assert len(result.stderr.strip().splitlines()) == 1
+    assert not (tmp_path / 'c').exists()            # refused before anything ran
 
 
 @pytest.mark.parametrize('args, match', [
     (['--schemes', 'pal,ccaa'], "'ccaa' is not one of"),
     (['--set', 'ga.elitism=-1'], 'ga.elitism = -1 is out of range'),
+    (['--population', '6'], 'scheme pal-sampled: pal.sample_size = 10 is out of range 1..6'),
 ])
 def test_compare_bad_arguments_exit_2(tmp_path, args, match, capsys):
     assert compare.main([*args, '--output', str(tmp_path / 'c')]) == 2

@@ -125,8 +125,7 @@ class StampBridge(Node):
         self.frame_pub = self.create_publisher(ActivationFrame, 'activation_frame',
                                                QoSProfile(depth=100))
         self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_timer(1.0, self._publish_diagnostics)
-        self.create_timer(0.1, self._log_stops)
+        self.create_timer(1.0, self._publish_diagnostics)   # few wakeups: the GIL stays free
 
         if getattr(options, 'gait', None) is not None:
             self.commander.run_gait(options.gait, options.repetitions, time.monotonic())
@@ -143,7 +142,7 @@ class StampBridge(Node):
     def _reject(self, topic, exc):
         self.rejected += 1
         self.last_rejection = f'{topic}: {exc}'
-        self.get_logger().warn(f'rejected {topic}, not sent: {exc}')
+        self.get_logger().warning(f'rejected {topic}, not sent: {exc}')
 
     def _on_gait_command(self, msg):
         try:
@@ -202,7 +201,7 @@ class StampBridge(Node):
     def _log_stops(self):
         if self.commander.stops != self._stops_logged:
             self._stops_logged = self.commander.stops
-            self.get_logger().warn(f'standing still: {self.commander.last_stop_reason}')
+            self.get_logger().warning(f'standing still: {self.commander.last_stop_reason}')
 
     # --- from the serial thread
     def _on_frame_sent(self, frame, t_sent):
@@ -221,10 +220,13 @@ class StampBridge(Node):
         if not self.context.ok():   # after Ctrl-C rosout is gone; the console is not
             print(f'[{level.upper()}] [stamp_bridge]: {message}', file=sys.stderr)
             return
-        log = self.get_logger()
-        (log.warn if level == 'warn' else log.info)(message)
+        if level == 'warn':   # one call site per severity: rclpy requires it
+            self.get_logger().warning(message)
+        else:
+            self.get_logger().info(message)
 
     def _publish_diagnostics(self):
+        self._log_stops()
         stats = self.link.stats()
         state = stats['link_state']
         recent = 0 <= stats['last_error_age'] < ERROR_RECENT

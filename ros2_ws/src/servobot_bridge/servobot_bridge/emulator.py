@@ -185,6 +185,11 @@ class StampEmulator:
             self._serout(protocol.ready_byte(flags))
             flags = 0
             received = self._serin()
+            while received is not None and received[0].seq == last_seq:
+                # a resend of the activation it holds: not run again, and it does not use up
+                # the window, which the PC's next frame may still need
+                self.counts['repeats'] += 1
+                received = self._serin()
             if not self.plugged:
                 continue
             if received is None:
@@ -199,17 +204,14 @@ class StampEmulator:
             else:
                 frame, t_sync, t_done = received
                 lost = 0
-                if frame.seq == last_seq:
-                    self.counts['repeats'] += 1   # a resend of the activation it holds
-                else:
-                    last_seq, self.servos = frame.seq, frame.servos
-                    with self._changed:
-                        executed = Executed(len(self.frames), frame.seq, frame.servos, t_sync,
-                                            t_done)
-                        self.frames.append(executed)
-                        self._changed.notify_all()
-                    if self._log is not None:
-                        self._record('frame', **asdict(executed), bits=bits_of(frame.servos))
+                last_seq, self.servos = frame.seq, frame.servos
+                with self._changed:
+                    executed = Executed(len(self.frames), frame.seq, frame.servos, t_sync,
+                                        t_done)
+                    self.frames.append(executed)
+                    self._changed.notify_all()
+                if self._log is not None:
+                    self._record('frame', **asdict(executed), bits=bits_of(frame.servos))
             if lost >= self.lost_limit:
                 last_seq = protocol.NO_SEQ        # whatever comes next is a new activation
                 if self.servos != self.stand_still:

@@ -11,6 +11,7 @@ resume where they were.
 import collections
 import os
 import select
+import sys
 import threading
 import time
 
@@ -102,7 +103,13 @@ class StampLink:
 
     def _event(self, level, message):
         if self.on_event is not None:
-            self.on_event(level, message)
+            self._callback(self.on_event, level, message)
+
+    def _callback(self, function, *args):
+        try:
+            function(*args)
+        except Exception as exc:  # noqa: BLE001 - a callback's bug must not stop the clock
+            print(f'stamp_link: callback {function.__name__} failed: {exc!r}', file=sys.stderr)
 
     # --- the thread
     def _run(self):
@@ -217,7 +224,7 @@ class StampLink:
             self._count('frames_sent')
             self._state('up')
             if self.on_frame is not None:
-                self.on_frame(frame, t_sent)
+                self._callback(self.on_frame, frame, t_sent)
             return
         self._count('retries')
         if flags & protocol.READY_BOOT:

@@ -9,9 +9,11 @@ The Stamp has no receive buffer, so the Stamp leads every exchange. Each pulse:
 ACK carries the sequence number of the last frame the Stamp executed, so the PC knows exactly
 whether its frame was taken: it sends the next frame only after an ACK of the previous one, and
 otherwise sends the same frame again. The Stamp ignores a frame whose seq equals the last one it
-executed (it already holds that activation), so a resend can never run a frame twice: every frame
-is executed once, in order. READY flags: BOOT (first status after a reset; its ACK means
-nothing), MISSED (the last listen window got no good frame), REJECTED (it got a corrupted one).
+executed (it already holds that activation) and goes on listening, so a resend can never run a
+frame twice, nor use up the window that the PC's next frame needs (which would leave the PC one
+status behind for good): every frame is executed once, in order, one per pulse.
+READY flags: BOOT (first status after a reset; its ACK means nothing), MISSED (the last listen
+window got no good frame), REJECTED (it got a corrupted one).
 
 Frame: SYNC = 0xE5, D1 = seq (0..62; 63 = NO_SEQ, "none held", is only ever an ACK),
 D2 = servo bits 11..6, D3 = servo bits 5..0, D4 = (D1 + 3*D2 + 5*D3 + 0x2B) & 0x7F. Data bytes

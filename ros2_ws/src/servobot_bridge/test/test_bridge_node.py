@@ -304,18 +304,20 @@ def test_latched_team_then_ctrl_c_stands_still(tmp_path, table):
     proc = None
     try:
         a = chromosome_msg([(26, 31)], robot=Chromosome.ROBOT_A)
-        b = chromosome_msg([(6, 31)], robot=Chromosome.ROBOT_B)
+        b = chromosome_msg([(16, 31)], robot=Chromosome.ROBOT_B)
         harness.team.publish(team_msg(a, b))     # before the bridge exists
         proc = start_bridge(emulator.link, log, '--robot', 'b', '--command-timeout', '30')
-        walk_b = set(table.cycle(6))
-        assert harness.spin_until(lambda: any(f.servos in walk_b and f.servos
-                                              != table.stand_still for f in emulator.frames),
-                                  15.0), 'robot b runs its chromosome from the latched team'
-        assert emulator.wait_frames(len(emulator.frames) + 10, 5.0)
+        cycle_b = ' %s ' % ' '.join(map(str, table.cycle(16)))  # robot a's gait 26 never has it
+
+        def ran_b():
+            return cycle_b in ' %s ' % ' '.join(str(f.servos) for f in emulator.frames)
+        assert harness.spin_until(ran_b, 15.0), 'robot b runs its chromosome from the team'
+        swing = table.cycle(16)[2]    # pulses 2..11: far from the cycle's rest pose
+        assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
         proc.send_signal(signal.SIGINT)
         assert proc.wait(10) == 0
         assert emulator.frames[-1].servos == table.stand_still
-        assert emulator.frames[-2].servos in walk_b
+        assert emulator.frames[-2].servos in set(table.cycle(16)) - {table.stand_still}
         assert 'sent a stand-still frame' in (tmp_path / 'bridge.log').read_text()
     finally:
         if proc is not None:

@@ -177,13 +177,46 @@ def test_stop_sends_a_stand_still_frame(emulator, table):
     commander = Commander(table)
     commander.run_gait(16, 31, time.monotonic())
     link, _ = run_link(emulator, table, commander)
-    assert emulator.wait_frames(10, 5.0)
+    swing = table.cycle(16)[2]    # pulses 2..11: far from the cycle's rest pose
+    assert emulator.wait_frames(35, 5.0)
+    deadline = time.monotonic() + 5.0
+    while emulator.frames[-1].servos != swing and time.monotonic() < deadline:
+        time.sleep(0.002)
     link.stop()
     n = len(emulator.frames)
-    assert emulator.frames[-1].servos == table.stand_still
-    assert emulator.frames[-2].servos != table.stand_still, 'it was walking until stop()'
+    servos = servos_of(emulator)
+    assert servos[-1] == table.stand_still
+    assert servos[:-1] == (list(table.cycle(16)) * 31)[:n - 1], 'it was walking until stop()'
+    assert servos[-2] != table.stand_still
+    assert link.final_stand_still_sent
     time.sleep(0.1)
     assert len(emulator.frames) == n, 'nothing is sent after stop()'
+
+
+def test_a_late_frame_does_not_leave_the_link_a_status_behind(emulator, table):
+    """One stall of the PC past the Stamp's window: one slow pulse, then full rate again."""
+    commander = Commander(table)
+    commander.run_gait(16, 31, time.monotonic())
+    link, _ = run_link(emulator, table, commander)
+    sleep_until, calls = link._sleep_until, [0]
+
+    def stall_once(deadline):
+        calls[0] += 1
+        if calls[0] == 30:
+            time.sleep(protocol.LISTEN_MS / 1000 + 0.02)   # the frame lands a window late
+        sleep_until(deadline)
+    link._sleep_until = stall_once
+    try:
+        assert emulator.wait_frames(150, 10.0)
+    finally:
+        link.stop()
+    executed = servos_of(emulator)[:150]
+    assert executed == (list(table.cycle(16)) * 31)[:150], 'once each, in order'
+    periods = [b.t_sync - a.t_sync for a, b in zip(emulator.frames[60:149],
+                                                    emulator.frames[61:150])]
+    slow = [p for p in periods if p > 1.5 * protocol.PULSE_PERIOD]
+    # a link left one status behind makes every pulse two long; a busy host only a few
+    assert len(slow) < len(periods) / 3, f'{len(slow)} of {len(periods)} pulses were slow'
 
 
 def test_link_survives_garbage_on_both_lines(emulator, table):

@@ -9,6 +9,7 @@ start to end in one thread, so results are bit-identical for any batch size or t
 import dataclasses
 import hashlib
 import inspect
+import types
 
 import numba
 import numpy as np
@@ -32,14 +33,23 @@ _SOURCES.append(repr((genes.GENES_PER_CYCLE, genes.CYCLES, genes.TURN, genes.REP
                       model.STAGE_APPROACH)))
 _SALT = int(hashlib.sha256('\0'.join(_SOURCES).encode()).hexdigest()[:15], 16)
 
-_move = numba.njit(model.move)
-_robots_collide = numba.njit(model.robots_collide)
-_box_entry = numba.njit(model.box_entry)
-_push_box = numba.njit(model.push_box)
-_place_pusher = numba.njit(model.place_pusher)
-_put_back = numba.njit(model.put_back)
-_outside = numba.njit(model.outside)
-_trial_fitness = numba.njit(model.trial_fitness)
+
+def _compile(function, **calls):
+    """numba.njit of a model.py helper, the helpers it calls bound to their compiled forms (a
+    jitted function cannot call model.py's plain ones)."""
+    namespace = dict(function.__globals__, **calls)
+    bound = types.FunctionType(function.__code__, namespace, function.__name__,
+                               function.__defaults__, function.__closure__)
+    return numba.njit(bound)
+
+
+_move = _compile(model.move)
+_outside = _compile(model.outside)
+_trial_fitness = _compile(model.trial_fitness)
+_resolve_contact = _compile(
+    model.resolve_contact, box_entry=_compile(model.box_entry), push_box=_compile(model.push_box),
+    place_pusher=_compile(model.place_pusher), put_back=_compile(model.put_back),
+    robots_collide=_compile(model.robots_collide))
 
 
 def _make_expand(salt):
@@ -114,47 +124,26 @@ def _make_trial(salt):
                     if pos_b == n:
                         pos_b = 0
                 dxb, dyb, hxb, hyb = _move(distance[g], cos_half[g], sin_half[g], hxb, hyb)
-            if present_a and present_b:
-                if _robots_collide(xa, ya, dxa, dya, xb, yb, dxb, dyb, min_d2):
-                    dxa = dya = dxb = dyb = 0.0
-            lo_x = box_x - h
-            hi_x = box_x + h
-            lo_y = box_y - h
-            hi_y = box_y + h
-            axis_a, sign_a, force_a = -1, 0, 0.0
-            axis_b, sign_b, force_b = -1, 0, 0.0
-            if present_a:
-                axis_a, sign_a, force_a = _box_entry(xa, ya, dxa, dya, lo_x, hi_x, lo_y, hi_y)
-            if present_b:
-                axis_b, sign_b, force_b = _box_entry(xb, yb, dxb, dyb, lo_x, hi_x, lo_y, hi_y)
-            if axis_a == -1 and axis_b == -1:
-                # No push (the common case): the box stays, so nothing can land inside it.
-                xa = xa + dxa
-                ya = ya + dya
-                xb = xb + dxb
-                yb = yb + dyb
+            (box_x1, box_y1, xa, ya, pushed_a, moved_a,
+             xb, yb, pushed_b, moved_b) = _resolve_contact(
+                xa, ya, dxa, dya, sa, present_a, xb, yb, dxb, dyb, sb, present_b, box_x, box_y,
+                h, min_d2)
+            steps += 1
+            if not (pushed_a or pushed_b):
+                # No push (the common case): the box stays and nobody was put back.
                 ea, sa, eb, sb = 0, 1.0, 0, 1.0
-                steps += 1
                 if present_a and _outside(xa, ya, size):
                     break
                 if present_b and _outside(xb, yb, size):
                     break
                 continue
-            mx, my = _push_box(axis_a, sign_a, force_a, sa, axis_b, sign_b, force_b, sb)
-            box_x = box_x + mx
-            box_y = box_y + my
-            lo_x = box_x - h
-            hi_x = box_x + h
-            lo_y = box_y - h
-            hi_y = box_y + h
-            joint = axis_a != -1 and axis_b != -1
+            box_x = box_x1
+            box_y = box_y1
+            joint = pushed_a and pushed_b
             if joint:
                 joints += 1
             if present_a:
-                x = xa + dxa
-                y = ya + dya
-                if axis_a != -1:
-                    x, y = _place_pusher(x, y, axis_a, sign_a, lo_x, hi_x, lo_y, hi_y)
+                if pushed_a:
                     pushes_a += 1
                     if joint:
                         ea, sa = 0, 1.0
@@ -162,14 +151,10 @@ def _make_trial(salt):
                         ea, sa = ea + 1, sa * 0.5
                 else:
                     ea, sa = 0, 1.0
-                xa, ya, moved = _put_back(x, y, lo_x, hi_x, lo_y, hi_y)
-                if (moved or axis_a != -1) and ca == 0:
+                if (moved_a or pushed_a) and ca == 0:
                     pend_a = True
             if present_b:
-                x = xb + dxb
-                y = yb + dyb
-                if axis_b != -1:
-                    x, y = _place_pusher(x, y, axis_b, sign_b, lo_x, hi_x, lo_y, hi_y)
+                if pushed_b:
                     pushes_b += 1
                     if joint:
                         eb, sb = 0, 1.0
@@ -177,10 +162,8 @@ def _make_trial(salt):
                         eb, sb = eb + 1, sb * 0.5
                 else:
                     eb, sb = 0, 1.0
-                xb, yb, moved = _put_back(x, y, lo_x, hi_x, lo_y, hi_y)
-                if (moved or axis_b != -1) and cb == 0:
+                if (moved_b or pushed_b) and cb == 0:
                     pend_b = True
-            steps += 1
             if _outside(box_x, box_y, size):
                 break
             if present_a and _outside(xa, ya, size):

@@ -276,14 +276,15 @@ def move(distance, cos_half, sin_half, hx, hy):
             ux * cos_half - uy * sin_half, ux * sin_half + uy * cos_half)
 
 
-def robots_collide(xa, ya, dxa, dya, xb, yb, dxb, dyb, min_d2):
-    """True if the moves bring the two centres closer than the diameter (min_d2 = d^2).
+def robots_collide(xa, ya, xa1, ya1, xb, yb, xb1, yb1, min_d2):
+    """True if the step from (xa, ya), (xb, yb) to (xa1, ya1), (xb1, yb1) leaves the two centres
+    closer than the diameter (min_d2 = d^2).
 
-    A pair that already overlaps (only possible after the box moved a robot) may still move
-    apart: the moves are refused only if they also bring the centres closer.
+    A pair that already overlaps (only possible if placed so) may still move apart: the step is
+    refused only if it also brings the centres closer.
     """
-    ex = (xa + dxa) - (xb + dxb)
-    ey = (ya + dya) - (yb + dyb)
+    ex = xa1 - xb1
+    ey = ya1 - yb1
     new2 = ex * ex + ey * ey
     if new2 >= min_d2:
         return False
@@ -428,6 +429,60 @@ def put_back(x, y, lo_x, hi_x, lo_y, hi_y):
     return x, hi_y, True
 
 
+def resolve_contact(xa, ya, dxa, dya, scale_a, present_a, xb, yb, dxb, dyb, scale_b, present_b,
+                    box_x, box_y, h, min_d2):
+    """One step of both robots against the box and each other, from their start positions,
+    displacements and 2^-E.
+
+    The step is first resolved as if the robots could not touch each other: box entries (the
+    box as it was at the start), the push, pushers placed on the moved faces, robots left
+    inside the box put back. The robot-robot rule then judges the final positions (a pusher's
+    walked end lies inside the box): if refused, both translations are cancelled, so nobody
+    enters the box and it stays. An absent robot neither moves nor blocks.
+    Returns (box_x, box_y, xa, ya, pushed_a, moved_a, xb, yb, pushed_b, moved_b); moved: put
+    back by the box.
+    """
+    lo_x = box_x - h
+    hi_x = box_x + h
+    lo_y = box_y - h
+    hi_y = box_y + h
+    axis_a, sign_a, force_a = AXIS_NONE, 0, 0.0
+    axis_b, sign_b, force_b = AXIS_NONE, 0, 0.0
+    if present_a:
+        axis_a, sign_a, force_a = box_entry(xa, ya, dxa, dya, lo_x, hi_x, lo_y, hi_y)
+    if present_b:
+        axis_b, sign_b, force_b = box_entry(xb, yb, dxb, dyb, lo_x, hi_x, lo_y, hi_y)
+    xa1 = xa + dxa
+    ya1 = ya + dya
+    xb1 = xb + dxb
+    yb1 = yb + dyb
+    box_x1 = box_x
+    box_y1 = box_y
+    moved_a = False
+    moved_b = False
+    # Only a push moves the box, so only then can it land on a robot.
+    if axis_a != AXIS_NONE or axis_b != AXIS_NONE:
+        mx, my = push_box(axis_a, sign_a, force_a, scale_a, axis_b, sign_b, force_b, scale_b)
+        box_x1 = box_x + mx
+        box_y1 = box_y + my
+        lo_x = box_x1 - h
+        hi_x = box_x1 + h
+        lo_y = box_y1 - h
+        hi_y = box_y1 + h
+        if present_a:
+            if axis_a != AXIS_NONE:
+                xa1, ya1 = place_pusher(xa1, ya1, axis_a, sign_a, lo_x, hi_x, lo_y, hi_y)
+            xa1, ya1, moved_a = put_back(xa1, ya1, lo_x, hi_x, lo_y, hi_y)
+        if present_b:
+            if axis_b != AXIS_NONE:
+                xb1, yb1 = place_pusher(xb1, yb1, axis_b, sign_b, lo_x, hi_x, lo_y, hi_y)
+            xb1, yb1, moved_b = put_back(xb1, yb1, lo_x, hi_x, lo_y, hi_y)
+    if present_a and present_b and robots_collide(xa, ya, xa1, ya1, xb, yb, xb1, yb1, min_d2):
+        return box_x, box_y, xa, ya, False, False, xb, yb, False, False
+    return (box_x1, box_y1, xa1, ya1, axis_a != AXIS_NONE, moved_a,
+            xb1, yb1, axis_b != AXIS_NONE, moved_b)
+
+
 def outside(x, y, size):
     """True if (x, y) has left the arena [0, size]^2."""
     return x < 0.0 or x > size or y < 0.0 or y > size
@@ -452,8 +507,8 @@ def trial_fitness(box_x, box_y, stage, scorer, size, start_x, start_y):
 
 
 # Functions numba compiles for the kernel; batch.py keys its compiled cache on their source.
-KERNEL_HELPERS = (move, robots_collide, box_entry, push_box, place_pusher, put_back, outside,
-                  trial_fitness)
+KERNEL_HELPERS = (move, robots_collide, box_entry, push_box, place_pusher, put_back,
+                  resolve_contact, outside, trial_fitness)
 
 
 # --------------------------------------------------------------------------------------------
@@ -632,56 +687,33 @@ class ArenaModel:
             raise RuntimeError('the trial has finished; reset() to run another')
         commands = self._commands(gaits)
         cfg, table = self.config, self.table
-        h = cfg.half_box
         active = [r for r in self.robots.values() if r.present]
-        moves = {}
+        moves = {name: (0.0, 0.0) for name in ROBOTS}
         for r in active:
             g = r.controller.next_gait() if r.controller is not None else commands.get(r.name, 0)
             r.gait = g
             distance, cos_half, sin_half = table.motion[g]
             dx, dy, r.hx, r.hy = move(distance, cos_half, sin_half, r.hx, r.hy)
-            moves[r.name] = [dx, dy]
+            moves[r.name] = (dx, dy)
         a, b = self.a, self.b
-        if a.present and b.present:
-            ma, mb = moves['a'], moves['b']
-            if robots_collide(a.x, a.y, ma[0], ma[1], b.x, b.y, mb[0], mb[1],
-                              cfg.robot_diameter * cfg.robot_diameter):
-                ma[0] = ma[1] = mb[0] = mb[1] = 0.0
-        # Contact with the box as it was at the start of the step.
-        lo_x, hi_x = self.box_x - h, self.box_x + h
-        lo_y, hi_y = self.box_y - h, self.box_y + h
-        entry = {name: (AXIS_NONE, 0, 0.0) for name in ROBOTS}
-        for r in active:
-            dx, dy = moves[r.name]
-            entry[r.name] = box_entry(r.x, r.y, dx, dy, lo_x, hi_x, lo_y, hi_y)
-        (axis_a, sign_a, force_a), (axis_b, sign_b, force_b) = entry['a'], entry['b']
-        # Only a push moves the box, so only then can it land on a robot.
-        pushed = axis_a != AXIS_NONE or axis_b != AXIS_NONE
-        if pushed:
-            mx, my = push_box(axis_a, sign_a, force_a, math.ldexp(1.0, -a.endurance),
-                              axis_b, sign_b, force_b, math.ldexp(1.0, -b.endurance))
-            self.box_x = self.box_x + mx
-            self.box_y = self.box_y + my
-            lo_x, hi_x = self.box_x - h, self.box_x + h
-            lo_y, hi_y = self.box_y - h, self.box_y + h
-        joint = axis_a != AXIS_NONE and axis_b != AXIS_NONE
+        (self.box_x, self.box_y, xa, ya, pushed_a, moved_a, xb, yb, pushed_b,
+         moved_b) = resolve_contact(
+            a.x, a.y, *moves['a'], math.ldexp(1.0, -a.endurance), a.present,
+            b.x, b.y, *moves['b'], math.ldexp(1.0, -b.endurance), b.present,
+            self.box_x, self.box_y, cfg.half_box, cfg.robot_diameter * cfg.robot_diameter)
+        joint = pushed_a and pushed_b
         if joint:
             self.joint_pushes += 1
-        for r in active:
-            dx, dy = moves[r.name]
-            axis, sign, _ = entry[r.name]
-            x, y = r.x + dx, r.y + dy
-            moved = False
-            if pushed:
-                if axis != AXIS_NONE:
-                    x, y = place_pusher(x, y, axis, sign, lo_x, hi_x, lo_y, hi_y)
-                x, y, moved = put_back(x, y, lo_x, hi_x, lo_y, hi_y)
+        for r, x, y, pushing, moved in ((a, xa, ya, pushed_a, moved_a),
+                                        (b, xb, yb, pushed_b, moved_b)):
+            if not r.present:
+                continue
             r.x, r.y = x, y
-            r.pushing = axis != AXIS_NONE
-            r.box_contact = r.pushing or moved
-            if r.pushing:
+            r.pushing = pushing
+            r.box_contact = pushing or moved
+            if pushing:
                 r.pushes += 1
-            r.endurance = r.endurance + 1 if r.pushing and not joint else 0
+            r.endurance = r.endurance + 1 if pushing and not joint else 0
             if r.box_contact and r.controller is not None:
                 r.controller.touch_box()
         self.steps += 1
