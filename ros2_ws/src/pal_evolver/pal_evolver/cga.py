@@ -11,8 +11,14 @@ push bits only, so an operator can never change a bit outside the mask. No rclpy
 """
 import numpy as np
 
-from servobot_sim.genes import APPROACH, CYCLES, GENES_PER_CYCLE, GENOME_SHAPE, PUSH, \
-    validate_genes
+from servobot_sim.genes import (
+    APPROACH,
+    CYCLES,
+    GENES_PER_CYCLE,
+    GENOME_SHAPE,
+    PUSH,
+    validate_genes,
+)
 
 BITS_PER_NUMBER = 5
 BITS_PER_GENE = 2 * BITS_PER_NUMBER

@@ -12,7 +12,7 @@ import threading
 import time
 
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import Evolution, make_evaluator, RunError
+from pal_evolver.evolution import Evolution, RunError, make_evaluator
 
 EXIT_OK, EXIT_CONFIG, EXIT_STOPPED = 0, 2, 130
 

@@ -8,6 +8,7 @@ against the trials spent. Runs go on the local cores, or with --ray ADDRESS on a
 """
 import argparse
 import datetime
+import math
 import pathlib
 import sys
 import time
@@ -15,8 +16,9 @@ import time
 import numpy as np
 import yaml
 
-from pal_evolver import cli, config as config_mod
-from pal_evolver.plots import plot_compare, TARGET
+from pal_evolver import cli
+from pal_evolver import config as config_mod
+from pal_evolver.plots import TARGET, plot_compare
 from pal_evolver.runner import MultiProgress, run_local, run_ray
 from pal_evolver.schemes import SCHEMES
 
@@ -50,16 +52,28 @@ def best_curve(rows, trials_grid):
     return np.where(idx >= 0, best[np.clip(idx, 0, None)], 0.0)
 
 
+def trials_to(rows, target=TARGET):
+    """Trials spent when the best team first reached `target` (inf if never)."""
+    for r in rows:
+        if r['stage'] == 2 and r['best_so_far_team_fitness'] >= target:
+            return float(r['trials'])
+    return math.inf
+
+
 def summarise(results, schemes):
     out = {}
     for scheme in schemes:
         runs = [r for r in results if r['config']['scheme'] == scheme]
         finals = np.array([max((x['best_so_far_team_fitness'] for x in r['rows']
                                 if x['stage'] == 2), default=0.0) for r in runs])
+        elites = np.array([r['rows'][-1]['elite_team_fitness'] for r in runs])
         q1, med, q3 = np.percentile(finals, [25, 50, 75])
+        to_target = float(np.median([trials_to(r['rows']) for r in runs]))
         out[scheme] = {
             'runs': len(runs), 'median_final': float(med), 'iqr': [float(q1), float(q3)],
             'runs_ge_14000': int((finals >= TARGET).sum()),
+            'median_last_elite': float(np.median(elites)),
+            'median_trials_to_14000': to_target if math.isfinite(to_target) else None,
             'median_trials': float(np.median([r['trials'] for r in runs])),
             'wall_time_s': float(sum(r['wall_time'] for r in runs)),
             'finals': [float(f) for f in finals],
@@ -68,11 +82,15 @@ def summarise(results, schemes):
 
 
 def format_table(summary):
-    lines = ['| scheme | runs | median final | IQR | runs >= 14,000 | trials per run | '
-             'wall time (s, sum) |', '|---|---|---|---|---|---|---|']
+    lines = ['| scheme | runs | median final | IQR | runs >= 14,000 | median trials to 14,000 | '
+             'median last elite | trials per run | wall time (s, sum) |',
+             '|---|---|---|---|---|---|---|---|---|']
     for scheme, s in summary.items():
+        to = s['median_trials_to_14000']
         lines.append(f'| {scheme} | {s["runs"]} | {s["median_final"]:,.0f} | '
                      f'{s["iqr"][0]:,.0f} - {s["iqr"][1]:,.0f} | {s["runs_ge_14000"]} | '
+                     f'{"not reached" if to is None else f"{to:,.0f}"} | '
+                     f'{s["median_last_elite"]:,.0f} | '
                      f'{s["median_trials"]:,.0f} | {s["wall_time_s"]:.1f} |')
     return '\n'.join(lines)
 
@@ -129,7 +147,8 @@ def main(argv=None):
         return cli.EXIT_STOPPED
     summary = summarise(results, schemes)
     top = max(r['rows'][-1]['trials'] for r in results)
-    grid = np.unique(np.geomspace(1, top, CURVE_POINTS).astype(np.int64))
+    start = min(next(x['trials'] for x in r['rows'] if x['stage'] == 2) for r in results)
+    grid = np.unique(np.geomspace(start, max(top, start + 1), CURVE_POINTS).astype(np.int64))
     curves = {s: (grid, [best_curve(r['rows'], grid) for r in results
                          if r['config']['scheme'] == s]) for s in schemes}
     plot_compare(curves, output / 'compare.png')
@@ -139,7 +158,8 @@ def main(argv=None):
     with open(output / 'results.md', 'w') as f:
         f.write(f'# Partner schemes, {args.seeds} seeds each, stage 2 to generation '
                 f'{base["stage2.generations"]}\n\nFinal fitness = the best team found in the '
-                f'run.\n\n{text}\n')
+                f"run; last elite = the elite team of the last generation (the paper's "
+                f'measure); trials count both stages.\n\n{text}\n')
     print(text)
     print(f'plot: {output / "compare.png"}')
     print(f'wall time {wall:.1f} s')

@@ -64,9 +64,9 @@ class Key:
 
 
 SCHEMA = {
-    'seed': Key(int, 'Seed of the run\'s one random generator (PCG64)', 0, SEED_MAX),
+    'seed': Key(int, "Seed of the run's one random generator (PCG64)", 0, SEED_MAX),
     'scheme': Key(str, 'Stage-2 partner scheme', choices=SCHEMES),
-    'population_size': Key(int, 'Individuals per population (k); the single scheme\'s '
+    'population_size': Key(int, "Individuals per population (k); the single scheme's "
                            'one population has this many two-robot chromosomes',
                            2, POPULATION_MAX),
     'stage1.generations': Key(int, 'Last generation of stage 1 (approach cycles, robot '
@@ -94,7 +94,7 @@ SCHEMA = {
     'output.checkpoint_every': Key(int, 'Write a checkpoint every this many generations '
                                    '(0: only at the end or on Ctrl-C)', 0, GENERATIONS_MAX),
     'evaluator.gait_table': Key(str, 'Gait table YAML file for the simulator; empty: '
-                                'servobot_sim\'s default table'),
+                                "servobot_sim's default table"),
 }
 
 

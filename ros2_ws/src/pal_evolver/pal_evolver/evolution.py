@@ -30,10 +30,10 @@ import time
 import numpy as np
 import yaml
 
-from servobot_sim.genes import APPROACH, PUSH
-
-from pal_evolver import cga, config as config_mod
+from pal_evolver import cga
+from pal_evolver import config as config_mod
 from pal_evolver.schemes import make_scheme
+from servobot_sim.genes import APPROACH, PUSH
 
 STAGE_APPROACH = 1
 STAGE_TEAM = 2
@@ -335,7 +335,7 @@ class Evolution:
     def write_best_team(self):
         """best_team.yaml in servobot_sim's team file format (sim, render and bridge read it)."""
         if self.output is not None and self.best_team is not None:
-            from servobot_sim.team_io import save_team_yaml, TeamSpec
+            from servobot_sim.team_io import TeamSpec, save_team_yaml
             t = self.best_team
             genes_a, genes_b = team_genes(t)
             save_team_yaml(TeamSpec(genes_a, genes_b, t['stage'], t['fitness'],

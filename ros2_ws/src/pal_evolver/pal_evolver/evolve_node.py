@@ -9,8 +9,9 @@ import math
 import sys
 import threading
 
-from pal_evolver import cli, config as config_mod
-from pal_evolver.evolution import Evolution, make_evaluator, RunError, team_genes
+from pal_evolver import cli
+from pal_evolver import config as config_mod
+from pal_evolver.evolution import Evolution, RunError, make_evaluator, team_genes
 
 STATS_TOPIC = 'generation_stats'
 BEST_TEAM_TOPIC = 'best_team'
@@ -21,8 +22,12 @@ class ConfigError(ValueError):
 
 
 def _descriptor(name, key):
-    from rcl_interfaces.msg import (FloatingPointRange, IntegerRange, ParameterDescriptor,
-                                    ParameterType)
+    from rcl_interfaces.msg import (
+        FloatingPointRange,
+        IntegerRange,
+        ParameterDescriptor,
+        ParameterType,
+    )
     kinds = {int: ParameterType.PARAMETER_INTEGER, float: ParameterType.PARAMETER_DOUBLE,
              str: ParameterType.PARAMETER_STRING, bool: ParameterType.PARAMETER_BOOL}
     d = ParameterDescriptor(name=name, type=kinds[key.kind], description=key.description,
@@ -38,9 +43,10 @@ def _descriptor(name, key):
 
 
 def _make_node_class():
+    from rcl_interfaces.msg import SetParametersResult
     from rclpy.node import Node
     from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-    from rcl_interfaces.msg import SetParametersResult
+
     from servobot_msgs.msg import Chromosome, Gene, GenerationStats, Team
 
     class EvolveNode(Node):
@@ -93,8 +99,10 @@ def _make_node_class():
             return Parameter(name, value=value)
 
         def _declare(self, config, must_match=False):
-            from rclpy.exceptions import (InvalidParameterTypeException,
-                                          InvalidParameterValueException)
+            from rclpy.exceptions import (
+                InvalidParameterTypeException,
+                InvalidParameterValueException,
+            )
             values = {}
             for name, key in config_mod.SCHEMA.items():
                 try:

@@ -15,9 +15,10 @@ import time
 
 import yaml
 
-from pal_evolver import cli, config as config_mod
+from pal_evolver import cli
+from pal_evolver import config as config_mod
 from pal_evolver.evolution import fitness_at
-from pal_evolver.plots import FIGURE5_GENERATIONS, plot_figure5, TARGET
+from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_figure5
 from pal_evolver.runner import MultiProgress, run_local
 
 PAPER_RUNS_AT_TARGET = 4
@@ -25,8 +26,8 @@ PAPER_RUNS_AT_TARGET = 4
 
 def parser():
     p = argparse.ArgumentParser(
-        prog='replicate', description='Replicate the paper\'s Figure 5: several PAL runs, '
-        'the elite team\'s fitness at generations 0..5000, and how many reach 14,000.')
+        prog='replicate', description="Replicate the paper's Figure 5: several PAL runs, "
+        "the elite team's fitness at generations 0..5000, and how many reach 14,000.")
     cli.add_config_flags(p)
     p.add_argument('--runs', type=int, default=5, help='independent runs (default 5)')
     p.add_argument('--jobs', type=int, default=None,
@@ -129,7 +130,7 @@ def report(results, config, output, wall):
                f'generation {last}; the paper: all but one of 5 (4 of 5) by generation 5000. '
                + ('Paper result reproduced.' if reproduced else
                   'Paper result NOT reproduced' + ('' if last == 5000 and len(results) == 5
-                                                   else ' (not the paper\'s 5 x 5000)') + '.'))
+                                                   else " (not the paper's 5 x 5000)") + '.'))
     summary = {
         'generations': generations,
         'runs': [{'name': n, 'seed': s, 'elite_team_fitness': v} for n, s, v in rows],

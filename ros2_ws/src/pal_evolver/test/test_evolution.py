@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
-from pal_evolver import cga, config, schemes
+from pal_evolver import config, schemes
 from pal_evolver.evolution import Evolution, make_evaluator, read_csv, team_genes
 from servobot_sim import model, team_io
 from servobot_sim.genes import APPROACH

@@ -2,24 +2,37 @@
 
 Runs the real stamp_bridge process (walking gait 16) against the Stamp emulator and measures,
 at the emulator's receive side, how far each frame period deviates from 25 ms over 1,000 frames
-(25 s). Prints `BENCH bridge_jitter_p50_ms`, `..._p99_ms` and `..._max_ms`; the target is p99
-within 2 ms. Every period counts, including a pulse lost to a retry (a 50 ms period).
+(25 s). Every period counts, including a pulse lost to a late frame. Target: p99 within 2 ms.
+
+Side by side, in the same 25 s, a bare pty ping-pong between two single-threaded processes (one
+byte every 25 ms, same scheduling priorities) measures what the host's pty itself adds: one
+round trip crosses the kernel's tty layer twice, as one pulse's status and frame do. The bridge
+cannot be steadier than that floor.
+
+    BENCH bridge_jitter_p50_ms / _p99_ms / _max_ms   |period - 25 ms| at the emulator
+    BENCH bridge_periods_over_2ms_pct                 share of periods off by more than 2 ms
+    BENCH pty_roundtrip_p50_ms / _p99_ms              the floor, measured at the same time
 """
 import argparse
 import os
+import select
 import signal
 import subprocess
 import sys
 import tempfile
+import time
+import tty
 
 import numpy as np
 
 from . import protocol
 from .emulator import StampEmulator
 from .frames import load_gait_table
+from .link import set_realtime
 
-WARMUP = 40   # frames skipped while the bridge starts up
+WARMUP = 40              # frames skipped while the bridge starts up
 EMULATOR_PRIORITY = 20   # the real Stamp's timing is not the PC's load; nor is the emulator's
+BRIDGE_PRIORITY = 10     # stamp_bridge's default realtime_priority
 
 
 def jitter_ms(t_sync) -> np.ndarray:
@@ -28,10 +41,47 @@ def jitter_ms(t_sync) -> np.ndarray:
     return np.abs(periods - protocol.PULSE_PERIOD) * 1000
 
 
+def pty_roundtrip(samples, period=protocol.PULSE_PERIOD) -> np.ndarray:
+    """Round-trip times (ms) of one byte over a pty to a forked echo process and back."""
+    master, slave = os.openpty()
+    tty.setraw(slave)
+    child = os.fork()
+    if child == 0:   # the echo end, like the emulated Stamp
+        os.close(master)
+        set_realtime(EMULATOR_PRIORITY)
+        while True:
+            data = os.read(slave, 64)
+            if data == b'q':
+                os._exit(0)
+            os.write(slave, data)
+    os.close(slave)
+    set_realtime(BRIDGE_PRIORITY)
+    times = []
+    deadline = time.monotonic()
+    for _ in range(samples):
+        deadline += period
+        time.sleep(max(0.0, deadline - time.monotonic()))
+        t0 = time.monotonic()
+        os.write(master, b'x')
+        select.select([master], [], [], 1.0)
+        os.read(master, 64)
+        times.append((time.monotonic() - t0) * 1000)
+    os.write(master, b'q')
+    os.waitpid(child, 0)
+    os.close(master)
+    return np.array(times)
+
+
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog='servobot_bridge.bench', description=__doc__)
+    parser = argparse.ArgumentParser(prog='servobot_bridge.bench', description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--frames', type=int, default=1000, help='periods measured (1000)')
+    parser.add_argument('--pty-baseline', type=int, metavar='N', help=argparse.SUPPRESS)
     args, _ = parser.parse_known_args(argv)   # tools/bench.py passes every package the argv
+    if args.pty_baseline:   # the side-by-side floor, in its own single-threaded process
+        times = pty_roundtrip(args.pty_baseline)
+        print(f'{np.percentile(times, 50):.3f} {np.percentile(times, 99):.3f}')
+        return 0
     table = load_gait_table()
     with tempfile.TemporaryDirectory(prefix='servobot-bench-') as tmp:
         emulator = StampEmulator(link=os.path.join(tmp, 'stamp'), stand_still=table.stand_still,
@@ -39,20 +89,27 @@ def main(argv=None):
         log = open(os.path.join(tmp, 'bridge.log'), 'w')
         bridge = subprocess.Popen(
             [sys.executable, '-m', 'servobot_bridge.bridge_node', '--port', emulator.link,
-             '--gait', '16', '--repetitions', '31', '--command-timeout', '60'],
+             '--gait', '16', '--repetitions', '31', '--command-timeout', '60',
+             '--realtime-priority', str(BRIDGE_PRIORITY)],
             stdout=log, stderr=log)
+        baseline = subprocess.Popen(
+            [sys.executable, '-m', 'servobot_bridge.bench', '--pty-baseline',
+             str(args.frames)], stdout=subprocess.PIPE, text=True)
         try:
             need = WARMUP + args.frames + 1
             if not emulator.wait_frames(need, need * protocol.PULSE_PERIOD * 2 + 30):
                 raise RuntimeError(f'only {len(emulator.frames)} of {need} frames arrived; '
                                    f'bridge log: {open(log.name).read()[-2000:]}')
+            floor, _ = baseline.communicate(timeout=args.frames * protocol.PULSE_PERIOD + 60)
         finally:
-            bridge.send_signal(signal.SIGINT)
-            try:
-                bridge.wait(10)
-            except subprocess.TimeoutExpired:
-                bridge.kill()
-                bridge.wait()
+            for proc in (bridge, baseline):
+                if proc.poll() is None:
+                    proc.send_signal(signal.SIGINT)
+                    try:
+                        proc.wait(10)
+                    except subprocess.TimeoutExpired:
+                        proc.kill()
+                        proc.wait()
             log.close()
             emulator.stop()
     frames = emulator.frames[WARMUP:WARMUP + args.frames + 1]
@@ -61,6 +118,9 @@ def main(argv=None):
     print(f'BENCH bridge_jitter_p99_ms {np.percentile(deviation, 99):.3f}')
     print(f'BENCH bridge_jitter_max_ms {deviation.max():.3f}')
     print(f'BENCH bridge_periods_over_2ms_pct {100 * np.mean(deviation > 2):.2f}')
+    p50, p99 = floor.split()
+    print(f'BENCH pty_roundtrip_p50_ms {p50}')
+    print(f'BENCH pty_roundtrip_p99_ms {p99}')
     return 0
 
 

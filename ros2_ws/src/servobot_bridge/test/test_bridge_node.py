@@ -20,6 +20,8 @@ from servobot_bridge.frames import load_gait_table
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, Gene, Team
 from servobot_sim import genes
 
+pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of frames
+
 BRIDGE = [sys.executable, '-m', 'servobot_bridge.bridge_node']
 TIMEOUT = 1.0   # the shared bridge's command_timeout, s
 

@@ -152,6 +152,7 @@ def servos_of(emulator, start=0):
     return [f.servos for f in emulator.frames[start:]]
 
 
+@pytest.mark.slow
 def test_link_delivers_a_gait_frame_for_frame(emulator, table):
     commander = Commander(table)
     commander.run_gait(23, 3, time.monotonic())
@@ -193,6 +194,7 @@ def test_stop_sends_a_stand_still_frame(emulator, table):
     assert len(emulator.frames) == n, 'nothing is sent after stop()'
 
 
+@pytest.mark.slow
 def test_a_late_frame_does_not_leave_the_link_a_status_behind(emulator, table):
     """One stall of the PC past the Stamp's window: one slow pulse, then full rate again."""
     commander = Commander(table)
@@ -219,6 +221,7 @@ def test_a_late_frame_does_not_leave_the_link_a_status_behind(emulator, table):
     assert len(slow) < len(periods) / 3, f'{len(slow)} of {len(periods)} pulses were slow'
 
 
+@pytest.mark.slow
 def test_link_survives_garbage_on_both_lines(emulator, table):
     commander = Commander(table)
     commander.run_gait(9, 4, time.monotonic())
@@ -242,6 +245,7 @@ def test_link_survives_garbage_on_both_lines(emulator, table):
     assert executed == [s for s in expected if s != table.stand_still]
 
 
+@pytest.mark.slow
 def test_unplug_and_replug_recovers_within_2_s(emulator, table):
     commander = Commander(table)
     commander.run_gait(16, 31, time.monotonic())
@@ -272,6 +276,20 @@ def test_unplug_and_replug_recovers_within_2_s(emulator, table):
     resumed = executed[before:]
     assert executed[:before] == walk[:before]
     assert resumed in (walk[before:before + 40], walk[before - 1:before + 39])
+
+
+def test_a_failing_callback_does_not_stop_the_clock(emulator, table, capfd):
+    def broken(*args):
+        raise RuntimeError('subscriber gone')
+    link = StampLink(emulator.link, 9600, Commander(table).next_frame, table.stand_still,
+                     on_frame=broken, on_event=broken)
+    link.start()
+    try:
+        assert emulator.wait_frames(20, 5.0)
+    finally:
+        link.stop()
+    assert link.stats()['frames_sent'] >= 20
+    assert 'callback broken failed' in capfd.readouterr().err
 
 
 def test_missing_port_is_retried_not_fatal(tmp_path, table):

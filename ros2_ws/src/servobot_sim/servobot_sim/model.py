@@ -280,8 +280,8 @@ def robots_collide(xa, ya, xa1, ya1, xb, yb, xb1, yb1, min_d2):
     """True if the step from (xa, ya), (xb, yb) to (xa1, ya1), (xb1, yb1) leaves the two centres
     closer than the diameter (min_d2 = d^2).
 
-    A pair that already overlaps (only possible if placed so) may still move apart: the step is
-    refused only if it also brings the centres closer.
+    A pair that already overlaps (only if it started or was placed so) may still move apart:
+    the step is refused only if it also brings the centres closer.
     """
     ex = xa1 - xb1
     ey = ya1 - yb1

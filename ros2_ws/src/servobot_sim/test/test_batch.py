@@ -1,4 +1,6 @@
 """The compiled batch evaluator equals the scalar reference, bit for bit, and is deterministic."""
+import math
+
 import numba
 import numpy as np
 import pytest
@@ -80,6 +82,28 @@ def test_kernel_equals_reference_with_another_arena_and_table(rng):
     result = assert_equal_to_reference(evaluator, genes_a, genes_b, 2)
     assert (result.field('a_pushes') > 0).any()
     assert result.steps.max() <= 90
+
+
+@pytest.mark.parametrize('case, start_a, start_b', [
+    ('diagonal', (125.0, 116.0, math.pi / 4), (116.0, 125.0, math.pi / 4)),
+    ('straight', (125.0, 116.0, math.pi / 2), (116.0, 125.0, 0.0)),
+    ('joined', (125.0, 116.0, math.radians(110)), (96.0, 134.0, 0.0)),
+])
+def test_kernel_equals_reference_where_pushers_meet(table, make_chromosome, case, start_a,
+                                                    start_b):
+    """Trials judged on the pushers' final places, not on their walked ends: joint pushes all
+    the way to the corner, every joint push cancelled, a partner joining a lone pusher."""
+    config = model.ArenaConfig(start_a=start_a, start_b=start_b)
+    straight = make_chromosome([(genes.TURN_STRAIGHT, 31)], [(genes.TURN_STRAIGHT, 31)])
+    result = assert_equal_to_reference(BatchEvaluator(config, table), straight[np.newaxis],
+                                       straight[np.newaxis], 2)
+    joints, pushes = result.field('joint_pushes')[0], result.field('a_pushes')[0]
+    if case == 'diagonal':
+        assert result.fitness[0] == 15625.0 and joints == result.steps[0] == 36
+    elif case == 'straight':
+        assert pushes == 0 and result.steps[0] == 200 and result.fitness[0] == 0.0
+    else:
+        assert joints >= 1 and pushes > joints
 
 
 def test_deterministic_across_thread_counts_and_batch_splits(evaluator, rng):

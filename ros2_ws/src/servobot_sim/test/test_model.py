@@ -332,6 +332,82 @@ def test_overlapping_robots_may_move_apart():
     assert m.a.x == 100.0
 
 
+def corner_pushers(heading_a, heading_b):
+    """A on the middle of the box's bottom face, B on the middle of its left face."""
+    m = commanded()
+    m.place_robot('a', 125.0, 116.0, heading_a)
+    m.place_robot('b', 116.0, 125.0, heading_b)
+    return m
+
+
+def test_pushers_at_the_corner_push_jointly_step_after_step(table):
+    # Heading 45 degrees, each keeps pace with its face as the partner's push moves it sideways.
+    m = corner_pushers(math.pi / 4, math.pi / 4)
+    d = table.distance[STRAIGHT]
+    for step in range(1, 6):
+        box_x, box_y = m.box_x, m.box_y
+        m.step({'a': STRAIGHT, 'b': STRAIGHT})
+        assert m.a.pushing and m.b.pushing and m.joint_pushes == step
+        assert m.a.endurance == 0 and m.b.endurance == 0
+        assert m.box_x - box_x == pytest.approx(d * m.b.hx, abs=1e-12)
+        assert m.box_y - box_y == pytest.approx(d * m.a.hy, abs=1e-12)
+        assert m.a.y == pytest.approx(m.box_y - 9.0, abs=1e-12)   # on the moved faces
+        assert m.b.x == pytest.approx(m.box_x - 9.0, abs=1e-12)
+        assert math.dist((m.a.x, m.a.y), (m.b.x, m.b.y)) == pytest.approx(math.hypot(9.0, 9.0))
+
+
+def test_pushers_walking_straight_into_the_corner_are_stopped_by_their_final_places():
+    # A pusher keeps its tangential place while the box slides past it: after this joint push A
+    # would stand at (125, 121) and B at (121, 125), both 4 from the moved corner, 5.66 apart.
+    m = corner_pushers(UP, RIGHT)
+    for _ in range(3):
+        m.step({'a': STRAIGHT, 'b': STRAIGHT})
+    assert (m.a.x, m.a.y, m.b.x, m.b.y) == (125.0, 116.0, 116.0, 125.0)
+    assert (m.box_x, m.box_y) == (125.0, 125.0) and m.joint_pushes == 0
+    assert not (m.a.box_contact or m.b.box_contact)
+
+
+def test_a_lone_pushers_walked_end_inside_the_box_does_not_block_its_partner(table):
+    m = commanded()
+    m.place_robot('a', 125.0, 116.0, math.radians(110))  # pushes the bottom face, sliding left
+    m.place_robot('b', 96.0, 134.0, RIGHT)               # walks to the left face
+    d = table.distance[STRAIGHT]
+    for _ in range(3):
+        m.step({'a': STRAIGHT, 'b': STRAIGHT})
+    assert m.a.endurance == 3 and not m.b.box_contact
+    walked_a = (m.a.x + d * m.a.hx, m.a.y + d * m.a.hy)
+    face_y = m.box_y - 9.0
+    m.step({'a': STRAIGHT, 'b': STRAIGHT})
+    # The box moved 1/8 of A's walk, so A's walked end lies inside the box, within 6 of B on
+    # the left face's line; judged on it, the pair would lock for good. A really stands on the
+    # moved bottom face, farther away.
+    assert (m.b.x, m.b.y) == (116.0, 134.0)
+    assert math.dist(walked_a, (m.b.x, m.b.y)) < 6.0
+    assert m.a.pushing and m.a.endurance == 4
+    assert m.box_y - face_y - 9.0 == pytest.approx((walked_a[1] - face_y) / 8, abs=1e-12)
+    assert (m.a.x, m.a.y) == (walked_a[0], m.box_y - 9.0)
+    assert math.dist((m.a.x, m.a.y), (m.b.x, m.b.y)) > 9.0
+    box_y = m.box_y
+    m.step({'a': STRAIGHT, 'b': STRAIGHT})                # B arrives: a joint push
+    assert m.a.pushing and m.b.pushing and m.joint_pushes == 1
+    assert m.a.endurance == 0 and m.b.endurance == 0
+    assert m.box_x == 130.0 and m.box_y - box_y == pytest.approx(d * m.a.hy, abs=1e-12)
+    assert math.dist((m.a.x, m.a.y), (m.b.x, m.b.y)) >= 6.0
+
+
+def test_a_step_whose_final_places_would_overlap_is_cancelled():
+    m = pusher_below_box(stage=2)           # B stands far away, at its start
+    m.step({'a': STRAIGHT, 'b': 0})         # A pushes alone: box (125, 130), A (125, 121), E = 1
+    m.place_robot('b', 133.0, 118.5, LEFT)  # below the box, walking along it
+    m.step({'a': STRAIGHT, 'b': STRAIGHT})
+    # Tentatively the box moves 2.5 and A stops on the face at (125, 123.5), 5.83 from B's end
+    # (128, 118.5), though the walked ends are 8.08 apart: both translations are cancelled.
+    assert (m.a.x, m.a.y, m.b.x, m.b.y) == (125.0, 121.0, 133.0, 118.5)
+    assert (m.box_x, m.box_y) == (125.0, 130.0)
+    assert not (m.a.pushing or m.a.box_contact or m.b.box_contact)
+    assert m.a.endurance == 0               # the run of lone pushes is broken
+
+
 # ---------------------------------------------------------------- API and bad input
 
 def test_gait_commands_only_for_robots_without_genes(make_chromosome):
