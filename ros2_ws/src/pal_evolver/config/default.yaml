@@ -18,7 +18,7 @@ ga:
   selection: sus            # sus | roulette
   crossover: two_point      # one_point | two_point | uniform
   crossover_rate: 0.7
-  mutation_rate: 0.02       # per evolving bit
+  mutation_rate: 0.03       # per evolving bit
   elitism: 1
 output:
   checkpoint_every: 100     # generations; 0: only at the end or on Ctrl-C

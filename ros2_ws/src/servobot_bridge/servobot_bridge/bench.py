@@ -4,18 +4,18 @@ Runs the real stamp_bridge process (walking gait 16) against the Stamp emulator 
 at the emulator's receive side, how far each frame period deviates from 25 ms over 1,000 frames
 (25 s). Every period counts, including a pulse lost to a late frame. Target: p99 within 2 ms.
 
-Side by side, in the same 25 s, a bare pty ping-pong between two single-threaded processes (one
-byte every 25 ms, same scheduling priorities) measures what the host's pty itself adds: one
-round trip crosses the kernel's tty layer twice, as one pulse's status and frame do. The bridge
-cannot be steadier than that floor.
+Side by side, in the same 25 s, a bare pty between two single-threaded processes with the same
+priorities, one byte on the same absolute 25 ms schedule, measured the same way at the receiving
+end: what the host alone does to a 25 ms clock on a pty (timer wake-ups, the kernel's tty
+workqueue). The bridge cannot be steadier than that floor.
 
     BENCH bridge_jitter_p50_ms / _p99_ms / _max_ms   |period - 25 ms| at the emulator
     BENCH bridge_periods_over_2ms_pct                 share of periods off by more than 2 ms
-    BENCH pty_roundtrip_p50_ms / _p99_ms              the floor, measured at the same time
+    BENCH pty_floor_jitter_p50_ms / _p99_ms, pty_floor_periods_over_2ms_pct
+                                                      the same measures on the bare pty
 """
 import argparse
 import os
-import select
 import signal
 import subprocess
 import sys
@@ -28,7 +28,7 @@ import numpy as np
 from . import protocol
 from .emulator import StampEmulator
 from .frames import load_gait_table
-from .link import set_realtime
+from .link import SPIN, set_realtime
 
 WARMUP = 40              # frames skipped while the bridge starts up
 EMULATOR_PRIORITY = 20   # the real Stamp's timing is not the PC's load; nor is the emulator's
@@ -41,35 +41,50 @@ def jitter_ms(t_sync) -> np.ndarray:
     return np.abs(periods - protocol.PULSE_PERIOD) * 1000
 
 
-def pty_roundtrip(samples, period=protocol.PULSE_PERIOD) -> np.ndarray:
-    """Round-trip times (ms) of one byte over a pty to a forked echo process and back."""
+def pty_floor(samples, period=protocol.PULSE_PERIOD) -> np.ndarray:
+    """|period - 25 ms| (ms) of one byte a pulse over a bare pty, seen at the receiving end.
+
+    The sender sleeps to absolute deadlines like the bridge's frame clock (same priority, same
+    final spin); a forked receiver (the emulator's priority) timestamps each byte's arrival.
+    No protocol, no Python threads, no ROS: what the host alone does to a 25 ms clock on a pty.
+    """
     master, slave = os.openpty()
     tty.setraw(slave)
+    results, report = os.pipe()
     child = os.fork()
-    if child == 0:   # the echo end, like the emulated Stamp
+    if child == 0:   # the receiving end, like the emulated Stamp
         os.close(master)
+        os.close(results)
         set_realtime(EMULATOR_PRIORITY)
-        while True:
+        arrivals = []
+        while len(arrivals) < samples + 1:
             data = os.read(slave, 64)
-            if data == b'q':
-                os._exit(0)
-            os.write(slave, data)
+            arrivals.extend([time.monotonic()] * len(data))   # bytes that came together
+        os.write(report, np.asarray(arrivals).tobytes())
+        os._exit(0)
     os.close(slave)
+    os.close(report)
     set_realtime(BRIDGE_PRIORITY)
-    times = []
-    deadline = time.monotonic()
-    for _ in range(samples):
-        deadline += period
-        time.sleep(max(0.0, deadline - time.monotonic()))
-        t0 = time.monotonic()
+    deadline = time.monotonic() + period
+    for _ in range(samples + 1):
+        while True:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                break
+            if remaining > SPIN:
+                time.sleep(remaining - SPIN)
         os.write(master, b'x')
-        select.select([master], [], [], 1.0)
-        os.read(master, 64)
-        times.append((time.monotonic() - t0) * 1000)
-    os.write(master, b'q')
+        deadline += period
+    data = b''
+    while len(data) < 8 * (samples + 1):
+        chunk = os.read(results, 65536)
+        if not chunk:
+            break
+        data += chunk
     os.waitpid(child, 0)
     os.close(master)
-    return np.array(times)
+    os.close(results)
+    return jitter_ms(np.frombuffer(data, dtype=float))
 
 
 def main(argv=None):
@@ -79,8 +94,9 @@ def main(argv=None):
     parser.add_argument('--pty-baseline', type=int, metavar='N', help=argparse.SUPPRESS)
     args, _ = parser.parse_known_args(argv)   # tools/bench.py passes every package the argv
     if args.pty_baseline:   # the side-by-side floor, in its own single-threaded process
-        times = pty_roundtrip(args.pty_baseline)
-        print(f'{np.percentile(times, 50):.3f} {np.percentile(times, 99):.3f}')
+        floor = pty_floor(args.pty_baseline)
+        print(f'{np.percentile(floor, 50):.3f} {np.percentile(floor, 99):.3f} '
+              f'{100 * np.mean(floor > 2):.2f}')
         return 0
     table = load_gait_table()
     with tempfile.TemporaryDirectory(prefix='servobot-bench-') as tmp:
@@ -118,9 +134,10 @@ def main(argv=None):
     print(f'BENCH bridge_jitter_p99_ms {np.percentile(deviation, 99):.3f}')
     print(f'BENCH bridge_jitter_max_ms {deviation.max():.3f}')
     print(f'BENCH bridge_periods_over_2ms_pct {100 * np.mean(deviation > 2):.2f}')
-    p50, p99 = floor.split()
-    print(f'BENCH pty_roundtrip_p50_ms {p50}')
-    print(f'BENCH pty_roundtrip_p99_ms {p99}')
+    p50, p99, over = floor.split()
+    print(f'BENCH pty_floor_jitter_p50_ms {p50}')
+    print(f'BENCH pty_floor_jitter_p99_ms {p99}')
+    print(f'BENCH pty_floor_periods_over_2ms_pct {over}')
     return 0
 
 

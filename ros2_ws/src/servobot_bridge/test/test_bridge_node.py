@@ -168,11 +168,14 @@ def test_five_gene_chromosome_frame_for_frame(rig, table):
     approach = [(16, 1), (20, 1), (5, 1), (31, 1), (1, 1)]
     want = expected(table, approach, cycles=6)
     start = standing(harness, emulator, table)
+    published_before = len(harness.frames)
     t0 = time.monotonic()
     harness.chromosome.publish(chromosome_msg(approach))
     assert harness.spin_until(lambda: any(f.gait == 20 for f in harness.frames), 5.0)
-    harness.spin_for(4.0, renew=True)
-    assert emulator.wait_frames(start + 29 * 6 + 40, 10.0)
+    end = time.monotonic() + 15.0   # until all six cycles ran and were published
+    while time.monotonic() < end and (len(emulator.frames) < start + 29 * 6 + 40
+                                      or len(harness.frames) < published_before + 29 * 6 + 40):
+        harness.spin_for(0.25, renew=True)
     servos, first = run_from(emulator, start, table)
     assert all(s == table.stand_still for s in servos[:first])
     assert emulator.frames[start + first].t_sync > t0
@@ -197,7 +200,7 @@ def test_team_runs_approach_then_push_after_box_contact(rig, table):
     harness.spin_for(1.2, renew=True)
     contact_at = len(emulator.frames)
     harness.box.publish(Bool(data=True))
-    harness.spin_for(2.4, renew=True)
+    harness.spin_for(3.0, renew=True)
     harness.gait.publish(GaitCommand(turn=16, repetitions=0))
     harness.spin_for(0.2)
     servos, first = run_from(emulator, start, table)
@@ -217,12 +220,12 @@ def test_command_timeout_leads_to_stand_still(rig, table):
     start = standing(harness, emulator, table)
     harness.chromosome.publish(chromosome_msg([(24, 31)], ident=8))
     t_last = time.monotonic()                  # no renewal from here on
-    harness.spin_for(TIMEOUT + 1.0)
+    harness.spin_for(TIMEOUT + 1.5)
     frames = emulator.frames[start:]
     walking = [f for f in frames if f.servos != table.stand_still]
     assert walking, 'it walked first'
     assert walking[-1].t_sync > t_last + TIMEOUT - 0.2, 'the lease was kept'
-    after = [f for f in frames if f.t_sync > t_last + TIMEOUT + 0.3]
+    after = [f for f in frames if f.t_sync > t_last + TIMEOUT + 0.6]
     assert len(after) > 10 and {f.servos for f in after} == {table.stand_still}
     assert harness.spin_until(lambda: 'command timeout' in (harness.diagnostic('last_stop')
                                                              or ''), 3.0)

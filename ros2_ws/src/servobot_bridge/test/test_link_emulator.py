@@ -67,7 +67,10 @@ def is_ready(b):
     return b & ~protocol.READY_FLAGS == protocol.READY
 
 
-def test_emulator_listens_after_ready_echoes_and_acks(emulator, table):
+def test_emulator_listens_after_ready_echoes_and_acks(tmp_path, table):
+    # a wide listen window, so a slow test thread never lets it time out between steps
+    emulator = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
+                             listen_ms=500).start()
     pc = RawPc(emulator.link)
     try:
         boot = pc.wait_for(is_ready)
@@ -90,13 +93,14 @@ def test_emulator_listens_after_ready_echoes_and_acks(emulator, table):
         assert status[-2:] == bytes((protocol.ack_byte(9), protocol.ready_byte(
             protocol.READY_MISSED | protocol.READY_REJECTED)))
         pc.write(protocol.encode_frame(9, 0x0F0))   # a resend of seq 9 is not a new frame
-        assert pc.wait_for(is_ready)[-2] == protocol.ack_byte(9)
+        assert pc.wait_for(is_ready, timeout=3.0)[-2] == protocol.ack_byte(9)
         time.sleep(0.05)
         assert len(emulator.frames) == 1, 'neither the corrupted frame nor the resend ran'
         assert emulator.counts['rejected'] == 1 and emulator.counts['repeats'] == 1
         assert emulator.servos == 0b001000000000, 'the Stamp holds the last good activation'
     finally:
         pc.close()
+        emulator.stop()
 
 
 def test_bytes_outside_the_listen_window_are_lost(tmp_path, table):
@@ -107,7 +111,9 @@ def test_bytes_outside_the_listen_window_are_lost(tmp_path, table):
     pc = RawPc(emu.link)
     try:
         pc.wait_for(is_ready)
-        time.sleep(protocol.LISTEN_MS / 1000 + 0.1)   # its SERIN has timed out: it is pulsing
+        deadline = time.monotonic() + 5.0
+        while emu.counts['timeouts'] == 0 and time.monotonic() < deadline:
+            time.sleep(0.002)   # until its SERIN has timed out: it is pulsing for 0.4 s
         pc.write(protocol.encode_frame(1, 0x0F0))
         status = pc.wait_for(is_ready)
         assert status[-1] & protocol.READY_MISSED

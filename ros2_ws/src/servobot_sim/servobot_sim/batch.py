@@ -130,8 +130,7 @@ def _make_trial(salt):
                 h, min_d2)
             steps += 1
             if not (pushed_a or pushed_b):
-                # No push (the common case): the box stays and nobody was put back.
-                ea, sa, eb, sb = 0, 1.0, 0, 1.0
+                # No push (the common case): the box stays, nobody was put back, E is kept.
                 if present_a and _outside(xa, ya, size):
                     break
                 if present_b and _outside(xb, yb, size):
@@ -149,8 +148,6 @@ def _make_trial(salt):
                         ea, sa = 0, 1.0
                     else:
                         ea, sa = ea + 1, sa * 0.5
-                else:
-                    ea, sa = 0, 1.0
                 if (moved_a or pushed_a) and ca == 0:
                     pend_a = True
             if present_b:
@@ -160,8 +157,6 @@ def _make_trial(salt):
                         eb, sb = 0, 1.0
                     else:
                         eb, sb = eb + 1, sb * 0.5
-                else:
-                    eb, sb = 0, 1.0
                 if (moved_b or pushed_b) and cb == 0:
                     pend_b = True
             if _outside(box_x, box_y, size):

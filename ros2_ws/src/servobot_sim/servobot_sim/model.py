@@ -526,7 +526,7 @@ class Robot:
     def reset(self, pose):
         self.x, self.y = float(pose[0]), float(pose[1])
         self.hx, self.hy = heading_vector(pose[2])
-        self.endurance = 0       # E: consecutive unaided pushes
+        self.endurance = 0       # E: unaided pushes since the last joint push
         self.gait = genes.TURN_STAND_STILL  # gait of the last step
         self.box_contact = False  # touched the box in the last step (pushed, or moved by it)
         self.pushing = False     # pushed the box in the last step
@@ -713,7 +713,10 @@ class ArenaModel:
             r.box_contact = pushing or moved
             if pushing:
                 r.pushes += 1
-            r.endurance = r.endurance + 1 if pushing and not joint else 0
+            if joint:
+                r.endurance = 0
+            elif pushing:
+                r.endurance += 1
             if r.box_contact and r.controller is not None:
                 r.controller.touch_box()
         self.steps += 1

@@ -92,7 +92,7 @@ def pusher_below_box(stage=1):
     return m
 
 
-def test_lone_pushes_halve_with_endurance_and_a_break_resets_it(table):
+def test_lone_pushes_halve_with_endurance_and_a_rest_does_not_reset_it(table):
     m = pusher_below_box()
     d = table.distance[STRAIGHT]
     box_y, moves = [], []
@@ -107,12 +107,12 @@ def test_lone_pushes_halve_with_endurance_and_a_break_resets_it(table):
     assert moves == [d, d / 2, d / 4, d / 8]
     assert box_y == [130.0, 132.5, 133.75, 134.375]
     assert m.a.endurance == 4
-    m.step({'a': 0})               # a step without a push breaks the run of unaided pushes
-    assert m.a.endurance == 0 and not m.a.pushing
+    m.step({'a': 0})               # resting does not restore a lone robot's strength
+    assert m.a.endurance == 4 and not m.a.pushing
     before = m.box_y
     m.step({'a': STRAIGHT})
-    assert m.box_y - before == d   # full force again
-    assert m.a.endurance == 1
+    assert m.box_y - before == d / 16
+    assert m.a.endurance == 5
 
 
 def test_joint_push_has_full_force_and_resets_both_endurances():
@@ -405,7 +405,7 @@ def test_a_step_whose_final_places_would_overlap_is_cancelled():
     assert (m.a.x, m.a.y, m.b.x, m.b.y) == (125.0, 121.0, 133.0, 118.5)
     assert (m.box_x, m.box_y) == (125.0, 130.0)
     assert not (m.a.pushing or m.a.box_contact or m.b.box_contact)
-    assert m.a.endurance == 0               # the run of lone pushes is broken
+    assert m.a.endurance == 1               # no push, no change: only a joint push resets E
 
 
 # ---------------------------------------------------------------- API and bad input
