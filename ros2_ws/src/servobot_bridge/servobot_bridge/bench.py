@@ -28,7 +28,7 @@ import numpy as np
 from . import protocol
 from .emulator import StampEmulator
 from .frames import load_gait_table
-from .link import SPIN, set_realtime
+from .link import set_realtime, sleep_until
 
 WARMUP = 40              # frames skipped while the bridge starts up
 EMULATOR_PRIORITY = 20   # the real Stamp's timing is not the PC's load; nor is the emulator's
@@ -67,12 +67,7 @@ def pty_floor(samples, period=protocol.PULSE_PERIOD) -> np.ndarray:
     set_realtime(BRIDGE_PRIORITY)
     deadline = time.monotonic() + period
     for _ in range(samples + 1):
-        while True:
-            remaining = deadline - time.monotonic()
-            if remaining <= 0:
-                break
-            if remaining > SPIN:
-                time.sleep(remaining - SPIN)
+        sleep_until(deadline)
         os.write(master, b'x')
         deadline += period
     data = b''

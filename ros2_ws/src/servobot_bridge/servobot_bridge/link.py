@@ -281,12 +281,17 @@ class StampLink:
                 ready_t = reply.t
 
     def _sleep_until(self, deadline):
-        while True:
-            remaining = deadline - self.clock()
-            if remaining <= 0:
-                return
-            if remaining > SPIN:
-                time.sleep(remaining - SPIN)
+        sleep_until(deadline, self.clock)
+
+
+def sleep_until(deadline, clock=time.monotonic):
+    """Return at `deadline` (seconds of `clock`): sleep, then poll the clock for the last SPIN."""
+    while True:
+        remaining = deadline - clock()
+        if remaining <= 0:
+            return
+        if remaining > SPIN:
+            time.sleep(remaining - SPIN)
 
 
 def set_realtime(priority: int) -> str:
