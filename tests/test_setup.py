@@ -71,3 +71,19 @@ def test_wrong_python_version_is_one_line(tmp_path):
     fake.chmod(0o755)
     line = missing(tmp_path, PYTHON=str(fake))
     assert 'Python 3.10 to 3.13' in line and '3.9' in line
+
+
+def test_a_failed_install_stops_setup_and_marks_nothing_done(tmp_path):
+    # a copy of the set-up inputs, and a package index that refuses at once (loopback)
+    (tmp_path / 'tools').mkdir()
+    for name in ('setup.sh', 'fix_wheel_paths.py'):
+        shutil.copy(ROOT / 'tools' / name, tmp_path / 'tools' / name)
+    shutil.copy(ROOT / 'requirements.txt', tmp_path / 'requirements.txt')
+    env = dict(os.environ, PIP_INDEX_URL='http://127.0.0.1:9/simple', PIP_RETRIES='0',
+               PIP_TIMEOUT='1', PIP_FIND_LINKS='', PIP_NO_CACHE_DIR='1')
+    proc = subprocess.run(['bash', str(tmp_path / 'tools' / 'setup.sh')], capture_output=True,
+                          text=True, timeout=600, env=env)
+    assert proc.returncode != 0
+    assert proc.stderr.strip().splitlines()[-1].startswith('setup: pip install')
+    assert not (tmp_path / '.venv' / '.servobot' / 'requirements').exists()
+    assert not (tmp_path / 'ros2_ws' / 'install').exists()

@@ -36,6 +36,17 @@ flock "$setup_lock"
 
 hash_of() { sha1sum "$@" | sha1sum | cut -c1-40; }
 
+# An existing venv keeps its interpreter, unless PYTHON names another version: then rebuild it.
+if [ -x "$venv/bin/python" ]; then
+  venv_ver=$("$venv/bin/python" -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null || echo none)
+  if [ -n "${PYTHON:-}" ] && [ "$venv_ver" != "$pyver" ]; then
+    echo "setup: rebuilding .venv/ for Python $pyver (it was $venv_ver)"
+    rm -rf "$venv" "$ws/build" "$ws/install"
+  else
+    pyver=$venv_ver
+  fi
+fi
+
 # --- the venv, from the one pinned requirements file
 req_hash="$pyver $(hash_of "$root/requirements.txt")"
 if [ ! -x "$venv/bin/python" ] || [ "$(cat "$stamps/requirements" 2>/dev/null)" != "$req_hash" ]; then
@@ -43,9 +54,15 @@ if [ ! -x "$venv/bin/python" ] || [ "$(cat "$stamps/requirements" 2>/dev/null)" 
   [ -x "$venv/bin/python" ] || "$python" -m venv "$venv"
   pip_install() {
     # this machine's pip config names local mirrors that may be absent; drop those warnings only
-    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "$@" 2>&1 \
-      | grep -v "^WARNING: Location '.*' is ignored" || true
-    return "${PIPESTATUS[0]}"
+    local log
+    log=$(mktemp)
+    if ! "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "$@" >"$log" 2>&1; then
+      grep -v "^WARNING: Location '.*' is ignored" "$log" >&2 || true
+      rm -f "$log"
+      fail "pip install $* failed (output above); nothing was marked done, so a rerun tries again"
+    fi
+    grep -v "^WARNING: Location '.*' is ignored" "$log" >&2 || true
+    rm -f "$log"
   }
   pip_install --upgrade 'pip>=24'
   pip_install -r "$root/requirements.txt"
