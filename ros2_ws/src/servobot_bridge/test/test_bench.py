@@ -1,4 +1,7 @@
 """The benchmark's own arithmetic and its pty floor (figures themselves are not asserted)."""
+import subprocess
+import sys
+
 import numpy as np
 
 from servobot_bridge import bench
@@ -10,5 +13,9 @@ def test_jitter_is_the_period_deviation_from_25_ms():
 
 
 def test_pty_floor_measures_every_period():
-    floor = bench.pty_floor(8, period=0.01)
-    assert floor.shape == (8,) and np.all(floor >= 0)
+    # as the benchmark runs it: in a process of its own, since pty_floor forks
+    proc = subprocess.run([sys.executable, '-m', 'servobot_bridge.bench', '--pty-baseline', '8'],
+                          capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0, proc.stderr
+    p50, p99, over = (float(v) for v in proc.stdout.split())
+    assert 0 <= p50 <= p99 and 0 <= over <= 100
