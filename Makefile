@@ -28,5 +28,9 @@ replicate: setup
 compare: setup
 	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/compare $(ARGS)
 
+lint: setup
+	@$(ENV) ruff check .
+	@$(ENV) hadolint --config docker/.hadolint.yaml docker/Dockerfile
+
 clean:
 	rm -rf ros2_ws/build ros2_ws/install ros2_ws/log .venv/.servobot/build

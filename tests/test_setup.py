@@ -87,3 +87,12 @@ def test_a_failed_install_stops_setup_and_marks_nothing_done(tmp_path):
     assert proc.stderr.strip().splitlines()[-1].startswith('setup: pip install')
     assert not (tmp_path / '.venv' / '.servobot' / 'requirements').exists()
     assert not (tmp_path / 'ros2_ws' / 'install').exists()
+
+
+def test_missing_python_headers_is_one_line(tmp_path):
+    fake = tmp_path / 'python3.11'
+    fake.write_text('#!/bin/sh\ncase "$*" in\n  *Python.h*) exit 1 ;;\n  *"import venv"*) exit 0 ;;\n'
+                    '  *) echo 3.11 ;;\nesac\n')
+    fake.chmod(0o755)
+    line = missing(tmp_path, PYTHON=str(fake))
+    assert 'missing: the C headers of Python 3.11' in line and 'python3.11-dev' in line

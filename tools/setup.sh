@@ -23,6 +23,8 @@ case "$pyver" in
 esac
 "$python" -c 'import venv, ensurepip' >/dev/null 2>&1 \
   || fail "missing: the venv module for $python (install it, e.g. 'apt-get install python$pyver-venv')"
+"$python" -c 'import os, sysconfig; p = sysconfig.get_paths()["include"]; assert os.path.exists(os.path.join(p, "Python.h"))' >/dev/null 2>&1 \
+  || fail "missing: the C headers of Python $pyver (install them, e.g. 'apt-get install python$pyver-dev')"
 command -v cmake >/dev/null 2>&1 || fail "missing: cmake (install it, e.g. 'apt-get install cmake' or 'pip install cmake')"
 command -v cc >/dev/null 2>&1 || command -v gcc >/dev/null 2>&1 \
   || fail "missing: a C compiler (install it, e.g. 'apt-get install build-essential')"
@@ -36,6 +38,11 @@ flock "$setup_lock"
 
 hash_of() { sha1sum "$@" | sha1sum | cut -c1-40; }
 
+# A venv and an install space name their absolute paths: a moved checkout gets new ones.
+if [ -d "$venv" ] && [ "$(cat "$stamps/root" 2>/dev/null)" != "$root" ]; then
+  echo "setup: this checkout moved (or has a stale .venv/): rebuilding .venv/ and ros2_ws/install/"
+  rm -rf "$venv" "$ws/build" "$ws/install"
+fi
 # An existing venv keeps its interpreter, unless PYTHON names another version: then rebuild it.
 if [ -x "$venv/bin/python" ]; then
   venv_ver=$("$venv/bin/python" -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null || echo none)
@@ -67,6 +74,7 @@ if [ ! -x "$venv/bin/python" ] || [ "$(cat "$stamps/requirements" 2>/dev/null)" 
   pip_install --upgrade 'pip>=24'
   pip_install -r "$root/requirements.txt"
   mkdir -p "$stamps"
+  echo "$root" > "$stamps/root"
   echo "$req_hash" > "$stamps/requirements"
   rm -f "$stamps/paths" "$stamps/build"
 fi

@@ -14,7 +14,7 @@ source "$root/ros2_ws/install/setup.bash"
 set -u
 
 export ROS_AUTOMATIC_DISCOVERY_RANGE=LOCALHOST
-export ROS_LOG_DIR="${ROS_LOG_DIR:-${TMPDIR:-/tmp}/servobot-ros-log}"
+export ROS_LOG_DIR="${ROS_LOG_DIR:-${TMPDIR:-/tmp}/servobot-ros-log-$(id -u)}"
 export MPLBACKEND="${MPLBACKEND:-Agg}"
 export NUMBA_CACHE_DIR="${NUMBA_CACHE_DIR:-$root/.venv/.numba-cache}"
 
@@ -25,12 +25,14 @@ if [ -n "${SERVOBOT_JOIN_DOMAIN:-}" ] && [ -n "${ROS_DOMAIN_ID:-}" ]; then
 fi
 # 0..101 are the domain ids that are safe on Linux; take one by holding its lock for this run.
 if [ -z "${SERVOBOT_DOMAIN_HELD:-}" ]; then
-  lockdir="${TMPDIR:-/tmp}/servobot-domains"
-  mkdir -p "$lockdir"
+  # domain ids are machine-wide, so every user shares one sticky, world-writable lock folder
+  lockdir="/tmp/servobot-domains"
+  [ -d "$lockdir" ] || (umask 000 && mkdir -p -m 1777 "$lockdir")
   start=$(( ($$ + RANDOM) % 101 + 1 ))
   for i in $(seq 0 100); do
     id=$(( (start + i) % 101 + 1 ))
-    exec {lockfd}>"$lockdir/$id.lock"
+    [ -e "$lockdir/$id.lock" ] || (umask 000 && : >>"$lockdir/$id.lock") 2>/dev/null || true
+    exec {lockfd}<>"$lockdir/$id.lock" 2>/dev/null || continue
     if flock -n "$lockfd"; then
       export ROS_DOMAIN_ID=$id SERVOBOT_DOMAIN_HELD=1
       break
