@@ -42,3 +42,10 @@ def test_interactive_commands_announce_a_private_domain():
     proc = subprocess.run([WITH_ENV, 'sh', '-c', 'echo $ROS_DOMAIN_ID'], capture_output=True,
                           text=True, env=clean_env(SERVOBOT_JOIN_DOMAIN='1'), timeout=60)
     assert f'ROS_DOMAIN_ID={proc.stdout.strip()} on loopback' in proc.stderr
+
+
+def test_commands_keep_their_stderr():
+    proc = subprocess.run([WITH_ENV, 'sh', '-c', 'echo to-stderr >&2'], capture_output=True,
+                          text=True, env=clean_env(), timeout=60)
+    assert proc.returncode == 0 and proc.stderr == 'to-stderr\n'
+

@@ -91,8 +91,8 @@ def test_a_failed_install_stops_setup_and_marks_nothing_done(tmp_path):
 
 def test_missing_python_headers_is_one_line(tmp_path):
     fake = tmp_path / 'python3.11'
-    fake.write_text('#!/bin/sh\ncase "$*" in\n  *Python.h*) exit 1 ;;\n  *"import venv"*) exit 0 ;;\n'
-                    '  *) echo 3.11 ;;\nesac\n')
+    fake.write_text('#!/bin/sh\ncase "$*" in\n  *Python.h*) exit 1 ;;\n'
+                    '  *"import venv"*) exit 0 ;;\n  *) echo 3.11 ;;\nesac\n')
     fake.chmod(0o755)
     line = missing(tmp_path, PYTHON=str(fake))
     assert 'missing: the C headers of Python 3.11' in line and 'python3.11-dev' in line

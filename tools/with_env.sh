@@ -32,7 +32,7 @@ if [ -z "${SERVOBOT_DOMAIN_HELD:-}" ]; then
   for i in $(seq 0 100); do
     id=$(( (start + i) % 101 + 1 ))
     [ -e "$lockdir/$id.lock" ] || (umask 000 && : >>"$lockdir/$id.lock") 2>/dev/null || true
-    exec {lockfd}<>"$lockdir/$id.lock" 2>/dev/null || continue
+    { exec {lockfd}<>"$lockdir/$id.lock"; } 2>/dev/null || continue  # quiet only for this
     if flock -n "$lockfd"; then
       export ROS_DOMAIN_ID=$id SERVOBOT_DOMAIN_HELD=1
       break

@@ -66,6 +66,7 @@ def config_from(args):
 
 def fail(prog, message, code=EXIT_CONFIG):
     """One line on stderr and the exit code: never a traceback for a user error."""
+    message = ' '.join(str(message).split())   # one line, even for YAML's multi-line errors
     print(f'{prog}: error: {message}', file=sys.stderr)
     return code
 
@@ -127,24 +128,36 @@ class Progress:
 def open_run(args, prog, config=None):
     """Start or resume the run named by the flags; returns (evolution, None) or (None, code)."""
     if args.resume:
-        given = [f'--{f.replace("_", "-")}' for f in FLAG_KEYS if getattr(args, f, None)
-                 is not None] + (['--config'] if args.config else []) + \
-            (['--set'] if args.set else []) + (['--output'] if args.output else [])
-        if given:
-            return None, fail(prog, f'--resume continues a run with its own config.yaml; '
-                              f'{given[0]} cannot be given with it')
+        refused = resume_refusal(args)
+        if refused:
+            return None, fail(prog, refused)
         try:
             return Evolution.resume(args.resume), None
-        except (RunError, ValueError) as exc:
+        except (RunError, ValueError, OSError) as exc:
             return None, fail(prog, str(exc))
     try:
         config = config if config is not None else config_from(args)
         output = pathlib.Path(args.output) if args.output else default_output(config)
         evolution = Evolution(config, make_evaluator(config), output)
         evolution.start()
-    except (RunError, ValueError) as exc:
+    except (RunError, ValueError, OSError) as exc:
         return None, fail(prog, str(exc))
     return evolution, None
+
+
+def resume_refusal(args, what='a run with its own config.yaml', extra=()):
+    """The message refusing config flags given with --resume, or None when there are none.
+
+    extra: more (flag, given) pairs the tool refuses with --resume.
+    """
+    given = [f'--{f.replace("_", "-")}' for f in FLAG_KEYS if getattr(args, f, None)
+             is not None] + (['--config'] if args.config else []) + \
+        (['--set'] if args.set else []) + \
+        (['--output'] if getattr(args, 'output', None) else []) + \
+        [flag for flag, present in extra if present]
+    if given:
+        return f'--resume continues {what}; {given[0]} cannot be given with it'
+    return None
 
 
 def summary(evolution):

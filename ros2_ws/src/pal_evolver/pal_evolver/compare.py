@@ -18,6 +18,7 @@ import yaml
 
 from pal_evolver import cli
 from pal_evolver import config as config_mod
+from pal_evolver.evolution import RunError
 from pal_evolver.plots import TARGET, plot_compare
 from pal_evolver.runner import MultiProgress, run_local, run_ray
 from pal_evolver.schemes import SCHEMES
@@ -125,21 +126,27 @@ def main(argv=None):
                              'output': str(output / 'runs' / f'{scheme}-seed{seed}')})
     except ValueError as exc:
         return cli.fail(prog, f'scheme {scheme}: {exc}')
-    output.mkdir(parents=True, exist_ok=True)
-    with open(output / 'compare.yaml', 'w') as f:
-        yaml.safe_dump({'schemes': schemes, 'seeds': args.seeds,
-                        'config': config_mod.nest(base)}, f, sort_keys=False)
+    try:
+        output.mkdir(parents=True, exist_ok=True)
+        with open(output / 'compare.yaml', 'w') as f:
+            yaml.safe_dump({'schemes': schemes, 'seeds': args.seeds,
+                            'config': config_mod.nest(base)}, f, sort_keys=False)
+    except OSError as exc:
+        return cli.fail(prog, f'--output {output}: {exc.strerror or exc}')
     started = time.perf_counter()
-    if args.ray:
-        try:
+    progress = None
+    try:
+        if args.ray:
             results = run_ray(jobs, args.ray)
-        except RuntimeError as exc:
-            return cli.fail(prog, str(exc))
-    else:
-        progress = MultiProgress(jobs, base['stage2.generations'] + 1,
-                                 enabled=False if args.quiet else None)
-        results = run_local(jobs, args.jobs or cli.cpu_count(), progress)
-        progress.close()
+        else:
+            progress = MultiProgress(jobs, base['stage2.generations'] + 1,
+                                     enabled=False if args.quiet else None)
+            results = run_local(jobs, args.jobs or cli.cpu_count(), progress)
+    except (RunError, ValueError, OSError, RuntimeError) as exc:
+        return cli.fail(prog, str(exc))
+    finally:
+        if progress is not None:
+            progress.close()
     wall = time.perf_counter() - started
     if not all(r['finished'] for r in results):
         print(f'{prog}: stopped; run the same command with --output {output} to continue',

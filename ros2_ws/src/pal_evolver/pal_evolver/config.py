@@ -8,6 +8,7 @@ Every error is a ValueError naming the key and the allowed range. No rclpy here.
 import copy
 import difflib
 import math
+import os
 
 import yaml
 
@@ -188,7 +189,16 @@ def load(path=None, overrides=None):
         config.update(flatten(data, str(path)))
     if overrides:
         config.update(flatten(nest(overrides), 'override'))
-    return validate(config)
+    return absolute_paths(validate(config))
+
+
+def absolute_paths(config):
+    """File keys made absolute (against the working directory), so that a run resumed from
+    another directory still finds them."""
+    path = config.get('evaluator.gait_table')
+    if path:
+        config['evaluator.gait_table'] = os.path.abspath(os.path.expanduser(path))
+    return config
 
 
 def dump(config):

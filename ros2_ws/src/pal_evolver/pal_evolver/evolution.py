@@ -26,6 +26,7 @@ import math
 import os
 import pathlib
 import time
+import zipfile
 
 import numpy as np
 import yaml
@@ -58,9 +59,16 @@ def make_evaluator(config):
     """servobot_sim's batch evaluator for this config (in-process, never through topics)."""
     from servobot_sim.batch import BatchEvaluator
     table = None
-    if config['evaluator.gait_table']:
+    path = config['evaluator.gait_table']
+    if path:
         from servobot_sim.model import load_gait_table
-        table = load_gait_table(config['evaluator.gait_table'])
+        try:
+            table = load_gait_table(path)
+        except OSError as exc:
+            raise ValueError(f'evaluator.gait_table = {path!r}: cannot read: '
+                             f'{exc.strerror or exc}') from None
+        except ValueError as exc:
+            raise ValueError(f'evaluator.gait_table: {exc}') from None
     return ThreadsBySize(BatchEvaluator(table=table))
 
 
@@ -100,6 +108,13 @@ class ThreadsBySize:
 
     def evaluate_solo(self, genes, robot='a'):
         return self._call(len(genes), self.inner.evaluate_solo, genes, robot=robot)
+
+
+def _reason(exc, named=None):
+    """An OSError as a short reason, naming its file unless that is `named` already."""
+    filename = getattr(exc, 'filename', None)
+    where = f' ({filename})' if filename and str(filename) != str(named) else ''
+    return f'{exc.strerror or exc}{where}'
 
 
 def _float(x):
@@ -190,9 +205,13 @@ class Evolution:
         if not restart and (self.output / 'generations.csv').exists():
             raise RunError(f'{self.output} already holds a run: use --resume {self.output} '
                            'to continue it, or choose another --output')
-        self.output.mkdir(parents=True, exist_ok=True)
-        _atomic_write(self.output / 'config.yaml', config_mod.dump(self.config))
-        self._open_logs(truncate_at=None)
+        try:
+            self.output.mkdir(parents=True, exist_ok=True)
+            _atomic_write(self.output / 'config.yaml', config_mod.dump(self.config))
+            self._open_logs(truncate_at=None)
+        except OSError as exc:
+            self.close()
+            raise RunError(f'--output {self.output}: {_reason(exc, self.output)}') from None
 
     def _open_logs(self, truncate_at):
         csv_path, timing_path = self.output / 'generations.csv', self.output / 'timing.csv'
@@ -347,8 +366,10 @@ class Evolution:
         """Write the whole state atomically (temp file, fsync, os.replace)."""
         if self.output is None:
             return
-        self._csv.flush()
-        self._timing.flush()
+        # The offsets below must never point past data on disk, even after a power loss.
+        for f in (self._csv, self._timing):
+            f.flush()
+            os.fsync(f.fileno())
         meta = {
             'version': CHECKPOINT_VERSION, 'stage': self.stage, 'generation': self.generation,
             'finished': self.finished, 'trials': self.trials, 'wall_time': self.wall_time,
@@ -381,11 +402,21 @@ class Evolution:
             with np.load(path) as data:
                 arrays = {name: data[name] for name in data.files}
             meta = json.loads(str(arrays.pop('meta')))
-        except (OSError, ValueError, KeyError) as exc:
-            raise RunError(f'{path} is not a readable checkpoint ({exc})') from None
+            if not isinstance(meta, dict):
+                raise ValueError('its metadata is not a mapping')
+        except (OSError, ValueError, KeyError, EOFError, zipfile.BadZipFile) as exc:
+            reason = _reason(exc) if isinstance(exc, OSError) else (
+                str(exc) or type(exc).__name__)
+            raise RunError(f'{path} is not a readable checkpoint ({reason}); it may be '
+                           'truncated: start the run again with another --output') from None
         if meta.get('version') != CHECKPOINT_VERSION:
             raise RunError(f'{path}: checkpoint version {meta.get("version")} is not '
                            f'{CHECKPOINT_VERSION}')
+        missing = [k for k in ('config', 'stage', 'generation', 'finished', 'trials',
+                               'wall_time', 'best_a', 'best_b', 'best_team', 'last', 'rng',
+                               'csv_offset', 'timing_offset') if k not in meta]
+        if missing:
+            raise RunError(f'{path} is not a readable checkpoint (no {missing[0]} in it)')
         config = config_mod.validate(meta['config'])
         if evaluator is None:
             evaluator = make_evaluator(config)
@@ -400,8 +431,12 @@ class Evolution:
         run.bits_a, run.bits_b, run.bits = (arrays.get(n) for n in ('bits_a', 'bits_b', 'bits'))
         run.scheme.restore({name[len('scheme_'):]: value for name, value in arrays.items()
                             if name.startswith('scheme_')})
-        run._open_logs(truncate_at=(meta['csv_offset'], meta['timing_offset']))
-        run.write_best_team()
+        try:
+            run._open_logs(truncate_at=(meta['csv_offset'], meta['timing_offset']))
+            run.write_best_team()
+        except OSError as exc:
+            run.close()
+            raise RunError(f'--resume {output}: {_reason(exc, output)}') from None
         return run
 
     # --- end of a run

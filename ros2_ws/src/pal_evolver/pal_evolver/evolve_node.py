@@ -54,6 +54,16 @@ def _make_node_class():
 
         def __init__(self, args, context=None, progress=None):
             super().__init__('evolve', context=context)
+            try:
+                self._setup(args, progress)
+            except BaseException:
+                # a half-built node must not outlive its error, nor keep the logs open
+                if getattr(self, 'evolution', None) is not None:
+                    self.evolution.close()
+                self.destroy_node()
+                raise
+
+        def _setup(self, args, progress):
             self._running = False
             self.add_on_set_parameters_callback(self._on_set_parameters)
             self.evolution = self._open(args)
@@ -75,13 +85,17 @@ def _make_node_class():
                 evolution, code = cli.open_run(args, 'evolve')
                 if evolution is None:
                     raise ConfigError('')
-                self._declare(evolution.config, must_match=True)
+                try:
+                    self._declare(evolution.config, must_match=True)
+                except ConfigError:
+                    evolution.close()
+                    raise
                 return evolution
             try:
                 base = config_mod.load(args.config)
                 values = self._declare(base)
                 values.update(cli.overrides_from(args))
-                config = config_mod.validate(values)
+                config = config_mod.absolute_paths(config_mod.validate(values))
                 self.set_parameters([self._param(k, v) for k, v in config.items()
                                      if values.get(k) != base.get(k)])
                 output = args.output or cli.default_output(config)
@@ -89,8 +103,8 @@ def _make_node_class():
                 evolution.start()
             except ConfigError:
                 raise
-            except (RunError, ValueError) as exc:
-                print(f'evolve: error: {exc}', file=sys.stderr)
+            except (RunError, ValueError, OSError) as exc:
+                cli.fail('evolve', exc)
                 raise ConfigError(str(exc)) from None
             return evolution
 
@@ -111,14 +125,20 @@ def _make_node_class():
                 except (InvalidParameterTypeException, InvalidParameterValueException,
                         TypeError) as exc:
                     msg = f'parameter {name} must be {key.allowed()}: {exc}'.replace('\n', ' ')
-                    print(f'evolve: error: {msg}', file=sys.stderr)
+                    cli.fail('evolve', msg)
                     raise ConfigError(msg) from None
                 if must_match and value != config[name]:
                     msg = (f'parameter {name} = {value!r}: --resume continues a run with its '
                            f'own config.yaml ({name} = {config[name]!r})')
-                    print(f'evolve: error: {msg}', file=sys.stderr)
+                    cli.fail('evolve', msg)
                     raise ConfigError(msg)
                 values[name] = value
+            # a misspelt -p NAME:=VALUE must not be ignored silently
+            from servobot_sim.sim_node import unknown_parameter_error
+            msg = unknown_parameter_error(self, config_mod.SCHEMA)
+            if msg:
+                cli.fail('evolve', msg)
+                raise ConfigError(msg)
             return values
 
         def _on_set_parameters(self, params):
@@ -242,7 +262,7 @@ def main(argv=None):
             node.progress.close()
             ev = node.evolution
             if node.error is not None:
-                print(f'evolve: error: {node.error}', file=sys.stderr)
+                cli.fail('evolve', node.error)
                 code = 1
             else:
                 print(cli.summary(ev), file=sys.stderr)

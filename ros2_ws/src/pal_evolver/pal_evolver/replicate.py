@@ -17,11 +17,12 @@ import yaml
 
 from pal_evolver import cli
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import fitness_at
+from pal_evolver.evolution import RunError, fitness_at
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_figure5
 from pal_evolver.runner import MultiProgress, run_local
 
 PAPER_RUNS_AT_TARGET = 4
+DEFAULT_RUNS = 5
 
 
 def parser():
@@ -29,7 +30,8 @@ def parser():
         prog='replicate', description="Replicate the paper's Figure 5: several PAL runs, "
         "the elite team's fitness at generations 0..5000, and how many reach 14,000.")
     cli.add_config_flags(p)
-    p.add_argument('--runs', type=int, default=5, help='independent runs (default 5)')
+    p.add_argument('--runs', type=int, default=None, help=f'independent runs (default '
+                   f'{DEFAULT_RUNS})')
     p.add_argument('--jobs', type=int, default=None,
                    help='runs at a time (default: all of them, sharing the cores, so no core '
                    'idles while the last run finishes)')
@@ -78,41 +80,69 @@ def main(argv=None):
     started = time.perf_counter()
     try:
         if args.resume:
+            refused = cli.resume_refusal(args, 'a replicate with its own replicate.yaml',
+                                         extra=[('--runs', args.runs is not None)])
+            if refused:
+                return cli.fail(prog, refused)
             output = pathlib.Path(args.resume)
-            try:
-                with open(output / 'replicate.yaml') as f:
-                    saved = yaml.safe_load(f)
-            except OSError:
-                return cli.fail(prog, f'{output} has no replicate.yaml: nothing to resume')
-            config = config_mod.validate(config_mod.flatten(saved['config'], 'replicate.yaml'))
-            runs = saved['runs']
+            config, runs = load_saved(output)
         else:
-            if args.runs < 1:
-                return cli.fail(prog, f'--runs = {args.runs} is out of range 1..')
+            runs = DEFAULT_RUNS if args.runs is None else args.runs
+            if runs < 1:
+                return cli.fail(prog, f'--runs = {runs} is out of range 1..')
             config = cli.config_from(args)
-            runs = args.runs
             output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
                 'replicate-' + datetime.datetime.now().strftime('%Y%m%d-%H%M%S'))
             if (output / 'replicate.yaml').exists():
                 return cli.fail(prog, f'{output} already holds a replicate: use --resume '
                                 f'{output} or another --output')
-            output.mkdir(parents=True, exist_ok=True)
-            with open(output / 'replicate.yaml', 'w') as f:
-                yaml.safe_dump({'runs': runs, 'config': config_mod.nest(config)}, f,
-                               sort_keys=False)
+            try:
+                output.mkdir(parents=True, exist_ok=True)
+                with open(output / 'replicate.yaml', 'w') as f:
+                    yaml.safe_dump({'runs': runs, 'config': config_mod.nest(config)}, f,
+                                   sort_keys=False)
+            except OSError as exc:
+                return cli.fail(prog, f'--output {output}: {exc.strerror or exc}')
     except ValueError as exc:
         return cli.fail(prog, str(exc))
     jobs = jobs_for(config, runs, output)
     processes = args.jobs or len(jobs)
     progress = MultiProgress(jobs, config['stage2.generations'] + 1,
                              enabled=False if args.quiet else None)
-    results = run_local(jobs, processes, progress)
-    progress.close()
+    try:
+        results = run_local(jobs, processes, progress)
+    except (RunError, ValueError, OSError, RuntimeError) as exc:
+        return cli.fail(prog, str(exc))
+    finally:
+        progress.close()
     wall = time.perf_counter() - started
     if not all(r['finished'] for r in results):
         print(f'{prog}: stopped; resume with --resume {output}', file=sys.stderr)
         return cli.EXIT_STOPPED
     return report(results, config, output, wall)
+
+
+def load_saved(output):
+    """(config, runs) of the replicate in `output`, from its replicate.yaml (ValueError)."""
+    path = output / 'replicate.yaml'
+    try:
+        with open(path) as f:
+            saved = yaml.safe_load(f)
+    except OSError:
+        raise ValueError(f'{output} has no replicate.yaml: nothing to resume') from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f'{path}: not valid YAML ({exc})') from None
+    if not isinstance(saved, dict) or not {'config', 'runs'} <= set(saved):
+        raise ValueError(f'{path} is not a replicate record: it must be a mapping with keys '
+                         'config and runs')
+    runs = saved['runs']
+    if isinstance(runs, bool) or not isinstance(runs, int) or runs < 1:
+        raise ValueError(f'{path}: runs = {runs!r} must be an integer in 1..')
+    config = config_mod.validate(config_mod.flatten(saved['config'], str(path)))
+    missing = sorted(set(config_mod.SCHEMA) - set(config))
+    if missing:
+        raise ValueError(f'{path}: config is missing keys {", ".join(missing)}')
+    return config, runs
 
 
 def report(results, config, output, wall):

@@ -6,6 +6,7 @@ turns GaitCommand / Team messages into model inputs, and publishes what the mode
 """
 import argparse
 import dataclasses
+import difflib
 import math
 import sys
 import threading
@@ -22,7 +23,11 @@ from rcl_interfaces.msg import (
 import rclpy
 from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
 from rclpy.event_handler import SubscriptionEventCallbacks
-from rclpy.exceptions import InvalidParameterTypeException, InvalidParameterValueException
+from rclpy.exceptions import (
+    InvalidParameterTypeException,
+    InvalidParameterValueException,
+    NameValidationException,
+)
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -74,6 +79,29 @@ DEFAULTS = {
     'max_steps': _DEFAULT.max_steps,
     'team_topic': 'team',
 }
+
+
+# parameters rclpy declares on every node, which an override may name
+ROS_PARAMETERS = ('use_sim_time',)
+
+
+def unknown_parameter_error(node, declared):
+    """One line naming a --ros-args -p override that `node` never declared, or None.
+
+    rclpy keeps a node's overrides in Node._parameter_overrides (Jazzy and Kilted); an rclpy
+    without it is not checked rather than broken.
+    """
+    overrides = getattr(node, '_parameter_overrides', None)
+    if not isinstance(overrides, dict):
+        return None
+    declared = list(declared)
+    for name in sorted(overrides):
+        if name in ROS_PARAMETERS or name in declared or node.has_parameter(name):
+            continue
+        close = difflib.get_close_matches(name, declared, n=1)
+        hint = f' (did you mean {close[0]!r}?)' if close else ''
+        return f'unknown parameter {name!r}{hint}; parameters: {", ".join(declared)}'
+    return None
 
 
 def _float_range(low, high):
@@ -212,9 +240,19 @@ class SimNode(Node):
 
     def __init__(self, team=None, **kwargs):
         super().__init__(NODE_NAME, **kwargs)
+        try:
+            self._setup(team)
+        except BaseException:
+            self.destroy_node()   # main() reports the error; a half-built node must go
+            raise
+
+    def _setup(self, team):
         descriptors = _descriptors()
         for name, default in DEFAULTS.items():
             self.declare_parameter(name, default, descriptors[name])
+        unknown = unknown_parameter_error(self, DEFAULTS)
+        if unknown:
+            raise ValueError(unknown)
         # Live state is shared by the live group and the parameter service's thread.
         self._lock = threading.RLock()
         values = {name: self.get_parameter(name).value for name in DEFAULTS}
@@ -236,9 +274,14 @@ class SimNode(Node):
                                      lambda msg, name=name: self._on_gait_command(name, msg),
                                      COMMANDS, callback_group=self._live)
         team_topic = self.get_parameter('team_topic').value
-        self.create_subscription(
-            Team, team_topic, self._on_team, LATCHED, callback_group=self._live,
-            event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_team_qos))
+        try:
+            self.create_subscription(
+                Team, team_topic, self._on_team, LATCHED, callback_group=self._live,
+                event_callbacks=SubscriptionEventCallbacks(incompatible_qos=self._on_team_qos))
+        except NameValidationException as error:
+            reason = str(error).strip().splitlines()[0].rstrip(':')
+            raise ValueError(f'team_topic = {team_topic!r} is not a valid topic name: '
+                             f'{reason}') from None
         self.create_service(Trigger, 'reset', self._on_reset, callback_group=self._live)
         self.create_service(Trigger, 'clear_team', self._on_clear_team,
                             callback_group=self._live)
@@ -603,8 +646,8 @@ def main(args=None):
     try:
         node = SimNode(team=team)
     except (InvalidParameterValueException, InvalidParameterTypeException,
-            ValueError) as error:
-        print(f'sim: {error}', file=sys.stderr)
+            NameValidationException, ValueError) as error:
+        print(f'sim: {" ".join(str(error).split())}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
     try:

@@ -284,6 +284,8 @@ def test_thirty_row_gait_table_is_refused(table_30_rows):
     (['-p', 'robot_a_start:=[10.0, .nan, 0.0]'], 'robot_a_start'),
     (['-p', 'rate:=5'], 'rate'),
     (['-p', 'gait_table:=TABLE30'], 'gait_table'),
+    (['-p', 'team_topic:=1bad'], "team_topic = '1bad' is not a valid topic name"),
+    (['-p', 'rat:=2.0'], "unknown parameter 'rat' (did you mean 'rate'?)"),
 ])
 def test_bad_startup_parameters_exit_2_naming_the_parameter(args, word, table_30_rows):
     args = [a.replace('TABLE30', str(table_30_rows)) for a in args]
@@ -293,6 +295,24 @@ def test_bad_startup_parameters_exit_2_naming_the_parameter(args, word, table_30
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and word in lines[0], proc.stderr
     assert 'Traceback' not in proc.stderr
+
+
+def test_a_node_that_fails_in_its_constructor_is_destroyed():
+    destroyed = []
+
+    class Recording(sim_node.SimNode):
+        def destroy_node(self):
+            destroyed.append(True)
+            return super().destroy_node()
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        with pytest.raises(ValueError, match='team_topic'):
+            Recording(context=context,
+                      parameter_overrides=[Parameter('team_topic', value='1bad')])
+        assert destroyed == [True]
+    finally:
+        context.try_shutdown()
 
 
 def test_bad_team_file_exits_2(tmp_path):

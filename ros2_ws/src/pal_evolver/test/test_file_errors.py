@@ -1,0 +1,211 @@
+"""File and folder errors, malformed records and misspelt ROS parameters: one stderr line and
+exit code 2 from evolve (both modes), replicate and compare; never a traceback."""
+import os
+import pathlib
+import shutil
+import subprocess
+
+import pytest
+import rclpy
+import yaml
+
+from pal_evolver import cli, config, replicate
+from pal_evolver.evolution import Evolution, RunError, make_evaluator
+from servobot_sim.resources import config_file
+
+ROOT = pathlib.Path(__file__).resolve().parents[4]
+LIB = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver'
+TINY = ['--population', '4', '--stage1-generations', '1', '--generations', '3',
+        '--sample-size', '2', '--quiet']
+MODES = [['--no-ros'], []]
+
+
+def run_tool(exe, *args, cwd=None, timeout=120):
+    return subprocess.run([str(LIB / exe), *args], capture_output=True, text=True,
+                          timeout=timeout, env=os.environ.copy(), cwd=cwd)
+
+
+def assert_one_line_exit_2(proc, *words):
+    assert proc.returncode == 2, proc.stderr
+    assert 'Traceback' not in proc.stderr, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    for word in words:
+        assert word in lines[0], proc.stderr
+
+
+def small():
+    cfg = config.default_config()
+    cfg.update({'population_size': 4, 'stage1.generations': 1, 'stage2.generations': 6,
+                'output.checkpoint_every': 2})
+    return config.validate(cfg)
+
+
+@pytest.fixture(scope='module')
+def checkpointed(tmp_path_factory):
+    """A run folder stopped with a real checkpoint."""
+    out = tmp_path_factory.mktemp('ckpt') / 'run'
+    cfg = small()
+    run = Evolution(cfg, make_evaluator(cfg), out)
+    run.start()
+    for _ in range(3):
+        run.step()
+    run.checkpoint()
+    run.close()
+    return out
+
+
+def _broken_folder(tmp_path, checkpointed, size):
+    folder = tmp_path / 'broken'
+    shutil.copytree(checkpointed, folder)
+    data = (folder / 'checkpoint.npz').read_bytes()
+    (folder / 'checkpoint.npz').write_bytes(data[:size(len(data))])
+    return folder
+
+
+@pytest.mark.parametrize('mode', MODES, ids=['no-ros', 'ros'])
+@pytest.mark.parametrize('case', ['gait_table', 'output_is_file', 'output_under_file',
+                                  'empty_checkpoint', 'truncated_checkpoint'])
+def test_evolve_file_errors_are_one_line_exit_2(tmp_path, checkpointed, mode, case):
+    blocker = tmp_path / 'file'
+    blocker.write_text('not a folder\n')
+    if case == 'gait_table':
+        args, words = (['--set', f'evaluator.gait_table={tmp_path}/missing.yaml',
+                        '--output', str(tmp_path / 'out')],
+                       ['evaluator.gait_table', 'No such file'])
+    elif case == 'output_is_file':
+        args, words = ['--output', str(blocker)], [f'--output {blocker}', 'File exists']
+    elif case == 'output_under_file':
+        args, words = ['--output', str(blocker / 'sub')], ['--output', 'Not a directory']
+    elif case == 'empty_checkpoint':
+        folder = _broken_folder(tmp_path, checkpointed, lambda n: 0)
+        args, words = ['--resume', str(folder)], ['checkpoint.npz', 'not a readable']
+    else:
+        folder = _broken_folder(tmp_path, checkpointed, lambda n: n // 2)
+        args, words = ['--resume', str(folder)], ['checkpoint.npz', 'not a readable']
+    flags = ['--quiet'] if '--resume' in args else TINY   # --resume refuses config flags
+    proc = run_tool('evolve', *mode, *flags, *args)
+    assert_one_line_exit_2(proc, *words)
+    assert not (tmp_path / 'out').exists()
+
+
+@pytest.mark.parametrize('param, words', [
+    ('nonexistent:=3', ["unknown parameter 'nonexistent'", 'parameters: seed']),
+    ('ga.mutation_rat:=0.1', ["'ga.mutation_rat'", "did you mean 'ga.mutation_rate'"]),
+])
+def test_evolve_refuses_an_undeclared_ros_parameter(tmp_path, param, words):
+    out = tmp_path / 'out'
+    proc = run_tool('evolve', *TINY, '--output', str(out), '--ros-args', '-p', param)
+    assert_one_line_exit_2(proc, *words)
+    assert not out.exists()
+
+
+def test_evolve_accepts_use_sim_time_and_a_declared_parameter(tmp_path):
+    out = tmp_path / 'out'
+    proc = run_tool('evolve', *TINY, '--output', str(out), '--ros-args',
+                    '-p', 'use_sim_time:=false', '-p', 'pal.period:=2')
+    assert proc.returncode == 0, proc.stderr
+    assert yaml.safe_load((out / 'config.yaml').read_text())['pal']['period'] == 2
+
+
+def test_gait_table_is_stored_absolute_and_resumes_from_another_directory(
+        tmp_path, monkeypatch):
+    start, elsewhere = tmp_path / 'start', tmp_path / 'elsewhere'
+    start.mkdir()
+    elsewhere.mkdir()
+    shutil.copy(config_file('servobot_sim', 'gait_table.yaml'), start / 'table.yaml')
+    monkeypatch.chdir(start)
+    cfg = config.load(overrides={'population_size': 4, 'stage1.generations': 1,
+                                 'stage2.generations': 4, 'evaluator.gait_table': 'table.yaml'})
+    assert cfg['evaluator.gait_table'] == str(start / 'table.yaml')
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path / 'out')
+    run.start()
+    run.step()
+    run.checkpoint()
+    run.close()
+    monkeypatch.chdir(elsewhere)
+    resumed = Evolution.resume(tmp_path / 'out')
+    assert resumed.run() and resumed.finished
+
+
+def test_start_turns_folder_errors_into_run_errors(tmp_path):
+    (tmp_path / 'file').write_text('')
+    cfg = small()
+    with pytest.raises(RunError, match='--output .*: Not a directory'):
+        Evolution(cfg, make_evaluator(cfg), tmp_path / 'file' / 'run').start()
+
+
+def test_checkpoint_fsyncs_the_logs_before_recording_their_offsets(tmp_path, monkeypatch):
+    cfg = small()
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path)
+    run.start()
+    run.step()
+    synced = []
+    real = os.fsync
+
+    def record(fd):
+        synced.append(os.path.basename(os.readlink(f'/proc/self/fd/{fd}')))
+        real(fd)
+    monkeypatch.setattr(os, 'fsync', record)
+    run.checkpoint()
+    run.close()
+    assert synced.index('generations.csv') < synced.index('.checkpoint.npz.tmp')
+    assert synced.index('timing.csv') < synced.index('.checkpoint.npz.tmp')
+
+
+@pytest.mark.parametrize('text', ['', 'runs: 2\n', '[1, 2]\n', 'config: {}\nruns: 0\n',
+                                  'config: [\n'])
+def test_replicate_resume_refuses_a_malformed_record(tmp_path, capsys, text):
+    (tmp_path / 'replicate.yaml').write_text(text)
+    assert replicate.main(['--resume', str(tmp_path), '--quiet']) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'replicate.yaml' in err[0], err
+
+
+@pytest.mark.parametrize('flag', [['--seed', '3'], ['--set', 'ga.elitism=1'], ['--runs', '2'],
+                                  ['--output', 'x']])
+def test_replicate_resume_refuses_config_flags(tmp_path, capsys, flag):
+    assert replicate.main(['--resume', str(tmp_path), '--quiet', *flag]) == 2
+    err = capsys.readouterr().err
+    assert f'{flag[0]} cannot be given with it' in err
+
+
+def test_resume_refusal_is_shared_with_evolve():
+    args = cli.evolve_parser().parse_args(['--resume', 'x', '--seed', '3'])
+    assert cli.resume_refusal(args) == ('--resume continues a run with its own config.yaml; '
+                                        '--seed cannot be given with it')
+
+
+@pytest.mark.parametrize('exe, extra', [('replicate', ['--runs', '1']),
+                                        ('compare', ['--seeds', '1', '--schemes', 'pal'])])
+def test_worker_errors_are_one_line_exit_2(tmp_path, exe, extra):
+    proc = run_tool(exe, *TINY, *extra, '--set', f'evaluator.gait_table={tmp_path}/none.yaml',
+                    '--output', str(tmp_path / 'out'))
+    assert_one_line_exit_2(proc, 'evaluator.gait_table', 'No such file')
+
+
+@pytest.mark.parametrize('exe', ['replicate', 'compare'])
+def test_output_naming_a_file_is_one_line_exit_2(tmp_path, exe):
+    (tmp_path / 'file').write_text('')
+    proc = run_tool(exe, *TINY, '--output', str(tmp_path / 'file'))
+    assert_one_line_exit_2(proc, '--output', 'File exists')
+
+
+def test_a_node_that_fails_in_its_constructor_is_destroyed(tmp_path):
+    from pal_evolver.evolve_node import ConfigError, EvolveNode
+    (tmp_path / 'file').write_text('')
+    destroyed = []
+
+    class Recording(EvolveNode):
+        def destroy_node(self):
+            destroyed.append(True)
+            return super().destroy_node()
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        args = cli.evolve_parser().parse_args([*TINY, '--output', str(tmp_path / 'file')])
+        with pytest.raises(ConfigError):
+            Recording(args, context=context)
+        assert destroyed == [True]
+    finally:
+        context.try_shutdown()
