@@ -134,7 +134,7 @@ def _make_node_class():
                     raise ConfigError(msg)
                 values[name] = value
             # a misspelt -p NAME:=VALUE must not be ignored silently
-            from servobot_sim.sim_node import unknown_parameter_error
+            from servobot_sim.ros_params import unknown_parameter_error
             msg = unknown_parameter_error(self, config_mod.SCHEMA)
             if msg:
                 cli.fail('evolve', msg)

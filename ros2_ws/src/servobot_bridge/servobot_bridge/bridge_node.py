@@ -29,6 +29,7 @@ from std_msgs.msg import Bool
 
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, Team
 from servobot_sim import genes
+from servobot_sim.ros_params import unknown_parameter_error
 
 from . import protocol
 from .commands import COMMAND_TIMEOUT_MAX, COMMAND_TIMEOUT_MIN, Commander, check_command_timeout
@@ -93,6 +94,9 @@ class StampBridge(Node):
             description='SCHED_FIFO priority of the serial thread, if the OS allows it '
                         '(0 = normal scheduling)',
             integer_range=[IntegerRange(from_value=0, to_value=99, step=1)], read_only=True))
+        unknown = unknown_parameter_error(self, DEFAULTS)
+        if unknown:
+            raise ValueError(unknown)
         param = self.get_parameter
         self.port = param('port').value
         if not isinstance(self.port, str) or not self.port:

@@ -355,6 +355,8 @@ def test_help_needs_no_ros_graph():
     (['--gait', '40'], '--gait = 40 is out of range 0..31'),
     (['--port', '/dev/null', '--ros-args', '-p', 'robot:=c'], "robot = 'c' is an unknown robot"),
     (['--port', '/dev/null', '--ros-args', '-p', 'command_timeout:=nan'], 'command_timeout'),
+    (['--port', '/dev/null', '--ros-args', '-p', 'prot:=/dev/ttyUSB0'],
+     "unknown parameter 'prot' (did you mean 'port'?)"),
 ])
 def test_bad_arguments_exit_2_with_one_line(args, message):
     out = run(args)

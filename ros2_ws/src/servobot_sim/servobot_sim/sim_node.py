@@ -6,7 +6,6 @@ turns GaitCommand / Team messages into model inputs, and publishes what the mode
 """
 import argparse
 import dataclasses
-import difflib
 import math
 import sys
 import threading
@@ -40,6 +39,7 @@ from servobot_msgs.msg import ArenaState, GaitCommand, RobotState, Team
 from servobot_msgs.srv import RunTrial
 from servobot_sim import genes, team_io
 from servobot_sim import model as arena
+from servobot_sim.ros_params import unknown_parameter_error
 
 NODE_NAME = 'servobot_sim'
 FRAME = 'arena'
@@ -82,26 +82,6 @@ DEFAULTS = {
 
 
 # parameters rclpy declares on every node, which an override may name
-ROS_PARAMETERS = ('use_sim_time',)
-
-
-def unknown_parameter_error(node, declared):
-    """One line naming a --ros-args -p override that `node` never declared, or None.
-
-    rclpy keeps a node's overrides in Node._parameter_overrides (Jazzy and Kilted); an rclpy
-    without it is not checked rather than broken.
-    """
-    overrides = getattr(node, '_parameter_overrides', None)
-    if not isinstance(overrides, dict):
-        return None
-    declared = list(declared)
-    for name in sorted(overrides):
-        if name in ROS_PARAMETERS or name in declared or node.has_parameter(name):
-            continue
-        close = difflib.get_close_matches(name, declared, n=1)
-        hint = f' (did you mean {close[0]!r}?)' if close else ''
-        return f'unknown parameter {name!r}{hint}; parameters: {", ".join(declared)}'
-    return None
 
 
 def _float_range(low, high):
