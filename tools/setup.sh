@@ -41,6 +41,13 @@ hash_of() { sha1sum "$@" | sha1sum | cut -c1-40; }
 # A venv and an install space name their absolute paths: a moved checkout gets new ones.
 if [ -d "$venv" ] && [ "$(cat "$stamps/root" 2>/dev/null)" != "$root" ]; then
   echo "setup: this checkout moved (or has a stale .venv/): rebuilding .venv/ and ros2_ws/install/"
+  if [ -z "${PYTHON:-}" ]; then  # keep the interpreter the old venv was made with
+    base=$("$venv/bin/python" -c 'import sys; print(sys._base_executable)' 2>/dev/null) || base=
+    if [ -x "$base" ]; then
+      python=$base
+      pyver=$("$python" -c 'import sys; print("%d.%d" % sys.version_info[:2])')
+    fi
+  fi
   rm -rf "$venv" "$ws/build" "$ws/install"
 fi
 # An existing venv keeps its interpreter, unless PYTHON names another version: then rebuild it.
