@@ -15,7 +15,9 @@ fail() { echo "setup: $*" >&2; exit 1; }
 [ "$(uname -m)" = x86_64 ] || fail "missing: an x86_64 machine (the ROS 2 wheels on PyPI are x86_64 only; this is $(uname -m))"
 command -v "$python" >/dev/null 2>&1 \
   || fail "missing: $python (install Python 3.10 to 3.13, e.g. 'apt-get install python3 python3-venv', or set PYTHON=/path/to/python3.X)"
-pyver=$("$python" -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null) \
+version_of() { "$1" -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null; }
+
+pyver=$(version_of "$python") \
   || fail "missing: a working $python (install Python 3.10 to 3.13, or set PYTHON=/path/to/python3.X)"
 case "$pyver" in
   3.10|3.11|3.12|3.13) ;;
@@ -45,14 +47,14 @@ if [ -d "$venv" ] && [ "$(cat "$stamps/root" 2>/dev/null)" != "$root" ]; then
     base=$("$venv/bin/python" -c 'import sys; print(sys._base_executable)' 2>/dev/null) || base=
     if [ -x "$base" ]; then
       python=$base
-      pyver=$("$python" -c 'import sys; print("%d.%d" % sys.version_info[:2])')
+      pyver=$(version_of "$python")
     fi
   fi
   rm -rf "$venv" "$ws/build" "$ws/install"
 fi
 # An existing venv keeps its interpreter, unless PYTHON names another version: then rebuild it.
 if [ -x "$venv/bin/python" ]; then
-  venv_ver=$("$venv/bin/python" -c 'import sys; print("%d.%d" % sys.version_info[:2])' 2>/dev/null || echo none)
+  venv_ver=$(version_of "$venv/bin/python" || echo none)
   if [ -n "${PYTHON:-}" ] && [ "$venv_ver" != "$pyver" ]; then
     echo "setup: rebuilding .venv/ for Python $pyver (it was $venv_ver)"
     rm -rf "$venv" "$ws/build" "$ws/install"
@@ -68,15 +70,13 @@ if [ ! -x "$venv/bin/python" ] || [ "$(cat "$stamps/requirements" 2>/dev/null)" 
   [ -x "$venv/bin/python" ] || "$python" -m venv "$venv"
   pip_install() {
     # this machine's pip config names local mirrors that may be absent; drop those warnings only
-    local log
+    local log status=0
     log=$(mktemp)
-    if ! "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "$@" >"$log" 2>&1; then
-      grep -v "^WARNING: Location '.*' is ignored" "$log" >&2 || true
-      rm -f "$log"
-      fail "pip install $* failed (output above); nothing was marked done, so a rerun tries again"
-    fi
+    "$venv/bin/python" -m pip install --quiet --disable-pip-version-check "$@" >"$log" 2>&1 || status=$?
     grep -v "^WARNING: Location '.*' is ignored" "$log" >&2 || true
     rm -f "$log"
+    [ "$status" = 0 ] \
+      || fail "pip install $* failed (output above); nothing was marked done, so a rerun tries again"
   }
   pip_install --upgrade 'pip>=24'
   pip_install -r "$root/requirements.txt"

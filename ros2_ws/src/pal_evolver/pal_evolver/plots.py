@@ -1,5 +1,4 @@
 """Plots of runs: one run's fitness, the paper's Figure 5, and the scheme comparison (Agg)."""
-import math
 
 import numpy as np
 
@@ -85,7 +84,3 @@ def plot_compare(curves, png_path):
     fig.tight_layout()
     fig.savefig(png_path, dpi=100)
     plt.close(fig)
-
-
-def nan_to_none(values):
-    return [None if isinstance(v, float) and math.isnan(v) else v for v in values]

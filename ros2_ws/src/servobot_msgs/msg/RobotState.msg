@@ -11,7 +11,8 @@ bool present             # False if the robot is absent from the trial (stage 1 
 float64 x                # Centre x, units, 0..250 while in the arena
 float64 y                # Centre y, units, 0..250 while in the arena
 float64 heading          # Heading, radians counter-clockwise from +x, in (-pi, pi]
-uint8 endurance          # Endurance factor E: consecutive unaided pushes; a lone push has force F/2^E
+uint8 endurance          # Endurance factor E: unaided pushes since the last joint push, 0..200;
+                         # a lone push has force F/2^E
 uint8 cycle              # CYCLE_APPROACH or CYCLE_PUSH
 uint8 gene               # Index of the gene now running within the cycle, 0..8
 uint8 repetition         # Gait cycles of the current gene already run, 0..30

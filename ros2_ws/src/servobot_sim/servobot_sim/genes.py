@@ -27,14 +27,6 @@ TURN_LEVELS = TURN_MAX - TURN_STRAIGHT  # 15 left turns, 15 right turns
 CYCLE_NAMES = ('approach', 'push')
 
 
-def signed_turn(turn: int) -> int:
-    """Turn level of a gait index: -15 (sharpest left) .. 0 (straight) .. 15 (sharpest right)."""
-    check_turn(turn)
-    if turn == TURN_STAND_STILL:
-        raise ValueError('turn 0 (stand still) has no turn level')
-    return turn - TURN_STRAIGHT
-
-
 def side_pulses(turn: int) -> tuple:
     """Pulses of the gait cycle given to (right legs 0,2,4; left legs 1,3,5) for gait `turn`.
 
