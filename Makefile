@@ -4,7 +4,7 @@ SHELL := /bin/bash
 ENV := tools/with_env.sh
 PYTEST_ARGS ?=
 
-.PHONY: setup run test test-distro bench replicate compare fidelity lint clean
+.PHONY: setup run test test-distro bench replicate compare fidelity anytime lint clean
 
 setup:
 	@tools/setup.sh
@@ -34,6 +34,10 @@ compare: setup
 
 fidelity: setup
 	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/fidelity $(ARGS)
+
+# anytime learning on lab robots against the default table and a calibration (= ./run pal_evolver anytime)
+anytime: setup
+	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/anytime $(ARGS)
 
 lint: setup
 	@$(ENV) ruff check .

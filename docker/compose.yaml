@@ -1,10 +1,12 @@
 # servobot-pal on a Docker engine, as profiles (docker/README.md):
 #   docker compose -f docker/compose.yaml --profile sim up      the evolver and the sim node
 #   SERVOBOT_PORT_A=/dev/serial/by-id/usb-FTDI_...-if00-port0 \
-#     docker compose -f docker/compose.yaml --profile robot up  a bridge per robot
+#     docker compose -f docker/compose.yaml --profile robot up  a bridge per robot and deploy
 # Host networking: the containers join the host's DDS graph, so `ros2 topic list`, RViz and
 # Foxglove on the host see every topic. Topic names line up as in the launch files: the
-# evolver publishes /best_team, the sim and the bridges run it.
+# evolver publishes /best_team, the sim and the bridges run it; the profile robot is the graph
+# of robots.launch.xml (bridges in /robot_a and /robot_b, deploy's /run_team reading the
+# tracker on /tracker/robot_a/pose, /tracker/robot_b/pose, /tracker/box/pose).
 name: servobot-pal
 
 x-ros: &ros
@@ -56,3 +58,12 @@ services:
     <<: *bridge
     command: ["ros2", "launch", "servobot_bridge", "robot.launch.xml", "robot:=b",
               "port:=${SERVOBOT_PORT_B:-/dev/serial/by-id/servobot-b}"]
+
+  # team trials (RunTeam /run_team) on the two bridges above, measured by a camera tracker
+  deploy:
+    <<: *ros
+    profiles: [robot]
+    command: ["ros2", "launch", "servobot_bridge", "deploy.launch.xml",
+              "robot_a_pose:=${SERVOBOT_POSE_A:-/tracker/robot_a/pose}",
+              "robot_b_pose:=${SERVOBOT_POSE_B:-/tracker/robot_b/pose}",
+              "box_pose:=${SERVOBOT_POSE_BOX:-/tracker/box/pose}"]

@@ -64,7 +64,7 @@ def test_profiles_sim_and_robot():
     for name, service in services.items():
         for profile in service['profiles']:
             by_profile.setdefault(profile, set()).add(name)
-    assert by_profile == {'sim': {'evolver', 'sim'}, 'robot': {'bridge_a', 'bridge_b'}}
+    assert by_profile == {'sim': {'evolver', 'sim'}, 'robot': {'bridge_a', 'bridge_b', 'deploy'}}
     for service in services.values():
         assert service['network_mode'] == 'host'   # host tools see the graph
         assert 'networks' not in service and service['environment']['ROS_DOMAIN_ID']

@@ -29,6 +29,7 @@ setup(
             'replicate = pal_evolver.replicate:main',
             'compare = pal_evolver.compare:main',
             'fidelity = pal_evolver.fidelity:main',
+            'anytime = pal_evolver.anytime_experiment:main',
         ],
     },
 )

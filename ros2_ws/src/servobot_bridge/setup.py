@@ -31,6 +31,7 @@ setup(
             'stamp_firmware = servobot_bridge.servo_config:main',
             'virtual_lab = servobot_bridge.lab_node:main',
             'calibrate = servobot_bridge.calibrate:main',
+            'deploy = servobot_bridge.deploy_node:main',
         ],
     },
 )

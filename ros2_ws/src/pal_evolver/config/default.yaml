@@ -25,5 +25,20 @@ output:
 evaluator:
   gait_table: ''            # robot A's (and B's): ideal | servobot | a file; '' = the default
   gait_table_b: ''          # robot B's; '' = the same as gait_table
-  arena: ''                 # model options: classic | an arena file; '' = the default arena
+  arena: ''                 # model options: classic | paper | an arena file; '' = the default
   rescore_trials: 20        # with execution noise: noisy trials averaged for the elite's fitness
+anytime:                    # anytime learning with the robots in the loop (README, "Anytime learning")
+  robots: 'off'             # off | lab (virtual_lab's lab/run_team) | robots (deploy's run_team)
+  action: ''                # RunTeam action; '' = lab/run_team for lab, run_team for robots
+  update: model             # model (re-estimate the gait tables) | bias (fitness biasing)
+  every: 25                 # m: a robot test every m punctuated periods of stage 2 (m * n gens)
+  stage1_every: 50          # model update: a robot test every this many stage-1 generations
+  extra_teams: 1            # teams run besides the elite at each robot test
+  spread_table: ''          # prior per-cycle spread; '' = the run's table if it has one, else servobot
+  scale_sd: 0.5             # model update: prior sd of a robot's scale shared by all gaits
+  distance_offset_sd: 1.0   # units per cycle: prior sd of its shared distance offset
+  turn_offset_sd: 5.0       # degrees per cycle: prior sd of its shared turn offset
+  bias_limit: 10.0          # fitness biasing: measured / predicted kept in 1/limit..limit
+  bias_halving_bits: 8.0    # fitness biasing: Hamming distance at which a tested bias halves
+  server_timeout: 10.0      # s to wait for the RunTeam server before pausing
+  trial_timeout: 900.0      # s a robot trial may take (placement included) before pausing

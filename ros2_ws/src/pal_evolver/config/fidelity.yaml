@@ -21,7 +21,7 @@
 # The ideal table has no spread, so execution noise draws nothing on it.
 description: one option at a time, all of them, and all but one, on the measured table
 runs: 5
-bench_cell: classic-ideal     # the current default arena and table; move with the default
+bench_cell: paper             # the current default arena and table; move with the default
 cells:
   - name: classic-ideal
     note: the model before the options (arena classic, ideal table)
@@ -78,4 +78,21 @@ cells:
     gait_table: servobot
   - name: physical-no-noise
     arena: {<<: *physical, execution_noise: 0}
+    gait_table: servobot
+  # the default arena (servobot_sim's preset paper, on the measured table) and its neighbours
+  - name: paper
+    note: "the default arena: point robots, a loaded box, glancing walks slide, held strides,
+      no face friction, the paper's deterministic table"
+    arena: {preset: paper}
+    gait_table: servobot
+  - name: paper-friction
+    note: what dry friction of a robot's front on cardboard would add
+    arena: {preset: paper, face_friction: 0.4}
+    gait_table: servobot
+  - name: paper-ideal
+    arena: {preset: paper}
+    gait_table: ideal
+  - name: paper-noise
+    note: the lab's measured spread, which the paper's deterministic table does not have
+    arena: {preset: paper, execution_noise: 1}
     gait_table: servobot

@@ -15,6 +15,7 @@ from pal_evolver import config as config_mod
 from pal_evolver.evolution import Evolution, RunError, make_evaluator
 
 EXIT_OK, EXIT_CONFIG, EXIT_STOPPED = 0, 2, 130
+EXIT_PAUSED = 75   # EX_TEMPFAIL: an anytime run whose robots vanished; resume it later
 
 # flag -> config key, for the flags that set one key
 FLAG_KEYS = {
@@ -23,6 +24,7 @@ FLAG_KEYS = {
     'period': 'pal.period', 'credit': 'pal.credit', 'sample_size': 'pal.sample_size',
     'checkpoint_every': 'output.checkpoint_every', 'arena': 'evaluator.arena',
     'gait_table': 'evaluator.gait_table', 'gait_table_b': 'evaluator.gait_table_b',
+    'anytime': 'anytime.robots',
 }
 
 
@@ -44,7 +46,7 @@ def add_config_flags(parser):
     g.add_argument('--checkpoint-every', type=int, metavar='N',
                    help='checkpoint period in generations (0: at the end only)')
     g.add_argument('--arena', metavar='PRESET|FILE', help='model options of the arena: a '
-                   'preset (classic) or an arena YAML file (evaluator.arena)')
+                   'preset (classic, paper) or an arena YAML file (evaluator.arena)')
     g.add_argument('--gait-table', metavar='NAME|FILE', help="robot A's (and B's) gait table: "
                    'ideal, servobot or a YAML file (evaluator.gait_table)')
     g.add_argument('--gait-table-b', metavar='NAME|FILE', help="robot B's gait table "
@@ -132,20 +134,21 @@ class Progress:
             self._drawn = False
 
 
-def open_run(args, prog, config=None):
-    """Start or resume the run named by the flags; returns (evolution, None) or (None, code)."""
+def open_run(args, prog, config=None, robots=None):
+    """Start or resume the run named by the flags; returns (evolution, None) or (None, code).
+    robots: an anytime run's robots (evolve_node's RunTeam client)."""
     if args.resume:
         refused = resume_refusal(args)
         if refused:
             return None, fail(prog, refused)
         try:
-            return Evolution.resume(args.resume), None
+            return Evolution.resume(args.resume, robots=robots), None
         except (RunError, ValueError, OSError) as exc:
             return None, fail(prog, str(exc))
     try:
         config = config if config is not None else config_from(args)
         output = pathlib.Path(args.output) if args.output else default_output(config)
-        evolution = Evolution(config, make_evaluator(config), output)
+        evolution = Evolution(config, make_evaluator(config), output, robots=robots)
         evolution.start()
     except (RunError, ValueError, OSError) as exc:
         return None, fail(prog, str(exc))
@@ -177,11 +180,28 @@ def summary(evolution):
             f'output in {evolution.output}')
 
 
+def _needs_ros(config):
+    return (f'anytime.robots = {config["anytime.robots"]}: its robot trials go through the '
+            f'RunTeam action ({config_mod.anytime_action(config)}), which needs ROS: run '
+            'without --no-ros')
+
+
 def run_plain(args, prog='evolve'):
     """`evolve --no-ros`: the run in this thread; SIGINT/SIGTERM stop it after a generation."""
-    evolution, code = open_run(args, prog)
+    config = None
+    if not args.resume:
+        try:
+            config = config_from(args)
+        except ValueError as exc:
+            return fail(prog, str(exc))
+        if config['anytime.robots'] != 'off':
+            return fail(prog, _needs_ros(config))
+    evolution, code = open_run(args, prog, config)
     if evolution is None:
         return code
+    if evolution.anytime is not None:
+        evolution.close()
+        return fail(prog, _needs_ros(evolution.config))
     progress = Progress(enabled=False if args.quiet else None)
     evolution.on_generation = lambda ev, record, changed: progress.update(ev, record)
     stop = threading.Event()
@@ -217,6 +237,10 @@ def evolve_parser(prog='evolve'):
                         'runs/evolve-<scheme>-seed<seed>-<time>/)')
     parser.add_argument('--resume', metavar='DIR', help='continue the run in DIR from its '
                         'checkpoint (same result as an uninterrupted run)')
+    parser.add_argument('--anytime', choices=config_mod.ANYTIME_ROBOTS, help='anytime learning '
+                        "with robot tests through the RunTeam action: lab (virtual_lab's "
+                        "lab/run_team) or robots (deploy's run_team) (anytime.robots; the "
+                        'update rule: --set anytime.update=model|bias)')
     parser.add_argument('--quiet', action='store_true', help='no progress bar')
     parser.add_argument('--no-ros', action='store_true',
                         help='run without rclpy (no topics): the plain run, as replicate does')

@@ -39,7 +39,7 @@ def parser():
         if action.dest == 'arena':     # compare takes a list of arenas
             action.metavar = 'A[,B...]'
             action.help = ('arenas to compare the schemes on, comma-separated: presets '
-                           "(classic, default) or arena YAML files (default: the config's)")
+                           "(classic, paper, default) or arena YAML files (default: the config's)")
     p.add_argument('--schemes', default=','.join(SCHEMES),
                    help=f'comma-separated schemes (default {",".join(SCHEMES)})')
     p.add_argument('--seeds', type=int, default=10, help='seeds per scheme (default 10)')

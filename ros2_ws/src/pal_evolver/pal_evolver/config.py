@@ -9,6 +9,7 @@ import copy
 import difflib
 import math
 import os
+import re
 
 import yaml
 
@@ -16,6 +17,10 @@ from pal_evolver.cga import CROSSOVERS, SELECTIONS, STAGE1_PUSH
 from pal_evolver.schemes import CREDITS, SCHEMES
 
 SEED_MAX = 2**32 - 1
+ANYTIME_ROBOTS = ('off', 'lab', 'robots')
+ANYTIME_UPDATES = ('model', 'bias')
+ANYTIME_ACTIONS = {'lab': 'lab/run_team', 'robots': 'run_team'}   # anytime.action ''
+_ROS_NAME = re.compile(r'^[~/]?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$')
 GENERATIONS_MAX = 10_000_000
 POPULATION_MAX = 4096
 
@@ -43,6 +48,8 @@ class Key:
                 raise ValueError(f'{name} must be true or false, got {value!r}')
             return value
         if self.kind is str:
+            if value is False and 'off' in (self.choices or ()):
+                value = 'off'   # YAML 1.1 reads an unquoted off as false
             if not isinstance(value, str):
                 raise ValueError(f'{name} must be {self.allowed()}, got {value!r}')
             if self.choices is not None and value not in self.choices:
@@ -99,18 +106,62 @@ SCHEMA = {
                                 'table, named when the run starts'),
     'evaluator.gait_table_b': Key(str, "Robot B's gait table: a name or a YAML file; empty: "
                                   'the same as evaluator.gait_table'),
-    'evaluator.arena': Key(str, 'Model options of the arena: a preset (classic) or an arena '
-                           "YAML file; empty: servobot_sim's default arena, named when the "
-                           'run starts'),
+    'evaluator.arena': Key(str, 'Model options of the arena: a preset (classic, paper) or an '
+                           "arena YAML file; empty: servobot_sim's default arena, named when "
+                           'the run starts'),
     'evaluator.rescore_trials': Key(int, "With execution noise: fresh noisy trials whose mean "
                                     "is the generation's elite team fitness (Figure 5, best "
                                     'team)', 1, 10000),
+    # anytime learning with the robots in the loop (pal_evolver/anytime.py, README)
+    'anytime.robots': Key(str, 'Anytime learning: off, lab (the virtual lab, lab/run_team) or '
+                          "robots (deploy's run_team, two ServoBots); robot trials go through "
+                          'the RunTeam action', choices=ANYTIME_ROBOTS),
+    'anytime.action': Key(str, 'RunTeam action the robot trials go to; empty: lab/run_team for '
+                          'lab, run_team for robots'),
+    'anytime.update': Key(str, 'What a robot test changes: model (re-estimate both gait '
+                          'tables, the co-evolution of model parameters) or bias (fitness '
+                          'biasing)', choices=ANYTIME_UPDATES),
+    'anytime.every': Key(int, 'm: a robot test every m punctuated periods of stage 2 '
+                         '(generations m*n, 2*m*n, ... with n = pal.period)', 1,
+                         GENERATIONS_MAX),
+    'anytime.stage1_every': Key(int, 'Model update: a robot test every this many stage-1 '
+                                'generations, from generation 0 (0: none in stage 1)', 0,
+                                GENERATIONS_MAX),
+    'anytime.extra_teams': Key(int, 'Teams run besides the elite team at a robot test: the '
+                               'i-th fittest of A with the i-th fittest of B', 0, 16),
+    'anytime.spread_table': Key(str, 'Model update: gait table (name or file) whose measured '
+                                "spread is the prior per-cycle spread; empty: the run's own "
+                                'table if it has a spread, else servobot'),
+    'anytime.scale_sd': Key(float, 'Model update: prior sd of the scale shared by all gaits of '
+                            'a robot (distance and turn), around 1', 0.001, 10.0),
+    'anytime.distance_offset_sd': Key(float, 'Model update: prior sd of the distance offset '
+                                      'shared by all gaits, units per cycle', 0.001, 100.0),
+    'anytime.turn_offset_sd': Key(float, 'Model update: prior sd of the turn offset shared by '
+                                  'all gaits, degrees per cycle', 0.001, 180.0),
+    'anytime.bias_limit': Key(float, "Fitness biasing: a tested team's factor measured / "
+                              'predicted is kept within 1/limit..limit', 1.0, 1000.0),
+    'anytime.bias_halving_bits': Key(float, 'Fitness biasing: chromosome bits (Hamming '
+                                     'distance) from a tested one at which its bias is halved',
+                                     0.1, 180.0),
+    'anytime.server_timeout': Key(float, 'Seconds to wait for the RunTeam server before the run '
+                                  'pauses (also: how long it may vanish mid-trial)', 0.1,
+                                  3600.0),
+    'anytime.trial_timeout': Key(float, 'Seconds a robot trial may take (placing the robots '
+                                 'included) before it is cancelled and the run pauses', 1.0,
+                                 86400.0),
 }
 FILE_KEYS = ('evaluator.gait_table', 'evaluator.gait_table_b', 'evaluator.arena')
 # Keys added after runs were first written, with the values that reproduce those runs: a run
 # folder or replicate record without them resumes as it ran (ideal table, classic arena).
 LEGACY = {'evaluator.gait_table_b': '', 'evaluator.arena': 'classic',
-          'evaluator.rescore_trials': 20}
+          'evaluator.rescore_trials': 20,
+          # runs from before anytime learning ran without robots
+          'anytime.robots': 'off', 'anytime.action': '', 'anytime.update': 'model',
+          'anytime.every': 25, 'anytime.stage1_every': 50, 'anytime.extra_teams': 1,
+          'anytime.spread_table': '', 'anytime.scale_sd': 0.5,
+          'anytime.distance_offset_sd': 1.0, 'anytime.turn_offset_sd': 5.0,
+          'anytime.bias_limit': 10.0, 'anytime.bias_halving_bits': 8.0,
+          'anytime.server_timeout': 10.0, 'anytime.trial_timeout': 900.0}
 LEGACY_DEFAULT_TABLE = 'ideal'   # what '' meant before tables had names
 
 
@@ -190,7 +241,16 @@ def validate(flat):
         if out.get('scheme') == 'pal-sampled' and out.get('pal.sample_size', 1) > k:
             raise ValueError(f'pal.sample_size = {out["pal.sample_size"]} is out of range '
                              f'1..{k} (at most population_size = {k})')
+    action = out.get('anytime.action')
+    if action and not _ROS_NAME.match(action):
+        raise ValueError(f'anytime.action = {action!r} is not a ROS action name (letters, '
+                         "digits and _ in tokens separated by '/', e.g. lab/run_team)")
     return out
+
+
+def anytime_action(config):
+    """The RunTeam action name of an anytime config: anytime.action, or the robots' default."""
+    return config['anytime.action'] or ANYTIME_ACTIONS.get(config['anytime.robots'], '')
 
 
 def load(path=None, overrides=None):
@@ -234,6 +294,9 @@ def absolute_paths(config):
             config[key] = defaults[key]
         elif value not in names[key]:
             config[key] = os.path.abspath(os.path.expanduser(value))
+    spread = config.get('anytime.spread_table')   # '' keeps its meaning: chosen at the start
+    if isinstance(spread, str) and spread and spread not in model.GAIT_TABLES:
+        config['anytime.spread_table'] = os.path.abspath(os.path.expanduser(spread))
     return config
 
 

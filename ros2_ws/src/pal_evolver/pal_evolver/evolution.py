@@ -16,6 +16,8 @@ The output folder holds:
   checkpoint.npz     the state after the last checkpointed generation (atomic replace)
   fitness.png        the fitness plot, at the end (or when stopped)
   result.yaml        the summary, when the run has finished
+  robot_tests.jsonl, anytime.csv, models.csv, models/   anytime learning's robot tests and
+                     model versions (anytime.py), when anytime.robots is not off
 
 Generations: a stage with `generations: N` evaluates generations 0..N, with N reproductions
 between them. A checkpoint holds the state after generation g's evaluation and reproduction,
@@ -29,6 +31,7 @@ mean of `evaluator.rescore_trials` fresh noisy trials, and that mean is what gen
 records as elite_team_fitness and what the best team is judged by, so a lucky draw does not
 inflate Figure 5 or the best team. Without noise nothing is re-scored.
 """
+import copy
 import csv
 import io
 import json
@@ -240,9 +243,12 @@ class Evolution:
     on_generation(evolution, record, best_changed): called after every generation.
     resolved: the concrete model (resolve_model's record) the evaluator runs, written to
     config.yaml and the checkpoint; default: the evaluator's, else what the config names now.
+    robots: with anytime.robots other than off, what runs the robot trials (anytime.py: an
+    object with run_team); None: a robot test pauses the run (RobotsUnavailableError).
     """
 
-    def __init__(self, config, evaluator, output=None, on_generation=None, resolved=None):
+    def __init__(self, config, evaluator, output=None, on_generation=None, resolved=None,
+                 robots=None):
         self.config = config_mod.absolute_paths(config_mod.validate(dict(config)))
         if resolved is None:
             resolved = getattr(evaluator, 'resolved', None)
@@ -268,6 +274,11 @@ class Evolution:
         self.records = []            # in-memory rows when output is None
         self.last = None
         self._csv = self._timing = None
+        self.anytime = None          # anytime.AnytimeLearning: robot tests (anytime.robots)
+        if self.config['anytime.robots'] != 'off':
+            from pal_evolver.anytime import AnytimeLearning
+            self.anytime = AnytimeLearning(self.config, self.resolved, self.output, robots)
+            self.evaluator = self.anytime.evaluator(evaluator)
 
     # --- populations as genes
     def genes(self):
@@ -299,6 +310,8 @@ class Evolution:
             _atomic_write(self.output / 'config.yaml',
                           config_mod.dump(self.config, self.resolved))
             self._open_logs(truncate_at=None)
+            if self.anytime is not None:
+                self.anytime.start()
         except OSError as exc:
             self.close()
             raise RunError(f'--output {self.output}: {_reason(exc, self.output)}') from None
@@ -350,28 +363,39 @@ class Evolution:
         return self.finished
 
     def step(self):
-        """Evaluate the next generation, record it, and reproduce (or change stage)."""
+        """Evaluate the next generation, record it, and reproduce (or change stage).
+
+        At a robot test generation (anytime learning) the generation is evaluated, its teams
+        run on the robots, and it is evaluated again on the updated model, from the same
+        random state; a checkpoint before the test means a pause loses nothing."""
         started = time.perf_counter()
         g = self.generation
         genes_a, genes_b = self.genes()
-        self._noise_key(STREAM_STAGE1 if self.stage == STAGE_APPROACH else STREAM_STAGE2, g)
-        if self.stage == STAGE_APPROACH:
-            push = self.config['stage1.push_cycle']
-            fa = np.asarray(self.evaluator.evaluate_solo(cga.stage1_genes(genes_a, push),
-                                                         robot='a'), dtype=np.float64)
-            fb = np.asarray(self.evaluator.evaluate_solo(cga.stage1_genes(genes_b, push),
-                                                         robot='b'), dtype=np.float64)
-            trials, punctuated, alpha_a, alpha_b, elite = 2 * self.k, False, -1, -1, 0.0
-            evaluation = None
-        else:
-            evaluation = self.scheme.evaluate(self.evaluator, self.rng, g, genes_a, genes_b)
-            fa, fb = evaluation.fitness_a, evaluation.fitness_b
-            trials, punctuated = evaluation.trials, evaluation.punctuated
-            alpha_a, alpha_b, elite = evaluation.alpha_a, evaluation.alpha_b, \
-                evaluation.elite_fitness
-            if getattr(self.evaluator, 'noisy', False):
-                elite, rescored = self._rescore(evaluation, g)
-                trials += rescored
+        due = self.anytime is not None and self.anytime.due(self.stage, g)
+        if due:
+            if self.output is not None and self._csv is not None:
+                self.checkpoint()
+            saved = (copy.deepcopy(self.rng.bit_generator.state),
+                     {name: np.array(v, copy=True) for name, v in self.scheme.state().items()})
+        fa, fb, trials, punctuated, alpha_a, alpha_b, elite, evaluation = \
+            self._evaluate(g, genes_a, genes_b)
+        if due:
+            spent, changed = self.anytime.punctuate(self, self.stage, g, genes_a, genes_b, fa,
+                                                    fb, evaluation)
+            trials += spent
+            if changed:
+                self.evaluator = self.anytime.evaluator()
+                self.rng.bit_generator.state = saved[0]
+                self.scheme.restore(saved[1])
+                first = trials
+                fa, fb, trials, punctuated, alpha_a, alpha_b, elite, evaluation = \
+                    self._evaluate(g, genes_a, genes_b)
+                trials += first
+                if self.best_team is not None:   # best so far, judged on the new model
+                    scores, n = self.anytime.score(self.evaluator, [team_genes(
+                        self.best_team)], self.anytime.stream_best, g)
+                    self.best_team = dict(self.best_team, fitness=scores[0])
+                    trials += n
         self.trials += trials
         self.best_a = max(self.best_a, float(fa.max()))
         self.best_b = max(self.best_b, float(fb.max()))
@@ -401,6 +425,29 @@ class Evolution:
         if self.on_generation is not None:
             self.on_generation(self, record, best_changed)
         return record
+
+    def _evaluate(self, g, genes_a, genes_b):
+        """Generation g's fitness on the current evaluator: (fa, fb, trials, punctuated,
+        alpha_a, alpha_b, elite team fitness, the scheme's Evaluation or None in stage 1)."""
+        self._noise_key(STREAM_STAGE1 if self.stage == STAGE_APPROACH else STREAM_STAGE2, g)
+        if self.stage == STAGE_APPROACH:
+            push = self.config['stage1.push_cycle']
+            fa = np.asarray(self.evaluator.evaluate_solo(cga.stage1_genes(genes_a, push),
+                                                         robot='a'), dtype=np.float64)
+            fb = np.asarray(self.evaluator.evaluate_solo(cga.stage1_genes(genes_b, push),
+                                                         robot='b'), dtype=np.float64)
+            trials, punctuated, alpha_a, alpha_b, elite = 2 * self.k, False, -1, -1, 0.0
+            evaluation = None
+        else:
+            evaluation = self.scheme.evaluate(self.evaluator, self.rng, g, genes_a, genes_b)
+            fa, fb = evaluation.fitness_a, evaluation.fitness_b
+            trials, punctuated = evaluation.trials, evaluation.punctuated
+            alpha_a, alpha_b, elite = evaluation.alpha_a, evaluation.alpha_b, \
+                evaluation.elite_fitness
+            if getattr(self.evaluator, 'noisy', False):
+                elite, rescored = self._rescore(evaluation, g)
+                trials += rescored
+        return fa, fb, trials, punctuated, alpha_a, alpha_b, elite, evaluation
 
     def _noise_key(self, stream, generation):
         setter = getattr(self.evaluator, 'set_noise_key', None)
@@ -488,6 +535,8 @@ class Evolution:
             'csv_offset': self._csv.tell(), 'timing_offset': self._timing.tell(),
             'last': self.last,
         }
+        if self.anytime is not None:
+            meta['anytime'] = self.anytime.state()
         arrays = {'meta': np.array(json.dumps(meta))}
         for name in ('bits_a', 'bits_b', 'bits'):
             value = getattr(self, name)
@@ -500,8 +549,9 @@ class Evolution:
         _atomic_write(self.output / CHECKPOINT, buffer.getvalue(), mode='wb')
 
     @classmethod
-    def resume(cls, output, evaluator=None, on_generation=None):
-        """Reopen a run folder at its checkpoint; the logs are cut back to the checkpoint."""
+    def resume(cls, output, evaluator=None, on_generation=None, robots=None):
+        """Reopen a run folder at its checkpoint; the logs are cut back to the checkpoint.
+        robots: an anytime run's robots (see __init__); its robot test log is read again."""
         output = pathlib.Path(output)
         path = output / CHECKPOINT
         if not path.exists():
@@ -537,7 +587,10 @@ class Evolution:
                 evaluator = make_evaluator(config, resolved)
         except ValueError as exc:
             raise RunError(f'--resume {output}: {exc}') from None
-        run = cls(config, evaluator, output, on_generation, resolved)
+        try:
+            run = cls(config, evaluator, output, on_generation, resolved, robots)
+        except ValueError as exc:
+            raise RunError(f'--resume {output}: {exc}') from None
         run.stage, run.generation = meta['stage'], meta['generation']
         run.finished, run.trials, run.wall_time = meta['finished'], meta['trials'], \
             meta['wall_time']
@@ -549,6 +602,16 @@ class Evolution:
         run.bits_a, run.bits_b, run.bits = (arrays.get(n) for n in ('bits_a', 'bits_b', 'bits'))
         run.scheme.restore({name[len('scheme_'):]: value for name, value in arrays.items()
                             if name.startswith('scheme_')})
+        if run.anytime is not None:
+            try:
+                if meta.get('anytime') is not None:
+                    run.anytime.restore(meta['anytime'])
+                else:
+                    run.anytime.log.load()
+            except (OSError, ValueError, KeyError, TypeError) as exc:
+                raise RunError(f'--resume {output}: the anytime state cannot be read '
+                               f'({exc})') from None
+            run.evaluator = run.anytime.evaluator()
         try:
             run._open_logs(truncate_at=(meta['csv_offset'], meta['timing_offset']))
             run.write_best_team()
@@ -577,6 +640,8 @@ class Evolution:
             'best_team_fitness': self.best_team['fitness'] if self.best_team else 0.0,
             'trials': self.trials, 'wall_time_s': round(self.wall_time, 3),
         }
+        if self.anytime is not None:
+            result['anytime'] = self.anytime.summary()
         _atomic_write(self.output / 'result.yaml', yaml.safe_dump(result, sort_keys=False))
 
 

@@ -4,12 +4,19 @@ The run goes on in a worker thread, so the executor stays responsive (parameter 
 shutdown). It publishes servobot_msgs/GenerationStats on `generation_stats` every generation,
 and the best team so far as servobot_msgs/Team on `best_team` whenever it improves
 (transient-local, so a late subscriber gets the latest). `--no-ros` runs without rclpy.
+
+With --anytime lab|robots (anytime.robots) the robot tests go to a RunTeam action server
+(ActionRobots: virtual_lab's lab/run_team or deploy's run_team). If the server is absent, or
+vanishes, or a trial is aborted (link or tracker lost, e-stop, refused), the run pauses: it
+says why, keeps its checkpoint (taken just before the test) and exits with 75; `--resume DIR`
+continues it, reusing every robot trial already in its log.
 """
 import math
 import sys
 import threading
+import time
 
-from pal_evolver import cli
+from pal_evolver import anytime, cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import Evolution, RunError, make_evaluator, team_genes
 
@@ -19,6 +26,112 @@ BEST_TEAM_TOPIC = 'best_team'
 
 class ConfigError(ValueError):
     pass
+
+
+class ActionRobots:
+    """The robots of an anytime run behind a servobot_msgs/action/RunTeam server.
+
+    run_team() is called from the run's worker thread while the main thread spins the node,
+    which completes the futures. It waits at most anytime.server_timeout for the server (and
+    lets it vanish no longer than that mid-trial), at most anytime.trial_timeout for a trial;
+    a stop request cancels the goal. Failures raise anytime.RobotsUnavailableError (the run
+    pauses) or TrialInterruptedError (stopped); nothing of a failed trial is used."""
+
+    POLL = 0.02
+
+    def __init__(self, node, stop_event):
+        self.node = node
+        self.stop_event = stop_event
+        self.client = None
+
+    def configure(self, config):
+        from rclpy.action import ActionClient
+
+        from servobot_msgs.action import RunTeam
+        self.action = config_mod.anytime_action(config)
+        self.server_timeout = config['anytime.server_timeout']
+        self.trial_timeout = config['anytime.trial_timeout']
+        self.scheme = config['scheme']
+        self.client = ActionClient(self.node, RunTeam, self.action)
+
+    def destroy(self):
+        if self.client is not None:
+            self.client.destroy()
+            self.client = None
+
+    def _server_ready(self, timeout):
+        deadline = time.monotonic() + timeout
+        while not self.client.server_is_ready():
+            if self.stop_event.is_set():
+                raise anytime.TrialInterruptedError('stopped while waiting for the robots')
+            if time.monotonic() > deadline:
+                return False
+            time.sleep(self.POLL)
+        return True
+
+    def _wait(self, future, what, timeout, handle=None):
+        started, lost = time.monotonic(), None
+        while not future.done():
+            now = time.monotonic()
+            if self.stop_event.is_set():
+                self._cancel(handle)
+                raise anytime.TrialInterruptedError(f'stopped during {what}')
+            if not self.client.server_is_ready():
+                lost = lost or now
+                if now - lost > self.server_timeout:
+                    self._cancel(handle)
+                    raise anytime.RobotsUnavailableError(
+                        f'the RunTeam server {self.action} vanished during {what} (gone for '
+                        f'{self.server_timeout:g} s, anytime.server_timeout)')
+            else:
+                lost = None
+            if now - started > timeout:
+                self._cancel(handle)
+                raise anytime.RobotsUnavailableError(
+                    f'{what} on {self.action} took longer than {timeout:g} s '
+                    '(anytime.trial_timeout): the goal was cancelled')
+            time.sleep(self.POLL)
+        return future.result()
+
+    @staticmethod
+    def _cancel(handle):
+        if handle is not None:
+            try:
+                handle.cancel_goal_async()
+            except Exception:  # noqa: BLE001 - the server may be gone already
+                pass
+
+    def run_team(self, genes_a, genes_b, max_steps, key):
+        from servobot_msgs.action import RunTeam
+        from servobot_sim.team_io import STAGE_TEAM, TeamSpec, team_to_msg
+        if not self._server_ready(self.server_timeout):
+            raise anytime.RobotsUnavailableError(
+                f'no RunTeam server answers on {self.action} (waited '
+                f'{self.server_timeout:g} s, anytime.server_timeout): start virtual_lab '
+                '(lab/run_team) or deploy (run_team)')
+        goal = RunTeam.Goal()
+        goal.team = team_to_msg(TeamSpec(genes_a, genes_b, STAGE_TEAM, generation=int(key[1]),
+                                         partner_scheme=self.scheme))
+        goal.max_steps = int(max_steps)
+        goal.from_start_poses = True
+        contact = {'a': [], 'b': []}
+
+        def feedback(message):
+            contact['a'].append(bool(message.feedback.contact_a))
+            contact['b'].append(bool(message.feedback.contact_b))
+        sent = self.client.send_goal_async(goal, feedback_callback=feedback)
+        handle = self._wait(sent, 'the goal request', self.server_timeout)
+        if not handle.accepted:
+            raise anytime.RobotsUnavailableError(f'the RunTeam server {self.action} refused '
+                                                 'the goal')
+        what = f'the robot trial (stage {key[0]}, generation {key[1]}, team {key[2]})'
+        wrapped = self._wait(handle.get_result_async(), what, self.trial_timeout, handle)
+        result = wrapped.result
+        if not result.success:
+            raise anytime.RobotsUnavailableError(
+                f'{what} on {self.action} ended {result.end_reason or "without a result"}'
+                f'{": " + result.message if result.message else ""}')
+        return anytime.trial_from_result(result, genes_a, genes_b, contact)
 
 
 def _descriptor(name, key):
@@ -69,8 +182,13 @@ def _make_node_class():
         def _setup(self, args, progress):
             self._running = False
             self.add_on_set_parameters_callback(self._on_set_parameters)
+            self.stop_event = threading.Event()
+            self.robots = ActionRobots(self, self.stop_event)
             self.evolution = self._open(args)
             self.config = self.evolution.config
+            if self.evolution.anytime is not None:
+                self.robots.configure(self.config)
+                self.evolution.anytime.on_message = self.get_logger().info
             self.stats_pub = self.create_publisher(GenerationStats, STATS_TOPIC, 10)
             latched = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
                                  reliability=ReliabilityPolicy.RELIABLE,
@@ -78,14 +196,13 @@ def _make_node_class():
             self.team_pub = self.create_publisher(Team, BEST_TEAM_TOPIC, latched)
             self.progress = progress or cli.Progress(enabled=False)
             self.evolution.on_generation = self._on_generation
-            self.stop_event = threading.Event()
             self.error = None
             self.worker = threading.Thread(target=self._work, name='evolve', daemon=True)
 
         # --- configuration: defaults < --config < ROS parameters < flags
         def _open(self, args):
             if args.resume:
-                evolution, code = cli.open_run(args, 'evolve')
+                evolution, code = cli.open_run(args, 'evolve', robots=self.robots)
                 if evolution is None:
                     raise ConfigError('')
                 try:
@@ -102,7 +219,8 @@ def _make_node_class():
                 values = self._declare(base, fixed=flags)
                 config = config_mod.absolute_paths(config_mod.validate(values))
                 output = args.output or cli.default_output(config)
-                evolution = Evolution(config, make_evaluator(config), output)
+                evolution = Evolution(config, make_evaluator(config), output,
+                                      robots=self.robots)
                 evolution.start()
             except ConfigError:
                 raise
@@ -264,7 +382,18 @@ def main(argv=None):
             node.stop()
             node.progress.close()
             ev = node.evolution
-            if node.error is not None:
+            if isinstance(node.error, anytime.RobotsUnavailableError):
+                cli.fail('evolve', f'paused at stage {ev.stage} generation {ev.generation}: '
+                         f'{node.error}. The run is saved (robot trials made so far are in '
+                         f'{ev.output}/{anytime.LOG}); when the robots are back: evolve '
+                         f'--resume {ev.output}')
+                code = cli.EXIT_PAUSED
+            elif isinstance(node.error, anytime.TrialInterruptedError):
+                print(cli.summary(ev), file=sys.stderr)
+                print(f'evolve: stopped during a robot trial (cancelled, not used); resume '
+                      f'with --resume {ev.output}', file=sys.stderr)
+                code = cli.EXIT_STOPPED
+            elif node.error is not None:
                 cli.fail('evolve', node.error)
                 code = 1
             else:
@@ -272,6 +401,7 @@ def main(argv=None):
                 if not ev.finished:
                     print(f'evolve: resume with --resume {ev.output}', file=sys.stderr)
                     code = cli.EXIT_STOPPED
+            node.robots.destroy()
             node.destroy_node()
         rclpy.try_shutdown()
     return code

@@ -155,7 +155,9 @@ def cell_config(base, cell, output):
 def cell_spec(config, resolved, runs):
     """What identifies a cell's results: the protocol, the config (files by content) and the
     concrete model."""
-    flat = {k: v for k, v in config.items() if k not in config_mod.FILE_KEYS}
+    # anytime.* never runs here (no robots): left out, so results from before those keys hold
+    flat = {k: v for k, v in config.items()
+            if k not in config_mod.FILE_KEYS and not k.startswith('anytime.')}
     return {'runs': runs, 'config': config_mod.nest(flat),
             'arena': dict(resolved['arena']),
             'gait_tables': {r: {'name': _label(t['name']), 'sha256': t['sha256']}

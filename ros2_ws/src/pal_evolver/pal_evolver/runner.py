@@ -52,6 +52,9 @@ def run_one(job):
     its resolved model and its final elite team ('elite': genes_a, genes_b, fitness,
     generation and kind: 'elite', or 'best' for a run folder written before elite_team.yaml).
     """
+    if job['config'].get('anytime.robots', 'off') != 'off':
+        raise ValueError(f'anytime.robots = {job["config"]["anytime.robots"]}: these runs have '
+                         'no robots (anytime learning is evolve --anytime, or make anytime)')
     output = pathlib.Path(job['output']) if job.get('output') else None
     last_report = [0.0]
 
@@ -122,8 +125,11 @@ def _saved_resolved(output):
     return data.get('resolved') if isinstance(data, dict) else None
 
 
-def run_local(jobs, processes, progress=None):
+def run_local(jobs, processes, progress=None, function=None):
     """Run jobs in `processes` worker processes; returns summaries in job order.
+
+    function: what runs one job (a module-level function of the job; default run_one). It
+    may read stop_event() and report(...) for Ctrl-C and the progress line.
 
     Numba's threads are split between the workers so they do not oversubscribe the cores.
     Ctrl-C stops every run after its current generation (each keeps its checkpoint). A worker
@@ -138,7 +144,7 @@ def run_local(jobs, processes, progress=None):
     pool = ProcessPoolExecutor(processes, mp_context=ctx, initializer=_init_worker,
                                initargs=(threads, progress_queue, stop))
     try:
-        futures = [pool.submit(run_one, job) for job in jobs]
+        futures = [pool.submit(function or run_one, job) for job in jobs]
         pending = set(futures)
         while pending:
             try:
@@ -159,6 +165,20 @@ def run_local(jobs, processes, progress=None):
     finally:
         stop.set()   # after an error, the other runs stop at a generation boundary too
         pool.shutdown(wait=True, cancel_futures=True)
+
+
+def stop_event():
+    """The event a worker's run stops at (set on Ctrl-C); None outside a worker."""
+    return _stop_event
+
+
+def report(*item):
+    """Send a progress item (name, stage, generation, trials, finished) to the parent."""
+    if _progress_queue is not None:
+        try:
+            _progress_queue.put_nowait(item)
+        except queue.Full:
+            pass
 
 
 def _drain(q, progress):

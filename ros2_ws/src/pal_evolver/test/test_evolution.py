@@ -293,7 +293,8 @@ def test_config_yaml_stores_the_concrete_tables_and_arena(tmp_path):
     resolved = data['resolved']
     assert resolved['arena'] == model.preset_options(model.DEFAULT_ARENA)
     a, b = resolved['gait_tables']['a'], resolved['gait_tables']['b']
-    assert a['name'] == 'ideal' and a['sha256'] == model.load_gait_table('ideal').sha256
+    assert a['name'] == model.DEFAULT_GAIT_TABLE
+    assert a['sha256'] == model.load_gait_table(model.DEFAULT_GAIT_TABLE).sha256
     assert b['name'] == str(tmp_path / 'b.yaml') and b['table']['gaits'][15]['turn'] == 0.5
     assert model.GaitTable.from_dict(b['table']).sha256 == b['sha256']
     # the config.yaml of a run can be given as --config (its resolved section is not config)

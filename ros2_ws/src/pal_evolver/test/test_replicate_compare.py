@@ -70,12 +70,14 @@ def test_compare_runs_the_schemes_on_each_arena(tmp_path, capsys):
     heavy = tmp_path / 'heavy.yaml'
     heavy.write_text('preset: classic\nbox_load: 0.5\npusher_pace: held\n')
     assert compare.main([*TINY, '--seeds', '2', '--schemes', 'pal,single', '--arena',
-                         f'classic,default,{heavy}', '--output', str(out)]) == 0
+                         f'classic,default,{model.DEFAULT_ARENA},{heavy}', '--output',
+                         str(out)]) == 0
     printed = capsys.readouterr().out
     results = yaml.safe_load((out / 'results.yaml').read_text())
-    # default is classic for now: the same arena once
-    assert list(results['arenas']) == ['classic', 'heavy']
-    for arena in ('classic', 'heavy'):
+    # default is named as its preset: the default and its preset are the same arena, once
+    arenas = list(dict.fromkeys(['classic', model.DEFAULT_ARENA, 'heavy']))
+    assert list(results['arenas']) == arenas
+    for arena in arenas:
         for scheme in ('pal', 'single'):
             assert f'| {arena} | {scheme} | 2 |' in printed
             assert (out / 'runs' / arena / f'{scheme}-seed1' / 'result.yaml').exists()
@@ -133,7 +135,7 @@ cells:
     note: a loaded box, held strides
     arena: {preset: classic, box_load: 0.5, pusher_pace: held}
   - name: noisy
-    arena: {execution_noise: 1.0}
+    arena: {preset: classic, execution_noise: 1.0}
     gait_table: servobot
     gait_table_b: ideal
 """
@@ -200,6 +202,12 @@ def test_the_default_grid_is_valid_and_names_its_cells():
     names = [c.name for c in grid.cells]
     assert grid.runs == 5 and grid.bench_cell in names and len(names) == len(set(names))
     assert 'classic-ideal' in names
+    # the bench cell is the default arena and table (it moves with the default)
+    bench = grid.cells[names.index(grid.bench_cell)]
+    options = (model.arena_options_from_dict(bench.arena) if isinstance(bench.arena, dict)
+               else model.arena_options(bench.arena))
+    assert options == model.preset_options(model.DEFAULT_ARENA)
+    assert bench.gait_table == model.DEFAULT_GAIT_TABLE and bench.gait_table_b == ''
 
 
 def test_a_replicate_from_before_the_arena_options_resumes(tmp_path, capsys):

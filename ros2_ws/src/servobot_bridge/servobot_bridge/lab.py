@@ -11,9 +11,13 @@ and a joint push (both robots pushing in the same pulse) sets both to 0 at once.
 closes while a robot touches the box (it pushed or was put back by the box this pulse, or its
 centre is within `bumper_reach` of a face). No rclpy here: lab_node.py is the ROS layer.
 
-Two ways to drive it:
-- `pulse(name, servos, duration, frame=True)`: one robot's pulse as its (emulated) Stamp makes
-  it; the other robot stands where it is. The lab node calls it from each emulator's on_pulse.
+Three ways to drive it:
+- `stamp_pulse(name, pins, t)`: robot `name`'s (emulated) Stamp starts a servo pulse at time t.
+  The lab keeps one clock for both robots: first every robot walks the activation it holds up
+  to t, both at once through one contact resolution, then `name` holds `pins`. So two Stamps
+  that pulse a few ms apart move, push and meet as the lockstep run does, whichever thread
+  comes first. The lab node calls it from each emulator's on_pulse.
+- `pulse(name, servos, duration, frame=True)`: one robot's pulse alone; the other stands.
 - `run_gaits` / `run_team`: whole gait sequences or team trials in-process, both robots pulsing
   in lockstep with the Stamp's pulse period (`fast_pulse_s`), faster than real time.
 """
@@ -26,12 +30,14 @@ import numpy as np
 from servobot_sim import genes
 from servobot_sim import model as sim
 
-from . import frames, leg_model, protocol
+from . import commands, frames, leg_model, protocol
 
 ROBOTS = ('a', 'b')
 END_MAX_STEPS = 'max_steps'
 END_LEFT_ARENA = 'left_arena'
-JOINT_WINDOW_PULSES = 1.5   # serial path: the other robot pushed within this many pulse periods
+PAIR_WINDOW = 0.5  # pulse periods: two robots' holds that end this close are one lockstep pulse
+HOLD_MAX_S = 0.1   # s: a Stamp loop lasts <= ~45 ms (a missed window); a longer hold between two
+# pulses of a robot is its host stalling, not time its servos saw
 
 
 def fast_pulse_s(baud=protocol.DEFAULT_BAUD, stop_bits=protocol.DEFAULT_STOP_BITS):
@@ -81,10 +87,28 @@ class LabRobot:
     bumper: bool = False         # the switch: closed while it touches the box
     t: float = 0.0               # time of its last pulse (the caller's clock)
     pushes: int = 0              # pulses in which it pushed, since the last reset
+    held: int = None             # stamp_pulse: the activation its Stamp holds since `held_t`
+    held_t: float = None         # ...walked up to this time (the caller's clock)
+    held_frame: bool = False     # ...and it is an executed frame, counted when its hold ends
+    pending: object = None       # a _Hold that ended and waits for the partner's to pair with
+    schedule: tuple = None       # (start, period): its bridge's run, gait cycle k from
+    #                              start + k * 29 * period (the caller's clock); None: count frames
+    window: int = None           # the scheduled gait cycle its endurance window is in
+    pushed_in_hold: bool = False
 
     @property
     def pose(self):
         return self.legs.pose
+
+
+@dataclasses.dataclass(frozen=True)
+class _Hold:
+    """An activation a robot held until its Stamp's pulse at `t`, not yet walked."""
+    servos: int
+    duration: float
+    frame: bool     # counts as an executed frame of its gait cycle (no schedule)
+    t: float
+    window: int     # the scheduled gait cycle of the frame that follows it (None: none)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -101,22 +125,31 @@ class Lab:
     """The arena's state; every public method is thread-safe (one lock)."""
 
     def __init__(self, config=None, robots=ROBOTS, model_config=None, gait_table=None,
-                 deviations=True):
+                 deviations=True, seeds=None, noise_seeds=None):
+        """seeds: {'a': int, 'b': int}, deviation seeds that replace config/servobot_robot.yaml's
+        (a lab of other robots); noise_seeds: seeds of each robot's foot-slip draws (default:
+        its deviation seed). ValueError names the field."""
         self.config = LabConfig() if config is None else config
         if not isinstance(self.config, LabConfig):
             raise ValueError(f'config must be a LabConfig, got {type(config).__name__}')
         self.model_config = (leg_model.load_model_config() if model_config is None
                              else model_config)
+        if seeds:
+            self.model_config = dataclasses.replace(
+                self.model_config, seeds={**self.model_config.seeds, **_seeds(seeds, 'seeds')})
+        noise = _seeds(noise_seeds, 'noise_seeds') if noise_seeds else {}
         self.gait_table = frames.load_gait_table() if gait_table is None else gait_table
         names = tuple(robots)
         if not names or len(set(names)) != len(names) or any(n not in ROBOTS for n in names):
             raise ValueError(f"robots must name 'a', 'b' or both, got {robots!r}")
         self.lock = threading.RLock()
+        self.pulse_period = fast_pulse_s()   # the Stamps' loop: stamp_pulse pairs holds by it
         rest = self.gait_table.stand_still
         self.robots = {}
         for name in ROBOTS:
             if name in names:
-                params = leg_model.robot_params(self.model_config, name, deviations=deviations)
+                params = leg_model.robot_params(self.model_config, name, deviations=deviations,
+                                                noise_seed=noise.get(name))
                 self.robots[name] = LabRobot(name, leg_model.LegModel(params, rest=rest), rest)
         self.ended = ''
         self.joint_pushes = 0
@@ -145,7 +178,7 @@ class Lab:
     @staticmethod
     def _clear(robot):
         robot.endurance = robot.frames_in_cycle = robot.cycles = 0
-        robot.pushed_in_cycle = robot.joint_in_cycle = False
+        robot.pushed_in_cycle = robot.joint_in_cycle = robot.pushed_in_hold = False
         robot.pushing = robot.contact = False
 
     def poses(self):
@@ -252,6 +285,102 @@ class Lab:
             outcome = self._resolve(moves, t, frame_of={name: frame})
             return outcome[name]
 
+    def stamp_pulse(self, name, pins, t, frame=True, hold_max=HOLD_MAX_S, frame_t=None):
+        """Robot `name`'s Stamp starts a servo pulse with `pins` at `t` (s, one clock for all
+        robots), so the activation it held since its last pulse ends: that hold (at most
+        `hold_max` s) is walked and resolved together with the partner's hold that ends within
+        PAIR_WINDOW pulse periods of it, as one pulse_both, so two Stamps a few ms apart push,
+        meet and are scored as the lockstep run does. A hold whose partner pulse has not come
+        yet waits for it (at most until the robot's next pulse, or a pulse of the partner's too
+        far off); a robot whose partner's Stamp is silent walks alone. Then `name` holds `pins`.
+        frame: `pins` is a newly executed frame; frame_t: when it reached the Stamp (default
+        t), which places it on the robot's schedule (set_schedule); without a schedule a frame
+        counts toward the robot's gait cycle when its hold ends, 29 to a cycle.
+        Returns {robot: PulseOutcome} of the robots whose holds were resolved now."""
+        with self.lock:
+            robot = self.robot(name)
+            frames.check_servos(pins)
+            t = _finite(t, 't')
+            out = {}
+            if robot.pending is not None:   # its last hold found no partner: it walks alone
+                out.update(self._resolve_holds([robot]))
+            window = None
+            if frame and robot.schedule is not None:
+                window = _window(robot.schedule, t if frame_t is None else frame_t)
+            if robot.held is not None:
+                duration = min(max(t - robot.held_t, 0.0), hold_max)
+                robot.pending = _Hold(robot.held, duration, robot.held_frame
+                                      and robot.schedule is None, t, window)
+            elif window is not None and window != robot.window:
+                self._close_window(robot)
+                robot.window = window
+            robot.held, robot.held_t, robot.held_frame = pins, t, bool(frame)
+            if robot.pending is None:
+                return out
+            pair = PAIR_WINDOW * self.pulse_period
+            partners = [o for o in self.robots.values() if o is not robot]
+            stale = [o for o in partners if o.pending is not None and t - o.pending.t > pair]
+            if stale:
+                out.update(self._resolve_holds(stale))
+            paired = [o for o in partners if o.pending is not None]
+            expected = [o for o in partners if o.pending is None and o.held is not None
+                        and t - o.held_t < hold_max]
+            if paired:
+                out.update(self._resolve_holds([robot] + paired))
+            elif not expected:
+                out.update(self._resolve_holds([robot]))
+            return out
+
+    def _resolve_holds(self, robots):
+        """Walk the pending holds of `robots` and resolve them in one contact resolution."""
+        moves, frame_of = {}, {}
+        for robot in robots:
+            hold = robot.pending
+            moves[robot.name] = self._walk(robot, hold.servos, hold.duration)
+            frame_of[robot.name] = hold.frame
+        t = max(robot.pending.t for robot in robots)
+        out = self._resolve(moves, t, frame_of)
+        for robot in robots:
+            window = robot.pending.window
+            robot.pending = None
+            if window is not None and window != robot.window:   # its next gait cycle began
+                self._close_window(robot)
+                robot.window = window
+        return out
+
+    def set_schedule(self, name, start, period):
+        """Robot `name`'s endurance windows follow its bridge's run: a frame that reaches its
+        Stamp at time u (the caller's clock, s) is in the run's pulse slot round((u - start) /
+        period) and gait cycle slot // 29, as the bridge schedules gait cycle k from
+        start + k * 29 * period, so windows are the run's gait cycles, not counts of frames
+        since a placement (a robot that stands before its start time executes frames too).
+        Learned a frame or two late, the window in progress keeps its pushes. start None:
+        count 29 executed frames to a cycle again."""
+        with self.lock:
+            robot = self.robot(name)
+            if start is None:
+                robot.schedule = robot.window = None
+                robot.frames_in_cycle = 0
+                return
+            start, period = _finite(start, 'start'), _finite(period, 'period')
+            if not 0.001 <= period <= 1.0:
+                raise ValueError(f'period = {period:g} s is out of range 0.001..1')
+            if robot.schedule == (start, period):
+                return
+            robot.schedule = (start, period)
+            # the frame it holds, and the window it is in, by the new schedule
+            u = robot.held_t if robot.held_t is not None else start
+            robot.window = _window(robot.schedule, u)
+            robot.frames_in_cycle = 0
+
+    def _close_window(self, robot):
+        """The end of a gait cycle: E grows by one if it pushed alone in it."""
+        if robot.pushed_in_cycle and not robot.joint_in_cycle:
+            robot.endurance += 1
+        robot.cycles += 1
+        robot.frames_in_cycle = 0
+        robot.pushed_in_cycle = robot.joint_in_cycle = False
+
     def pulse_both(self, servos, duration, t=None):
         """One pulse of every robot at once: servos = {'a': activation, 'b': activation} (a
         robot not named holds its activation). Returns {name: PulseOutcome}."""
@@ -272,7 +401,9 @@ class Lab:
             return x, y, 0.0, 0.0
         return x, y, nx - x, ny - y
 
-    def _resolve(self, moves, t, frame_of):
+    def _resolve(self, moves, t, frame_of, ends=None):
+        """One contact resolution of the robots in `moves`; ends: the robots whose pulse ends
+        here (default: all that moved; the others walked part of a hold)."""
         cfg = self.config.arena
         a, b = self.robots.get('a'), self.robots.get('b')
         xa, ya, dxa, dya = moves.get('a') or _standing(a)
@@ -286,14 +417,6 @@ class Lab:
             cfg.contact_rules)
         self.box_x, self.box_y = box_x, box_y
         joint = pushed_a and pushed_b
-        if not joint and t is not None and a is not None and b is not None:
-            # serial path: pulses of the two robots never coincide; pushes in overlapping
-            # pulse windows are a joint push
-            window = JOINT_WINDOW_PULSES * protocol.PULSE_PERIOD
-            if pushed_a and b.pushing and 'b' not in moves and t - b.t <= window:
-                joint = True
-            if pushed_b and a.pushing and 'a' not in moves and t - a.t <= window:
-                joint = True
         if joint:
             self.joint_pushes += 1
         out = {}
@@ -308,8 +431,10 @@ class Lab:
             if t is not None:
                 robot.t = t
             if pushed:
-                robot.pushes += 1
-                robot.pushed_in_cycle = True
+                robot.pushed_in_hold = robot.pushed_in_cycle = True
+            if ends is None or robot.name in ends:
+                robot.pushes += robot.pushed_in_hold
+                robot.pushed_in_hold = False
         if joint:
             for robot in (a, b):
                 robot.endurance = 0
@@ -327,11 +452,7 @@ class Lab:
                 robot.frames_in_cycle += 1
                 if robot.frames_in_cycle >= frames.PULSES_PER_CYCLE:
                     done = True
-                    if robot.pushed_in_cycle and not robot.joint_in_cycle:
-                        robot.endurance += 1
-                    robot.frames_in_cycle = 0
-                    robot.cycles += 1
-                    robot.pushed_in_cycle = robot.joint_in_cycle = False
+                    self._close_window(robot)
             out[robot.name] = PulseOutcome(robot.name, robot.pushing, robot.contact,
                                            robot.bumper, done, self.ended)
         return out
@@ -361,6 +482,19 @@ class Lab:
                                    pushes=r.pushes, servos=r.servos)
                            for n, r in self.robots.items()},
             }
+
+
+def _window(schedule, u):
+    """The gait cycle (from 0; -1 and below: before the run) of a frame at time u."""
+    start, period = schedule
+    return round((u - start) / period) // frames.PULSES_PER_CYCLE
+
+
+def _seeds(seeds, field):
+    """{'a'|'b': seed} checked: robot names and seeds 0..2^63-1."""
+    if not isinstance(seeds, dict) or any(name not in ROBOTS for name in seeds):
+        raise ValueError(f"{field} must map robot 'a' and/or 'b' to a seed, got {seeds!r}")
+    return {name: leg_model.check_seed(seed, f'{field}.{name}') for name, seed in seeds.items()}
 
 
 def _standing(robot):
@@ -465,16 +599,19 @@ class TeamTrial:
 
 
 def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=True,
-             pulse_s=None, on_cycle=None, should_stop=None):
+             pulse_s=None, on_cycle=None, should_stop=None, bumper_debounce=2):
     """One trial of a team (or of one robot alone) in the lab, in-process.
 
     Each robot runs its chromosome as the paper's CGA controller (servobot_sim.genes): one gait
-    cycle of 29 frames per step, both robots in lockstep, pulse by pulse; a robot whose bumper
-    closes switches to its push cycle at its next gait cycle, as the bridge's controller does.
+    cycle of 29 frames per step, both robots in lockstep, pulse by pulse. The bumper is read
+    as the bridge reads it: sampled at each Stamp status (before each pulse), closed after
+    `bumper_debounce` closed samples in a row (the bridge's parameter, default 2), and once
+    closed the robot switches to its push cycle at its next gait cycle.
     Stage 2 (both chromosomes) scores the team, stage 1 (one) the robot alone with the other
     taken out of the arena for the trial. from_start_poses: place the paper's start poses first
     (legs at rest, box at its start); else start from the lab as it stands.
-    on_cycle(step, lab): called after every gait cycle; should_stop(): polled at every cycle,
+    on_cycle(step, lab, contact): called after every gait cycle (contact: {name: its
+    debounced bumper closed during the cycle}); should_stop(): polled at every cycle,
     True ends the trial early ('cancelled'). Fitness: servobot_sim.model.trial_fitness.
     """
     given = {'a': genes_a, 'b': genes_b}
@@ -511,19 +648,26 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
         cycle = {n: [] for n in names}
         end = END_MAX_STEPS
         steps = 0
+        # the bridges' debouncers: the robots stood before the trial, sampled as they stand
+        bumpers = {n: commands.Debounce(bumper_debounce) for n in names}
+        for n in names:
+            for _ in range(bumpers[n].n):
+                bumpers[n].sample(solo.robots[n].bumper)
         while steps < steps_max:
             if should_stop is not None and should_stop():
                 end = 'cancelled'
                 break
-            turns = {n: controllers[n].next_gait() for n in names}
-            cycles = {n: solo.gait_table.cycle(turns[n]) for n in names}
             touched = {n: False for n in names}
             for p in range(frames.PULSES_PER_CYCLE):
-                outcome = solo.pulse_both({n: cycles[n][p] for n in names}, pulse_s)
-                for n in names:
-                    if outcome[n].bumper:
+                for n in names:   # the status before the pulse (its frame comes after it)
+                    bumpers[n].sample(solo.robots[n].bumper)
+                    if bumpers[n].closed:
                         touched[n] = True
                         controllers[n].touch_box()
+                if p == 0:
+                    turns = {n: controllers[n].next_gait() for n in names}
+                    cycles = {n: solo.gait_table.cycle(turns[n]) for n in names}
+                solo.pulse_both({n: cycles[n][p] for n in names}, pulse_s)
                 if solo.ended:
                     break
             steps += 1
@@ -535,7 +679,7 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
                 cycle[n].append(controllers[n].cycle)
             record['box'].append((solo.box_x, solo.box_y))
             if on_cycle is not None:
-                on_cycle(steps, solo)
+                on_cycle(steps, solo, dict(touched))
             if solo.ended:
                 end = solo.ended
                 break
@@ -558,6 +702,7 @@ def _solo_lab(lab, name):
     solo = Lab.__new__(Lab)
     solo.config, solo.model_config, solo.gait_table = lab.config, lab.model_config, lab.gait_table
     solo.lock = lab.lock
+    solo.pulse_period = lab.pulse_period
     solo.robots = {name: lab.robots[name]}
     solo.box_x, solo.box_y = lab.box_x, lab.box_y
     solo.ended = lab.ended

@@ -4,7 +4,8 @@ A thin rclpy layer over lab.Lab: each robot's StampEmulator (its own pty, `--lin
 `--link-b PATH`) runs the shipped firmware's protocol, so `stamp_bridge --port PATH` drives it
 exactly as hardware; every pulse the Stamp makes walks the robot through the leg model, and the
 robot's bumper is the Stamp's contact switch. The lab publishes what an overhead tracker would
-see, serves reset / place, and runs gait sequences in-process, faster than real time.
+see, serves reset / place, and runs gait sequences and team trials (the RunTeam action
+lab/run_team) in-process, faster than real time.
 
     ./run servobot_bridge virtual_lab --link-a /tmp/servobot-a
     ./run servobot_bridge stamp_bridge --port /tmp/servobot-a --robot a
@@ -13,26 +14,33 @@ import argparse
 import math
 import os
 import sys
+import threading
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
 import rclpy
+from rclpy.action import ActionServer, CancelResponse
+from rclpy.callback_groups import ReentrantCallbackGroup
 from rclpy.duration import Duration
 from rclpy.exceptions import (
     InvalidParameterTypeException,
     InvalidParameterValueException,
     ParameterException,
 )
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.utilities import remove_ros_args
 from std_srvs.srv import Trigger
 
+from servobot_msgs.action import RunTeam
+from servobot_msgs.msg import GaitCycle
 from servobot_msgs.srv import PlaceLab, RunGaits
+from servobot_sim import team_trial
 from servobot_sim.ros_params import unknown_parameter_error
+from servobot_sim.team_trial import pose_msg, seconds_of, yaw_of  # noqa: F401 (yaw_of: calibrate)
 from servobot_sim.units import to_metres, to_units
 
 from . import frames, leg_model, protocol
@@ -40,12 +48,15 @@ from . import lab as lab_core
 from .emulator import StampEmulator
 
 FRAME = 'arena'
-MAX_HOLD_S = 0.1   # s: a Stamp loop lasts <= ~45 ms (a missed window); a longer gap between two
-# on_pulse calls is this host stalling, not time the servos saw
+MAX_HOLD_S = lab_core.HOLD_MAX_S   # s: a longer gap between two on_pulse calls is a stall
 # Cameras publish best-effort and volatile: a late or slow subscriber gets the next frame.
 TRACKER_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
                          reliability=ReliabilityPolicy.BEST_EFFORT,
                          durability=DurabilityPolicy.VOLATILE)
+# lab/run_team's feedback comes as fast as the lab runs: room for a paper trial's burst
+FEEDBACK_QOS = QoSProfile(depth=team_trial.MAX_STEPS_PAPER + 1, history=HistoryPolicy.KEEP_LAST,
+                          reliability=ReliabilityPolicy.RELIABLE,
+                          durability=DurabilityPolicy.VOLATILE)
 DEFAULTS = {'tracker_rate': 40.0, 'tracker_noise': 0.0, 'tracker_heading_noise': 0.0,
             'tracker_latency': 0.0, 'tracker_seed': 0, 'bumper_reach': 0.005}
 
@@ -71,14 +82,16 @@ class RobotLink:
                                       bumper=lambda: node.lab.bumper(name))
 
     def on_pulse(self, pins, t):
-        """The Stamp starts a servo pulse with `pins` at `t`: the previous activation was held
-        from the previous pulse until now, so the robot walks that hold first."""
-        count = len(self.emulator.frames)
+        """The Stamp starts a servo pulse with `pins` at `t`: the lab walks every robot's held
+        activation up to now, both robots at once (lab.stamp_pulse), then this one holds
+        `pins`."""
+        executed = self.emulator.frames
+        count = len(executed)
         took = count != self.frames_seen
         self.frames_seen = count
-        if self.servos is not None:
-            hold = min(max(t - self.t, 0.0), MAX_HOLD_S)
-            self.node.lab.pulse(self.name, self.servos, hold, frame=self.took_frame, t=t)
+        frame_t = executed[-1].t_sync if took else None
+        self.node.lab.stamp_pulse(self.name, pins, t, frame=took, hold_max=MAX_HOLD_S,
+                                  frame_t=frame_t)
         self.servos, self.t, self.took_frame = pins, t, took
 
 
@@ -123,6 +136,7 @@ class VirtualLab(Node):
                                 model_config=options.model_config)
         self.baud = options.baud
         self.pulse_s = lab_core.fast_pulse_s(options.baud)
+        self.lab.pulse_period = self.pulse_s
         self.pose_pubs = {name: self.create_publisher(PoseStamped, f'lab/robot_{name}/pose',
                                                       TRACKER_QOS)
                           for name in self.lab.robots}
@@ -131,12 +145,25 @@ class VirtualLab(Node):
         self.create_service(Trigger, 'lab/reset', self._on_reset)
         self.create_service(PlaceLab, 'lab/place', self._on_place)
         self.create_service(RunGaits, 'lab/run_gaits', self._on_run_gaits)
+        # its own group and a multi-threaded executor: feedback and cancels flow while it runs
+        self._run_team_busy = threading.Lock()
+        self._run_team = ActionServer(
+            self, RunTeam, 'lab/run_team', execute_callback=self._on_run_team,
+            cancel_callback=lambda _goal: CancelResponse.ACCEPT,
+            callback_group=ReentrantCallbackGroup(), feedback_pub_qos_profile=FEEDBACK_QOS)
         self.links = {}
         self._t0 = time.monotonic()
         self._state_t = {}
         for name, path in (('a', options.link_a), ('b', options.link_b)):
             if path:
                 self.links[name] = RobotLink(self, name, path, options.baud)
+        # the bridges' runs: endurance windows are their gait cycles (lab.set_schedule)
+        self._schedule_runs = {}
+        for name in self.links:
+            self.create_subscription(GaitCycle, f'robot_{name}/gait_cycle',
+                                     lambda msg, n=name: self._on_gait_cycle(n, msg),
+                                     QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
+                                                durability=DurabilityPolicy.VOLATILE))
         self.create_timer(1.0 / rate, self._publish_poses)
         self.create_timer(1.0, self._publish_diagnostics)
         for link in self.links.values():
@@ -196,6 +223,16 @@ class VirtualLab(Node):
         msg.header.stamp = self.get_clock().now().to_msg()
         self.diag_pub.publish(msg)
 
+    def _on_gait_cycle(self, name, msg):
+        """A gait cycle of robot `name`'s bridge: the first of a run gives that run's schedule
+        (start_time + step * 29 * period, the bridge's `scheduled`) on this host's clock."""
+        if self._schedule_runs.get(name) == msg.run:
+            return
+        self._schedule_runs[name] = msg.run
+        start_ros = seconds_of(msg.scheduled) - msg.step * frames.PULSES_PER_CYCLE * self.pulse_s
+        start = time.monotonic() - (self.get_clock().now().nanoseconds * 1e-9 - start_ros)
+        self.lab.set_schedule(name, start, self.pulse_s)
+
     # --- services
     def _on_reset(self, request, response):
         self.lab.reset()
@@ -241,29 +278,71 @@ class VirtualLab(Node):
                             + (f'; ended: {run.end_reason}' if run.end_reason else ''))
         return response
 
+    def _on_run_team(self, goal_handle):
+        """RunTeam in-process (lab.run_team): both robots in lockstep at the Stamp's pulse
+        period, faster than real time, no serial link and no /clock. Stamps are the call's
+        time plus the simulated time of each gait cycle. Robots on serial links stand meanwhile
+        (the trial holds the lab)."""
+        if not self._run_team_busy.acquire(blocking=False):
+            return team_trial.finish_goal(goal_handle, team_trial.refused(
+                'a lab/run_team trial is running; one at a time'), RunTeam.Result)
+        log = self.get_logger()
+        try:
+            record = self._run_team_trial(goal_handle)
+        except Exception as exc:   # a bad goal must never take the lab down
+            log.error(f'lab/run_team failed: {type(exc).__name__}: {exc}')
+            record = team_trial.refused(f'internal error: {type(exc).__name__}: {exc}')
+        finally:
+            self._run_team_busy.release()
+        if record.steps:
+            time.sleep(team_trial.FEEDBACK_GRACE)   # let the last feedback reach the client
+        if record.success:
+            log.info(f'lab/run_team: {record.message}')
+        else:
+            log.warning(f'lab/run_team: {record.end_reason}: {record.message}')
+        return team_trial.finish_goal(goal_handle, record, RunTeam.Result)
+
+    def _run_team_trial(self, goal_handle):
+        request = goal_handle.request
+        try:
+            team, steps = team_trial.check_goal(request)
+            for name, genes in (('a', team.genes_a), ('b', team.genes_b)):
+                if genes is not None and name not in self.lab.robots:
+                    raise ValueError(f'team.robot_{name}: robot {name} is not in this lab '
+                                     f'(--robots {",".join(self.lab.robots)})')
+        except ValueError as exc:
+            return team_trial.refused(str(exc))
+        predicted = team_trial.predicted_fitness(team, steps)
+        t0 = self.get_clock().now().nanoseconds * 1e-9
+        cycle_s = frames.PULSES_PER_CYCLE * self.pulse_s
+
+        def feedback(step, lab, contact):
+            poses = lab.poses()
+            poses['box'] = poses['box'][:2]
+            goal_handle.publish_feedback(team_trial.feedback_msg(
+                RunTeam.Feedback, step, poses, t0 + step * cycle_s, contact))
+        trial = lab_core.run_team(self.lab, team.genes_a, team.genes_b, max_steps=steps,
+                                  from_start_poses=request.from_start_poses,
+                                  pulse_s=self.pulse_s, on_cycle=feedback,
+                                  should_stop=lambda: goal_handle.is_cancel_requested)
+        record = team_trial.TrialRecord(trial.end_reason, fitness=trial.fitness,
+                                        predicted_fitness=predicted, steps=trial.steps,
+                                        worst_offset_pulses=0)   # lockstep, pulse by pulse
+        for k in range(trial.steps + 1):
+            record.add_row({name: tuple(path[k]) for name, path in trial.paths.items()},
+                           t0 + k * cycle_s)
+        record.gaits = {name: list(gaits) for name, gaits in trial.gaits.items()}
+        record.contacts = {name: list(contact) for name, contact in trial.contact.items()}
+        where = 'from the start poses' if request.from_start_poses else 'from where they stood'
+        record.message = (f'{trial.steps} gait cycles in-process {where}: {trial.end_reason}; '
+                          f'fitness {trial.fitness:.1f}, predicted {predicted:.1f}, '
+                          f'{trial.joint_pushes} joint pushes')
+        return record
+
     def destroy_node(self):
         for link in getattr(self, 'links', {}).values():
             link.emulator.stop()
         super().destroy_node()
-
-
-def pose_msg(pose, stamp):
-    """PoseStamped in frame 'arena', metres, heading as a rotation about z."""
-    x, y, heading = pose
-    msg = PoseStamped()
-    msg.header.frame_id = FRAME
-    msg.header.stamp = stamp
-    msg.pose.position.x = to_metres(float(x))
-    msg.pose.position.y = to_metres(float(y))
-    msg.pose.orientation.z = math.sin(heading / 2)
-    msg.pose.orientation.w = math.cos(heading / 2)
-    return msg
-
-
-def yaw_of(orientation):
-    """Heading (rad) of a quaternion rotating about z (other components tolerated)."""
-    q = orientation
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
 
 
 def placement_from_request(request):
@@ -289,7 +368,8 @@ def build_parser():
         description='The virtual ServoBot lab: the 2.5 x 2.5 m arena, the box and one or two '
                     'leg-model ServoBots, each behind an emulated BASIC Stamp on its own pty. '
                     'Publishes lab/robot_a/pose, lab/robot_b/pose, lab/box/pose (tracker view, '
-                    'metres); services lab/reset, lab/place, lab/run_gaits.')
+                    'metres); services lab/reset, lab/place, lab/run_gaits; action '
+                    'lab/run_team (servobot_msgs/RunTeam, in-process).')
     parser.add_argument('--link-a', help="keep robot a's Stamp behind a symlink at this path "
                         '(give it to stamp_bridge --port)')
     parser.add_argument('--link-b', help='likewise for robot b')
@@ -347,7 +427,7 @@ def main(args=None):
         print(f'virtual_lab: {" ".join(str(exc).split())}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
-    executor = SingleThreadedExecutor()
+    executor = MultiThreadedExecutor(num_threads=3)
     executor.add_node(node)
     try:
         executor.spin()

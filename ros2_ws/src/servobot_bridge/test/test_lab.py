@@ -95,8 +95,9 @@ def test_pushing_alone_halves_the_force_every_gait_cycle(lab, table):
         endurance.append(lab.robot('a').endurance)
     assert endurance == [1, 2, 3]
     stride = np.mean(free)
-    for e, moved in enumerate(moves):   # a cycle's pushes add up to F / 2^E
-        assert moved == pytest.approx(stride / 2 ** e, rel=0.1)
+    load = lab.config.arena.box_load   # the default arena's box loads its pusher
+    for e, moved in enumerate(moves):   # a cycle's pushes add up to F (1 - load) / 2^E
+        assert moved == pytest.approx(stride * (1.0 - load) / 2 ** e, rel=0.1)
     assert lab.robot('a').pushes > 0 and lab.bumper('a')
     assert lab.box_y == 125.0
 

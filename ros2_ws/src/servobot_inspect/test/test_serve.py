@@ -137,7 +137,11 @@ def test_serve_bridges_generation_stats_and_the_latched_best_team(tmp_path):
             assert channel['encoding'] == 'cdr' and channel['schemaEncoding'] == 'ros2msg'
             assert channel['schemaName'] == 'servobot_msgs/msg/GenerationStats'
             assert 'float64 elite_team_fitness' in channel['schema']
-            client.read(lambda: len(client.messages.get('/generation_stats', [])) >= 5, 180)
+            try:
+                client.read(lambda: len(client.messages.get('/generation_stats', [])) >= 5, 180)
+            except AssertionError as error:   # say whether the evolver died, and why
+                raise AssertionError(f'{error}; evolver exit {evolver.popen.poll()}: '
+                                     + '\n'.join(evolver.lines[-20:])) from None
             stats = [m for _, m in client.messages['/generation_stats']]
             keys = [(m.stage, m.generation) for m in stats]
             assert keys == sorted(keys) and len(set(keys)) == len(keys)

@@ -7,10 +7,10 @@ servobot_sim:
     rate: 1.0                 # multiple of real time (one gait cycle = 29 x 25 ms), 0.01..1000
     command_timeout: 25.0     # s after a GaitCommand arrives when its robot stands; 0 = never
     gait_table: ''            # robot A's (and B's) gait table: ideal, servobot or a YAML file;
-                              # empty = the default table (ideal)
+                              # empty = the default table (servobot)
     gait_table_b: ''          # robot B's gait table; empty = the same as gait_table
-    arena: ''                 # model options: a preset (classic) or an arena YAML file;
-                              # empty = the default arena (classic)
+    arena: ''                 # model options: a preset (classic, paper) or an arena YAML
+                              # file; empty = the default arena (paper)
     stage: 2                  # gait-command trials: 2 = both robots, 1 = solo_robot alone
     solo_robot: a             # the robot present in stage-1 gait-command trials: a or b
     arena_size: 250.0         # units (~1 cm)

@@ -2,8 +2,8 @@
 
 Prints `BENCH <name> <value>` lines: full-length (max_steps) trials per second of the kernel at
 batch 4096, 64 and 1, of the scalar reference on the same trials, and their ratio, in the
-classic arena. The trials are teams that really run all steps (asserted), most of them reaching
-and pushing the box. With --options, the same for each model option.
+classic arena on the ideal table. The trials are teams that really run all steps (asserted),
+most of them reaching and pushing the box. With --options, the same for each model option.
 """
 import argparse
 import dataclasses
@@ -156,9 +156,10 @@ def main(argv=None):
                         'representative setting: BENCH ..._<option> lines')
     args, _ = parser.parse_known_args(argv)
 
-    # The targets hold for the classic arena, whatever the default arena is.
+    # The targets hold for the classic arena on the ideal table, whatever the defaults are (on
+    # the measured table few box-approaching teams stay in the arena for all 200 steps).
     classic = model.ArenaConfig(**model.preset_options('classic'))
-    table = model.load_gait_table()
+    table = model.load_gait_table('ideal')
     rates, reference, pushing = measure(BatchEvaluator(classic, table),
                                         np.random.default_rng(args.seed), args.reference_trials)
     print(f'# classic arena, {table.source}: {BATCH} teams, all run {classic.max_steps} '

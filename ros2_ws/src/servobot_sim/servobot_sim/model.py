@@ -34,7 +34,7 @@ AXIS_NONE = -1                # box_entry: the path does not enter the box
 # Gait tables by name: config/<file> of this package. The default is one name, so switching
 # every user of the default table (sim node, evolver, renderer) is one line.
 GAIT_TABLES = {'ideal': 'gait_table_ideal.yaml', 'servobot': 'gait_table_servobot.yaml'}
-DEFAULT_GAIT_TABLE = 'ideal'
+DEFAULT_GAIT_TABLE = 'servobot'   # measured on lab robot A, as the paper measured its robot
 
 # Execution noise: each gait cycle's distance and turn are drawn from NOISE_LEVELS equiprobable
 # levels of a normal distribution (8 bits of one 32-bit hash each).
@@ -118,8 +118,13 @@ OPTIONS = {
 ARENA_PRESETS = {
     # The rules as they were before the options existed (every option off).
     'classic': {name: option.off for name, option in OPTIONS.items()},
+    # Our reading of the paper's world (README.md, "The default arena"): point robots (no
+    # contact turn), a box that loads its pushers, glancing walks that slide, held strides, a
+    # frictionless face, and the paper's deterministic table.
+    'paper': {'oblique_threshold': 60.0, 'contact_turn': 0.0, 'face_friction': 0.0,
+              'pusher_pace': 'held', 'box_load': 0.5, 'execution_noise': 0.0},
 }
-DEFAULT_ARENA = 'classic'
+DEFAULT_ARENA = 'paper'
 _DEFAULT_OPTIONS = ARENA_PRESETS[DEFAULT_ARENA]
 
 

@@ -232,8 +232,8 @@ def build_parser():
     parser.add_argument('--gait-table-b', metavar='NAME|FILE',
                         help="robot B's gait table (default: the same as robot A's)")
     parser.add_argument('--arena', metavar='PRESET|FILE',
-                        help='arena model options: a preset (classic) or an arena YAML file '
-                        "(default: servobot_sim's default arena)")
+                        help='arena model options: a preset (classic, paper) or an arena YAML '
+                        "file (default: servobot_sim's default arena)")
     parser.add_argument('--title', help='picture title (default: fitness and final box)')
     return parser
 

@@ -20,7 +20,8 @@ from rcl_interfaces.msg import (
     SetParametersResult,
 )
 import rclpy
-from rclpy.callback_groups import MutuallyExclusiveCallbackGroup
+from rclpy.action import ActionServer, CancelResponse
+from rclpy.callback_groups import MutuallyExclusiveCallbackGroup, ReentrantCallbackGroup
 from rclpy.event_handler import SubscriptionEventCallbacks
 from rclpy.exceptions import (
     InvalidParameterTypeException,
@@ -35,9 +36,10 @@ from std_msgs.msg import ColorRGBA
 from std_srvs.srv import Trigger
 from visualization_msgs.msg import Marker, MarkerArray
 
+from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import ArenaState, GaitCommand, RobotState, Team
 from servobot_msgs.srv import RunTrial
-from servobot_sim import gait_command, genes, team_io
+from servobot_sim import gait_command, genes, team_io, team_trial
 from servobot_sim import model as arena
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.units import to_metres
@@ -61,6 +63,10 @@ STATES = QoSProfile(depth=MAX_STEPS_PER_TICK, history=HistoryPolicy.KEEP_LAST,
                     reliability=ReliabilityPolicy.RELIABLE,
                     durability=DurabilityPolicy.VOLATILE)
 COMMANDS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
+# run_team's feedback comes as fast as the model runs: room for a whole paper trial's burst
+FEEDBACK = QoSProfile(depth=team_trial.MAX_STEPS_PAPER + 1, history=HistoryPolicy.KEEP_LAST,
+                      reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
 
 _DEFAULT = arena.ArenaConfig()
@@ -106,7 +112,7 @@ def _descriptors():
                                     'or a YAML file (31 gaits); empty = the default table'),
         'gait_table_b': d(description="Robot B's gait table: a name or a YAML file; empty = "
                                       'the same as gait_table'),
-        'arena': d(description='Model options of the arena: a preset (classic) or an arena '
+        'arena': d(description='Model options of the arena: a preset (classic, paper) or an arena '
                                'YAML file; empty = the default arena'),
         'stage': d(description='Gait-command trials: 2 = both robots present, team fitness; '
                                '1 = solo_robot alone, stage-1 fitness (teams carry their own)',
@@ -293,6 +299,12 @@ class SimNode(Node):
         # A whole trial at once: off the live group so the arena keeps stepping meanwhile.
         self.create_service(RunTrial, 'run_trial', self._on_run_trial,
                             callback_group=MutuallyExclusiveCallbackGroup())
+        # A team trial as the RunTeam action: one at a time, cancellable between gait cycles.
+        self._run_team_busy = threading.Lock()
+        self._run_team = ActionServer(
+            self, RunTeam, 'run_team', execute_callback=self._on_run_team,
+            cancel_callback=lambda _goal: CancelResponse.ACCEPT,
+            callback_group=ReentrantCallbackGroup(), feedback_pub_qos_profile=FEEDBACK)
         self._timer = None
         self._start_trial(team)
         self._timer = self.create_timer(self._tick_period(), self._tick,
@@ -517,6 +529,47 @@ class SimNode(Node):
         response.final_state = self._arena_state(result.final, self.get_clock().now().to_msg())
         return response
 
+    def _on_run_team(self, goal_handle):
+        """RunTeam: a simulated trial on this node's model, as fast as it runs; feedback per
+        gait cycle stamped with the call's time plus the simulated time. The model is its own
+        prediction: from the start poses the reality gap is 0."""
+        if not self._run_team_busy.acquire(blocking=False):
+            return team_trial.finish_goal(goal_handle, team_trial.refused(
+                'a run_team trial is running on this node; one at a time'), RunTeam.Result)
+        try:
+            record = self._run_team_trial(goal_handle)
+        except Exception as error:  # a bad request must never take the node down
+            self.get_logger().error(f'run_team failed: {traceback.format_exc()}')
+            record = team_trial.refused(f'internal error: {type(error).__name__}: {error}')
+        finally:
+            self._run_team_busy.release()
+        if record.steps:
+            time.sleep(team_trial.FEEDBACK_GRACE)   # let the last feedback reach the client
+        if not record.success:
+            self.get_logger().warning(f'run_team: {record.end_reason}: {record.message}')
+        return team_trial.finish_goal(goal_handle, record, RunTeam.Result)
+
+    def _run_team_trial(self, goal_handle):
+        request = goal_handle.request
+        try:
+            team, steps = team_trial.check_goal(request)
+        except ValueError as error:
+            return team_trial.refused(str(error))
+        with self._lock:
+            s = self._settings
+            start = None if request.from_start_poses else team_trial.model_poses(self._model)
+        t0 = self.get_clock().now().nanoseconds * 1e-9
+
+        def feedback(step, poses, contact, t):
+            goal_handle.publish_feedback(team_trial.feedback_msg(RunTeam.Feedback, step, poses,
+                                                                 t, contact))
+        try:
+            return team_trial.run_model_trial(
+                team, steps, s.config, s.tables, start=start, t0=t0, on_cycle=feedback,
+                should_stop=lambda: goal_handle.is_cancel_requested)
+        except ValueError as error:
+            return team_trial.refused(f'from_start_poses false: {error}')
+
     # ---------------------------------------------------------------- outputs
 
     def _arena_state(self, snapshot, stamp):
@@ -636,7 +689,8 @@ def build_parser():
               '(visualization_msgs/MarkerArray, metres); subscribes robot_a/gait_command, '
               'robot_b/gait_command (servobot_msgs/GaitCommand) and team (servobot_msgs/Team, '
               'transient local); services run_trial (servobot_msgs/srv/RunTrial), reset and '
-              'clear_team (std_srvs/Trigger)')
+              'clear_team (std_srvs/Trigger); action run_team (servobot_msgs/action/RunTeam, '
+              'a simulated trial as fast as it runs)')
     params = ', '.join(DEFAULTS)
     return argparse.ArgumentParser(
         prog='sim',

@@ -1,4 +1,8 @@
-"""Shared fixtures of servobot_sim's model and kernel tests (plain pytest, no ROS)."""
+"""Shared fixtures of servobot_sim's model and kernel tests (plain pytest, no ROS).
+
+`table` and `config` are the ideal table and the classic arena, named, not the defaults: the
+model tests' numbers (5 units per straight gait cycle, F / 2^E, 15625 in the corner) are theirs.
+"""
 import numpy as np
 import pytest
 
@@ -7,12 +11,12 @@ from servobot_sim import batch, genes, model
 
 @pytest.fixture(scope='session')
 def table():
-    return model.load_gait_table()
+    return model.load_gait_table('ideal')
 
 
 @pytest.fixture(scope='session')
 def config():
-    return model.ArenaConfig()
+    return model.ArenaConfig(**model.preset_options('classic'))
 
 
 def table_with_spread(table, distance_sd, turn_sd, turn_bias=0.0):

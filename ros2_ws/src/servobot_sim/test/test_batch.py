@@ -1,5 +1,6 @@
 """The compiled batch evaluator equals the scalar reference, bit for bit, for every model
-option, and is deterministic; the classic arena reproduces the results from before the options.
+option and the presets, and is deterministic; the classic arena reproduces the results from
+before the options. The fixtures' arena and table are the classic arena and the ideal table.
 """
 import dataclasses
 import hashlib
@@ -18,6 +19,9 @@ DATA = pathlib.Path(__file__).resolve().parent / 'data'
 CLASSIC = model.ArenaConfig(**model.preset_options('classic'))
 # Each option at a setting where its rule acts often (and all of them at once): the bench's.
 OPTION_SETTINGS = bench.BENCH_OPTIONS
+# ... and the presets other than classic (the 'paper' preset is the default arena today).
+PRESET_SETTINGS = {name: options for name, options in model.ARENA_PRESETS.items()
+                   if name != 'classic'}
 NOISE_KEY = (11, 2, 37)
 
 
@@ -99,10 +103,17 @@ def test_every_model_option_has_an_equality_test():
     assert set(OPTION_SETTINGS) == set(model.OPTIONS) | {'all'}
 
 
-@pytest.mark.parametrize('name', OPTION_SETTINGS)
+def test_every_preset_has_an_equality_test():
+    assert 'paper' in PRESET_SETTINGS
+    assert set(PRESET_SETTINGS) | {'classic'} == set(model.ARENA_PRESETS)
+
+
+@pytest.mark.parametrize('name', [*OPTION_SETTINGS, *PRESET_SETTINGS])
 def test_kernel_equals_reference_for_every_option(name, spread_tables, rng):
-    """Per option (and all at once), with a different table per robot, both with a spread."""
-    config = dataclasses.replace(CLASSIC, **OPTION_SETTINGS[name])
+    """Per option (and all at once, and per preset), with a different table per robot, both
+    with a spread."""
+    config = dataclasses.replace(CLASSIC, **{**OPTION_SETTINGS, **PRESET_SETTINGS}[name])
+    assert name not in PRESET_SETTINGS or config.preset == name
     evaluator = BatchEvaluator(config, spread_tables)
     assert evaluator.noisy == (config.execution_noise > 0)
     approach, uniform = bench.approach_genes, bench.random_genes
@@ -196,7 +207,7 @@ def test_kernel_equals_reference_where_pushers_meet(table, make_chromosome, case
                                                     start_b):
     """Trials judged on the pushers' final places, not on their walked ends: joint pushes all
     the way to the corner, every joint push cancelled, a partner joining a lone pusher."""
-    config = model.ArenaConfig(start_a=start_a, start_b=start_b)
+    config = dataclasses.replace(CLASSIC, start_a=start_a, start_b=start_b)
     straight = make_chromosome([(genes.TURN_STRAIGHT, 31)], [(genes.TURN_STRAIGHT, 31)])
     result = assert_equal_to_reference(BatchEvaluator(config, table), straight[np.newaxis],
                                        straight[np.newaxis], 2)

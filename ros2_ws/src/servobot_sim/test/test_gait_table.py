@@ -18,7 +18,7 @@ def test_shipped_yaml_is_the_generators_output():
 
 def test_tables_are_chosen_by_name_or_path(tmp_path):
     ideal = model.load_gait_table('ideal')
-    assert model.DEFAULT_GAIT_TABLE == 'ideal'
+    assert model.DEFAULT_GAIT_TABLE in model.GAIT_TABLES
     assert model.load_gait_table() == model.load_gait_table('') == \
         model.load_gait_table('default') == model.load_gait_table(model.DEFAULT_GAIT_TABLE)
     assert model.gait_table_path('ideal').name == 'gait_table_ideal.yaml'
@@ -95,14 +95,14 @@ def test_motion_levels_are_the_table_without_noise(table):
     assert np.array_equal(z, -z[::-1]) and 2.8 < z.max() < 3.0
 
 
-def test_loaded_default_table_equals_the_derived_rows(table):
+def test_loaded_ideal_table_equals_the_derived_rows(table):
     rows = gait_model.derive_gait_rows()
     assert [r['gait'] for r in rows] == list(range(1, 32))
     assert table.rows() == [(r['distance'], r['turn']) for r in rows]
     assert (table.distance[0], table.turn[0]) == (0.0, 0.0)
 
 
-def test_default_table_is_physically_plausible(table):
+def test_ideal_table_is_physically_plausible(table):
     straight = genes.TURN_STRAIGHT
     assert table.distance[straight] == 5.0 and table.turn[straight] == 0.0
     assert 30.0 <= table.turn[1] <= 45.0 and table.turn[31] == -table.turn[1]

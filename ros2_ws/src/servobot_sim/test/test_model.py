@@ -1,4 +1,5 @@
-"""The scalar reference model pins the paper's facts (and our documented rules)."""
+"""The scalar reference model pins the paper's facts (and our documented rules): in the classic
+arena on the ideal table, named, whatever the defaults are (the options' rules: test_options)."""
 import math
 
 import numpy as np
@@ -9,11 +10,19 @@ from servobot_sim.model import ArenaConfig, ArenaModel, run_trial, trial_fitness
 
 STRAIGHT = genes.TURN_STRAIGHT
 UP, RIGHT, LEFT = math.pi / 2, 0.0, math.pi
+IDEAL = model.load_gait_table('ideal')
+
+
+def classic(**fields):
+    """The classic arena (every option off) with these fields."""
+    return ArenaConfig(**model.preset_options('classic'), **fields)
 
 
 def commanded(stage=2, present=None, config=None, table=None):
-    """A model whose robots have no genes: they walk the gaits given to step()."""
-    return ArenaModel(config, table, stage=stage, present=present)
+    """A model whose robots have no genes: they walk the gaits given to step() (classic arena,
+    ideal table unless given)."""
+    return ArenaModel(classic() if config is None else config, IDEAL if table is None else table,
+                      stage=stage, present=present)
 
 
 # ---------------------------------------------------------------- start poses and walking
@@ -36,7 +45,7 @@ def test_start_poses_are_the_papers(config, table):
 def test_walking_straight_ends_where_the_table_says(table, make_chromosome, n):
     d = table.distance[STRAIGHT]
     straight = make_chromosome([(STRAIGHT, 10)])
-    m = ArenaModel(None, table, straight, straight)
+    m = ArenaModel(classic(), table, straight, straight)
     for _ in range(n):
         m.step()
     assert (m.a.x, m.a.y) == (10.0 + n * d, 5.0)
@@ -183,7 +192,7 @@ def test_a_robot_the_box_is_pushed_onto_goes_to_the_nearest_face():
 # ---------------------------------------------------------------- controller
 
 def test_cycle_switches_to_push_at_the_next_gait_cycle_after_contact(table, make_chromosome):
-    config = ArenaConfig(start_a=(125.0, 100.0, UP))
+    config = classic(start_a=(125.0, 100.0, UP))
     a = make_chromosome([(STRAIGHT, 31)], [(1, 31)])
     result = run_trial(a, None, stage=1, config=config, table=table, record=True)
     path = result.trajectory.robots['a']
@@ -198,7 +207,7 @@ def test_cycle_switches_to_push_at_the_next_gait_cycle_after_contact(table, make
 
 def test_all_zero_repetitions_stand_still_and_never_hang(table):
     zero = np.zeros(genes.GENOME_SHAPE, np.uint8)
-    result = run_trial(zero, zero, table=table, record=True)
+    result = run_trial(zero, zero, config=classic(), table=table, record=True)
     assert result.steps == 200 and result.fitness == 0.0
     assert (result.final.a.x, result.final.a.y) == (10.0, 5.0)
     assert set(result.trajectory.robots['b'].gait.tolist()) == {0}
@@ -206,7 +215,7 @@ def test_all_zero_repetitions_stand_still_and_never_hang(table):
 
 def test_zero_repetition_genes_are_skipped(table, make_chromosome):
     a = make_chromosome([(5, 0), (STRAIGHT, 2), (9, 0), (20, 1)])
-    result = run_trial(a, None, stage=1, table=table, record=True)
+    result = run_trial(a, None, stage=1, config=classic(), table=table, record=True)
     assert result.trajectory.robots['a'].gait[1:9].tolist() == [16, 16, 20] * 2 + [16, 16]
 
 
@@ -214,22 +223,22 @@ def test_zero_repetition_genes_are_skipped(table, make_chromosome):
 
 def test_trial_ends_at_max_steps(table, make_chromosome):
     circle = make_chromosome([(1, 1)])   # tight circles: never leaves the arena
-    config = ArenaConfig(start_b=(100.0, 100.0, 0.0))
+    config = classic(start_b=(100.0, 100.0, 0.0))
     result = run_trial(circle, circle, config=config, table=table)
     assert result.steps == 200 and result.final.finished
-    short = run_trial(circle, circle, config=ArenaConfig(start_b=(100.0, 100.0, 0.0),
-                                                         max_steps=17), table=table)
+    short = run_trial(circle, circle, config=classic(start_b=(100.0, 100.0, 0.0), max_steps=17),
+                      table=table)
     assert short.steps == 17
 
 
 def test_trial_ends_when_a_robot_leaves_the_arena(table, make_chromosome):
     straight = make_chromosome([(STRAIGHT, 31)])
-    config = ArenaConfig(start_a=(10.0, 5.0, -UP))
+    config = classic(start_a=(10.0, 5.0, -UP))
     result = run_trial(straight, straight, config=config, table=table, record=True)
     # y = 5 -> 0 (still inside: the arena is closed) -> -5, out: the trial ends after step 2
     assert result.steps == 2 and result.final.a.y == -5.0
     solo_b = run_trial(None, straight, stage=1,
-                       config=ArenaConfig(start_b=(5.0, 10.0, LEFT)), table=table)
+                       config=classic(start_b=(5.0, 10.0, LEFT)), table=table)
     assert solo_b.steps == 2
 
 
@@ -310,12 +319,12 @@ def test_robots_walking_into_each_other_both_stay_but_still_turn(table):
 
 def test_walking_into_a_standing_robot_is_blocked_but_an_absent_one_is_not(make_chromosome):
     straight = make_chromosome([(STRAIGHT, 31)])
-    config = ArenaConfig(start_b=(20.0, 5.0, 0.0))
+    config = classic(start_b=(20.0, 5.0, 0.0))
     zero = np.zeros(genes.GENOME_SHAPE, np.uint8)
-    team = ArenaModel(config, None, straight, zero)
+    team = ArenaModel(config, IDEAL, straight, zero)
     team.step()
     assert team.a.x == 10.0               # 15 would be 5 < 6 from B at 20
-    alone = ArenaModel(config, None, straight, None, stage=1)
+    alone = ArenaModel(config, IDEAL, straight, None, stage=1)
     for _ in range(5):
         alone.step()
     assert alone.a.x == 35.0              # B is absent: A walks through its start
@@ -411,7 +420,7 @@ def test_a_step_whose_final_places_would_overlap_is_cancelled():
 # ---------------------------------------------------------------- API and bad input
 
 def test_gait_commands_only_for_robots_without_genes(make_chromosome):
-    m = ArenaModel(None, None, make_chromosome([(STRAIGHT, 1)]), None, stage=2)
+    m = ArenaModel(classic(), IDEAL, make_chromosome([(STRAIGHT, 1)]), None, stage=2)
     with pytest.raises(ValueError, match=r'gaits\[a\]'):
         m.step({'a': STRAIGHT})
     with pytest.raises(ValueError, match=r'gaits\[b\].*0\.\.31'):

@@ -11,12 +11,15 @@ from servobot_sim.model import ArenaConfig, ArenaModel
 STRAIGHT = genes.TURN_STRAIGHT
 UP, RIGHT = math.pi / 2, 0.0
 CLASSIC = ArenaConfig(**model.preset_options('classic'))
+IDEAL = model.load_gait_table('ideal')
 
 
 def arena(stage=1, present=('a',), table=None, **options):
-    """A gait-command arena (robots without genes) of the classic rules plus `options`."""
+    """A gait-command arena (robots without genes) of the classic rules plus `options`, on the
+    ideal table unless given."""
     config = dataclasses.replace(CLASSIC, **options)
-    return ArenaModel(config, table, stage=stage, present=present if stage == 1 else None)
+    return ArenaModel(config, IDEAL if table is None else table, stage=stage,
+                      present=present if stage == 1 else None)
 
 
 def both(**options):
@@ -25,11 +28,13 @@ def both(**options):
 
 # ---------------------------------------------------------------- presets and validation
 
-def test_classic_is_every_option_off_and_the_default_for_now():
+def test_classic_is_every_option_off_and_the_default_is_the_default_preset():
     assert model.ARENA_PRESETS['classic'] == {n: o.off for n, o in model.OPTIONS.items()}
     assert CLASSIC.preset == 'classic' and CLASSIC.contact_rules == (0.0, 1.0, 0.0, 0.0, 0.0,
                                                                      0.0)
+    assert model.DEFAULT_ARENA in model.ARENA_PRESETS
     assert ArenaConfig().options() == model.preset_options(model.DEFAULT_ARENA)
+    assert ArenaConfig().preset == model.DEFAULT_ARENA
     assert model.preset_options('') == model.preset_options('default') == \
         model.preset_options(model.DEFAULT_ARENA)
     assert dataclasses.replace(CLASSIC, box_load=0.3).preset == 'custom'

@@ -1,4 +1,5 @@
 """Trial pictures (PNG, animated GIF) and the team YAML file they are drawn from. No ROS graph."""
+import dataclasses
 import math
 import os
 import pathlib
@@ -32,16 +33,19 @@ def chromosome(approach, push):
 # Robot A walks under the box, turns left and pushes its lower face up; robot B mirrors it on
 # the left face; in the push cycle each veers gently away from the other so they do not meet
 # at the box's corner. Built by hand from the start poses (gait 16 = straight, 1 / 9 = sharp /
-# medium left, 31 / 23 = sharp / medium right, 15 / 17 = gentlest left / right).
+# medium left, 31 / 23 = sharp / medium right, 15 / 17 = gentlest left / right) for the classic
+# arena on the ideal table, where the pictures below are drawn.
 TEAM = team_io.TeamSpec(
     genes_a=chromosome([(16, 24), (1, 2), (9, 1), (16, 31)], [(17, 31)]),
     genes_b=chromosome([(16, 24), (31, 2), (23, 1), (16, 31)], [(15, 31)]),
     stage=2)
+CLASSIC = arena.ArenaConfig(**arena.preset_options('classic'))
+IDEAL = arena.load_gait_table('ideal')
 
 
 @pytest.fixture(scope='module')
 def result():
-    return arena.run_trial(TEAM.genes_a, TEAM.genes_b, record=True)
+    return arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL, record=True)
 
 
 # ------------------------------------------------------------------------------------------
@@ -155,7 +159,8 @@ def test_png_shows_the_arena_box_and_both_paths(tmp_path, result):
 
 
 def test_a_team_renders_like_its_recorded_trial(tmp_path, result):
-    from_team = render.render_trial(TEAM, path_png=tmp_path / 'a.png')
+    from_team = render.render_trial(TEAM, path_png=tmp_path / 'a.png', config=CLASSIC,
+                                    table=IDEAL)
     from_result = render.track_of(result)
     assert np.array_equal(from_team.box, from_result.box)
     for name in 'ab':
@@ -164,9 +169,9 @@ def test_a_team_renders_like_its_recorded_trial(tmp_path, result):
 
 
 def test_gif_has_one_frame_per_step(tmp_path):
-    # a short trial: robot A walks straight out of the arena in 49 steps
+    # a short trial: robot A walks straight out of the arena in 49 steps (ideal table)
     genes_a = chromosome([(16, 31)], [(16, 31)])
-    short = arena.run_trial(genes_a, None, stage=1, record=True)
+    short = arena.run_trial(genes_a, None, stage=1, config=CLASSIC, table=IDEAL, record=True)
     assert short.steps < 60
     path = tmp_path / 'trial.gif'
     track = render.render_trial(short, path_gif=path, fps=25)
@@ -207,13 +212,14 @@ def test_cli_writes_png_and_gif(tmp_path):
     team_io.save_team_yaml(TEAM, team)
     proc = subprocess.run(render_command(str(team), '--png', str(tmp_path / 'out.png'),
                                          '--gif', str(tmp_path / 'out.gif'), '--every', '20',
-                                         '--fps', '5'),
+                                         '--fps', '5', '--arena', 'classic',
+                                         '--gait-table', 'ideal'),
                           capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert Image.open(tmp_path / 'out.png').format == 'PNG'
     with Image.open(tmp_path / 'out.gif') as image:
         assert image.n_frames > 5 and image.info['duration'] == 200
-    fitness = arena.run_trial(TEAM.genes_a, TEAM.genes_b).fitness
+    fitness = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL).fitness
     assert f'fitness {fitness:.3f}' in proc.stdout
 
 
@@ -225,6 +231,9 @@ def test_cli_default_png_beside_the_run(tmp_path):
                           timeout=300, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert (tmp_path / 'best_team.png').is_file()
+    # without --arena and --gait-table: the model's default arena and table
+    default = arena.run_trial(TEAM.genes_a, TEAM.genes_b)
+    assert f'fitness {default.fitness:.3f} steps {default.steps}' in proc.stdout
 
 
 @pytest.mark.parametrize('content,args,word', [
@@ -273,7 +282,7 @@ def test_cli_draws_a_team_with_named_tables_and_an_arena(tmp_path):
                                          '--arena', str(arena_file)),
                           capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
-    config = arena.ArenaConfig(box_load=0.5)
+    config = dataclasses.replace(CLASSIC, box_load=0.5)      # the file's preset and option
     tables = (arena.load_gait_table('ideal'), arena.load_gait_table('servobot'))
     fitness = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=config, table=tables).fitness
     assert f'fitness {fitness:.3f}' in proc.stdout

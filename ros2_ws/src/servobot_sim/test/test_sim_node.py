@@ -1,6 +1,7 @@
 """The sim node as another OS process sees it: topics, gait commands, teams, RunTrial, reset,
 parameters. The node runs as its own process (the installed `sim` executable); this test is
 the other side, on its own rclpy.Context."""
+import contextlib
 import functools
 import math
 import os
@@ -173,6 +174,19 @@ class Peer:
         self.executor.shutdown()
         self.node.destroy_node()
         rclpy.try_shutdown(context=self.context)
+
+
+@contextlib.contextmanager
+def on_table(peer, name):
+    """Gait-command trials on gait table `name` (named: a test that counts on its gaits' shape,
+    e.g. that the ideal table's straight gait stays on y = 5 from robot A's start), from a
+    restart; the node's own table again after."""
+    assert all(r.successful for r in peer.set(gait_table=name))
+    try:
+        peer.restart()
+        yield arena.load_gait_table(name)
+    finally:
+        assert all(r.successful for r in peer.set(gait_table=''))
 
 
 def start_sim(log, *args):
@@ -391,25 +405,24 @@ def test_publishes_poses_state_and_markers_at_the_start(sim):
 
 
 def test_gait_command_runs_exactly_its_repetitions(sim):
-    sim.restart()
-    # slow enough (145 ms a cycle) that both commands arrive before the first step
-    assert all(r.successful for r in sim.set(rate=5.0))
-    try:
-        sim.command('a', genes_mod.TURN_STRAIGHT, 3)
-        sim.command('b', 1, 2)   # sharpest left, twice
-        sim.spin_until(lambda: sim.states[-1].step >= 3, what='three steps')
-        sim.spin_for(0.6)        # 4 more gait cycles' time: nothing more may happen
-    finally:
-        assert all(r.successful for r in sim.set(rate=200.0))
+    with on_table(sim, 'ideal') as table:
+        # slow enough (145 ms a cycle) that both commands arrive before the first step
+        assert all(r.successful for r in sim.set(rate=5.0))
+        try:
+            sim.command('a', genes_mod.TURN_STRAIGHT, 3)
+            sim.command('b', 1, 2)   # sharpest left, twice
+            sim.spin_until(lambda: sim.states[-1].step >= 3, what='three steps')
+            sim.spin_for(0.6)        # 4 more gait cycles' time: nothing more may happen
+        finally:
+            assert all(r.successful for r in sim.set(rate=200.0))
     state = sim.states[-1]
     assert state.step == 3
-    expected = arena.ArenaModel(stage=2)
+    expected = arena.ArenaModel(stage=2, table=table)     # the node's arena, the ideal table
     for gaits in ({'a': 16, 'b': 1}, {'a': 16, 'b': 1}, {'a': 16, 'b': 0}):
         snap = expected.step(gaits)
     assert (state.robot_a.x, state.robot_a.y) == (snap.a.x, snap.a.y)
     assert (state.robot_b.x, state.robot_b.y, state.robot_b.heading) == \
         (snap.b.x, snap.b.y, snap.b.heading)
-    table = arena.load_gait_table()
     assert state.robot_a.x == pytest.approx(10.0 + 3 * table.distance[16])
     assert state.robot_a.turn == 16 and state.robot_b.turn == 0
     # the published pose is the model's pose x 0.01 (units to metres); ArenaState stays in units
@@ -448,20 +461,21 @@ def test_zero_repetitions_cancel_and_bad_commands_are_ignored(sim):
 
 
 def test_resent_gait_commands_keep_walking_and_their_log_lines_are_throttled(sim):
-    """Issue 11 item 2, the sim's side: the rule of servobot_sim.gait_command, as the bridge."""
-    sim.restart()
-    before = _tail(sim.log, 10 ** 7).count('turn = 41 is out of range')
-    assert all(r.successful for r in sim.set(rate=5.0))   # 145 ms a gait cycle
-    try:
-        end = time.monotonic() + 1.2
-        while time.monotonic() < end:      # a teleop at 20 Hz: (16, 2) and a bad one
-            sim.command('a', genes_mod.TURN_STRAIGHT, 2)
-            sim.command('b', 41, 1)
-            sim.spin_for(0.05)
-        walked = sim.states[-1].step
-        sim.spin_for(1.0)                  # 7 gait cycles' time after the last resend
-    finally:
-        assert all(r.successful for r in sim.set(rate=200.0))
+    """Issue 11 item 2, the sim's side: the rule of servobot_sim.gait_command, as the bridge.
+    On the ideal table, whose straight gait keeps robot A in the arena for 48 gait cycles."""
+    with on_table(sim, 'ideal'):
+        before = _tail(sim.log, 10 ** 7).count('turn = 41 is out of range')
+        assert all(r.successful for r in sim.set(rate=5.0))   # 145 ms a gait cycle
+        try:
+            end = time.monotonic() + 1.2
+            while time.monotonic() < end:      # a teleop at 20 Hz: (16, 2) and a bad one
+                sim.command('a', genes_mod.TURN_STRAIGHT, 2)
+                sim.command('b', 41, 1)
+                sim.spin_for(0.05)
+            walked = sim.states[-1].step
+            sim.spin_for(1.0)                  # 7 gait cycles' time after the last resend
+        finally:
+            assert all(r.successful for r in sim.set(rate=200.0))
     assert walked >= 5, f'{walked} steps: the resends kept it walking'
     assert walked + 1 <= sim.states[-1].step <= walked + 2, 'the last command still ends'
     bad = _tail(sim.log, 10 ** 7).count('robot_b/gait_command turn = 41 is out of range') - before
@@ -546,16 +560,16 @@ def test_gait_commands_wait_for_clear_team(sim):
 
 
 def test_rate_change_at_runtime_takes_effect_at_once(sim):
-    sim.restart()
-    assert all(r.successful for r in sim.set(rate=0.05))   # one gait cycle per 14.5 s
-    try:
-        sim.command('a', 16, 5)
-        sim.spin_for(1.0)
-        assert sim.states[-1].step == 0
-        assert all(r.successful for r in sim.set(rate=1000.0))
-        sim.spin_until(lambda: sim.states[-1].step == 5, 10.0, 'steps at the new rate')
-    finally:
-        sim.set(rate=200.0)
+    with on_table(sim, 'ideal'):                            # 5 straight cycles stay inside
+        assert all(r.successful for r in sim.set(rate=0.05))   # one gait cycle per 14.5 s
+        try:
+            sim.command('a', 16, 5)
+            sim.spin_for(1.0)
+            assert sim.states[-1].step == 0
+            assert all(r.successful for r in sim.set(rate=1000.0))
+            sim.spin_until(lambda: sim.states[-1].step == 5, 10.0, 'steps at the new rate')
+        finally:
+            sim.set(rate=200.0)
 
 
 @pytest.mark.parametrize('values,word', [

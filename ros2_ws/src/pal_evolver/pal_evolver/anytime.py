@@ -1,0 +1,700 @@
+"""Anytime learning with the robots in the loop: the paper's cited form of punctuated anytime
+learning, "at every n generations the computer runs tests on the actual robot and uses these
+results for fitness biasing in the GA [5] or in the co-evolution of model parameters [3]".
+
+An Evolution with `anytime.robots` other than off holds an AnytimeLearning. At a robot test
+generation (`test_due`) the generation is evaluated on the current model, its elite team (and
+`anytime.extra_teams` more) run on the robots, the results update the learning, and the
+generation is evaluated again, from the same random state, on the updated model: its record,
+selection and alphas come from that second evaluation. Then evolution goes on.
+
+Schedule: stage 2 tests at generations m*n, 2*m*n, ... (m = anytime.every, n = pal.period: for
+pal and pal-sampled every m-th punctuated generation; generation 0's push cycles are random, so
+the first test comes after m periods). With the model update, stage 1 also tests at generations
+0, s, 2s, ... (s = anytime.stage1_every): stage 2 never changes an approach cycle, so a model
+that is wrong about the robots' gaits has to be put right while the approach cycles evolve. A
+stage-1 test runs the i-th fittest approach cycle of A with the i-th fittest of B as a team (each
+running what stage 1 scores: stage1.push_cycle after the contact). Fitness biasing tests in
+stage 2 only: it biases team fitness, which stage 1 does not have.
+
+Update rules:
+- model (default): gait_estimate.estimate_table re-estimates each robot's gait table from every
+  gait cycle of every robot trial so far (its docstring gives the estimator), always from the
+  run's first table as the prior. Evolution continues on the new tables.
+- bias: each tested team t gets the factor beta_t = (measured + eps) / (predicted + eps), eps = 1
+  % of the arena's largest team fitness (so a 0 against a 0 is 1, and noise-level fitness does
+  not swing it), kept within 1/L..L (L = anytime.bias_limit). An individual that was never
+  tested gets the bias of the tested chromosomes it resembles: for robot r's chromosome x,
+      log b_r(x) = 1/2 * sum_t w_t log beta_t / max(1, sum_t w_t),   w_t = 2^(-d(x, x_t) / h)
+  with d the Hamming distance of the 180 chromosome bits to robot r's member of team t and h =
+  anytime.bias_halving_bits. Every simulated team fitness is multiplied by b_a(A) * b_b(B), so a
+  tested team's own fitness becomes predicted * beta_t (measured, when unclipped), its close
+  relatives move part of the way, and chromosomes far from every tested one keep their
+  simulated fitness. (A bias shared by the whole population would change nothing: selection
+  is fitness-proportional, so it ignores a common factor.) The half in each member's share
+  splits a team's factor between its two members. Every test is remembered.
+
+Files in the run folder: robot_tests.jsonl (every robot trial, written and fsynced before it is
+used: a resumed run reads it and never repeats a trial it has), anytime.csv (one row per tested
+team: predicted and measured fitness, reality gap before and after the update), models.csv and
+models/gait_table_<robot>-v<NNN>.yaml (every model version, with its sha256). No rclpy here:
+the robots are an object with run_team() (evolve_node's RunTeam action client; the experiment's
+in-process lab).
+"""
+import copy
+import csv
+import dataclasses
+import hashlib
+import io
+import json
+import math
+import os
+import pathlib
+
+import numpy as np
+
+from pal_evolver import cga, gait_estimate
+from pal_evolver import config as config_mod
+
+END_MAX_STEPS = 'max_steps'       # servobot_msgs/action/RunTeam END_* (servobot_sim.team_trial)
+END_LEFT_ARENA = 'left_arena'
+SUCCEEDED = (END_MAX_STEPS, END_LEFT_ARENA)
+LOG = 'robot_tests.jsonl'
+ROWS_CSV = 'anytime.csv'
+MODELS_CSV = 'models.csv'
+MODELS_DIR = 'models'
+STREAM_PREDICT, STREAM_BEST = 4, 5     # execution-noise streams (evolution.py has 1..3)
+BIAS_EPSILON_SHARE = 0.01
+ROW_FIELDS = ('test', 'stage', 'generation', 'team', 'robot_trial', 'model_version',
+              'predicted_fitness', 'measured_fitness', 'reality_gap', 'predicted_after',
+              'reality_gap_after', 'steps', 'end_reason', 'cycles_a', 'cycles_b')
+MODEL_FIELDS = ('version', 'stage', 'generation', 'robot_trials', 'observed_cycles_a',
+                'observed_cycles_b', 'sha256_a', 'sha256_b', 'file_a', 'file_b')
+
+
+class RobotsUnavailableError(RuntimeError):
+    """The robots cannot run a trial now (no server, a link or the tracker lost, a refused or
+    stopped trial): the run pauses, with this message, and can be resumed."""
+
+
+class TrialInterruptedError(RuntimeError):
+    """A stop was asked for while a robot trial ran: the trial was cancelled, not used."""
+
+
+def test_due(config, stage, generation):
+    """True if generation `generation` of `stage` (1 or 2) is a robot test generation."""
+    if config['anytime.robots'] == 'off':
+        return False
+    if stage == 1:
+        every = config['anytime.stage1_every']
+        return config['anytime.update'] == 'model' and every > 0 and generation % every == 0
+    period = config['pal.period'] * config['anytime.every']
+    return generation > 0 and generation % period == 0
+
+
+def reality_gap(measured, predicted):
+    """(measured - predicted) / predicted; NaN when predicted is 0 (the issue's sign)."""
+    if not (math.isfinite(measured) and math.isfinite(predicted)) or predicted == 0.0:
+        return math.nan
+    return (measured - predicted) / predicted
+
+
+# --------------------------------------------------------------------------------------------
+# A robot trial, as any RunTeam server (or the in-process lab) reports it
+
+@dataclasses.dataclass(frozen=True)
+class RobotTrial:
+    """One team trial on the robots. paths: 'a', 'b' (steps + 1, 3) x, y, heading and 'box'
+    (steps + 1, 2), arena units and radians, row 0 the start; gaits / contact: 'a', 'b' per
+    gait cycle (cycle k runs from row k to row k + 1)."""
+
+    fitness: float
+    steps: int
+    end_reason: str
+    paths: dict
+    gaits: dict
+    contact: dict
+    message: str = ''
+    server_predicted: float = math.nan
+    worst_offset_pulses: int = -1
+
+    @property
+    def success(self):
+        return self.end_reason in SUCCEEDED
+
+    def to_dict(self):
+        return {'fitness': float(self.fitness), 'steps': int(self.steps),
+                'end_reason': self.end_reason,
+                'paths': {k: np.asarray(v, dtype=float).tolist() for k, v in self.paths.items()},
+                'gaits': {k: [int(g) for g in v] for k, v in self.gaits.items()},
+                'contact': {k: [bool(c) for c in v] for k, v in self.contact.items()},
+                'message': self.message, 'server_predicted': float(self.server_predicted),
+                'worst_offset_pulses': int(self.worst_offset_pulses)}
+
+    @classmethod
+    def from_dict(cls, data):
+        return cls(fitness=float(data['fitness']), steps=int(data['steps']),
+                   end_reason=str(data['end_reason']),
+                   paths={k: np.asarray(v, dtype=float) for k, v in data['paths'].items()},
+                   gaits={k: tuple(int(g) for g in v) for k, v in data['gaits'].items()},
+                   contact={k: tuple(bool(c) for c in v) for k, v in data['contact'].items()},
+                   message=str(data.get('message', '')),
+                   server_predicted=float(data.get('server_predicted', math.nan)),
+                   worst_offset_pulses=int(data.get('worst_offset_pulses', -1)))
+
+
+def trial_from_lab(trial, message=''):
+    """A RobotTrial of servobot_bridge.lab.run_team's TeamTrial (the lab/run_team server's
+    own record of the trial)."""
+    return RobotTrial(fitness=float(trial.fitness), steps=int(trial.steps),
+                      end_reason=trial.end_reason,
+                      paths={k: np.asarray(v, dtype=float) for k, v in trial.paths.items()},
+                      gaits={k: tuple(v) for k, v in trial.gaits.items()},
+                      contact={k: tuple(v) for k, v in trial.contact.items()},
+                      message=message, worst_offset_pulses=0)
+
+
+def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
+    """A RobotTrial of a servobot_msgs/action/RunTeam result (read by attribute: no rclpy).
+    Poses come back to arena units and radians. The gaits are the result's; a server that
+    reports none has them replayed from the chromosomes and the per-cycle contact (the
+    result's, else feedback_contact: {'a': [...], 'b': [...]} from the feedback)."""
+    from servobot_sim.team_trial import yaw_of
+    from servobot_sim.units import to_units
+    steps = int(result.steps)
+
+    def poses(path, heading=True):
+        rows = [(to_units(p.pose.position.x), to_units(p.pose.position.y),
+                 yaw_of(p.pose.orientation)) for p in path]
+        return np.asarray([r if heading else r[:2] for r in rows], dtype=float)
+    paths = {'a': poses(result.robot_a_path), 'b': poses(result.robot_b_path),
+             'box': poses(result.box_path, heading=False)}
+    gaits, contact = {}, {}
+    for robot, genes in (('a', genes_a), ('b', genes_b)):
+        reported = [bool(c) for c in getattr(result, f'robot_{robot}_contact', ())]
+        if len(reported) != steps and feedback_contact is not None:
+            reported = list(feedback_contact.get(robot, ()))[:steps]
+        contact[robot] = tuple(reported) if len(reported) == steps else ()
+        ran = [int(g) for g in getattr(result, f'robot_{robot}_gaits', ())]
+        if len(ran) == steps:
+            gaits[robot] = tuple(ran)
+        elif contact[robot]:
+            gaits[robot] = replay_gaits(genes, contact[robot])
+        else:
+            gaits[robot] = ()    # nothing to attribute the cycles to: no observations
+    return RobotTrial(fitness=float(result.fitness), steps=steps,
+                      end_reason=str(result.end_reason), paths=paths, gaits=gaits,
+                      contact=contact, message=str(result.message),
+                      server_predicted=float(result.predicted_fitness),
+                      worst_offset_pulses=int(result.worst_offset_pulses))
+
+
+def replay_gaits(genes, contact):
+    """The gait of each cycle a CGA controller ran, from its chromosome and the per-cycle bumper
+    contact (a server that reports contact but not gaits): the controller is deterministic."""
+    from servobot_sim.genes import CycleController
+    controller = CycleController(genes)
+    out = []
+    for touched in contact:
+        out.append(controller.next_gait())
+        if touched:
+            controller.touch_box()
+    return tuple(out)
+
+
+def noise_seed(*parts):
+    """A seed in 0..2^63-1 from integers (robot seed, stream, trial key...)."""
+    digest = hashlib.sha256(repr(tuple(int(p) for p in parts)).encode()).digest()
+    return int.from_bytes(digest[:8], 'little') >> 1
+
+
+class LabRobots:
+    """Two virtual-lab robots run in-process through servobot_bridge.lab.run_team, the code the
+    lab/run_team server runs (no action, no serial link). seeds: the robots' deviation seeds
+    (not 1, the robot the shipped table was measured on, for robots that differ from it as any
+    two robots do). Each trial builds the lab afresh, its foot-slip noise seeded by (robot seed,
+    stream, trial key): a trial repeats exactly on a resumed run, and two trials differ as two
+    runs on a robot do. arena: the ArenaConfig (its contact rules; default: the default arena).
+    """
+
+    def __init__(self, seeds=(3, 4), arena=None, stream=0):
+        from servobot_bridge import frames, leg_model
+        from servobot_bridge import lab as lab_module
+        self.lab_module = lab_module
+        self.seeds = {'a': int(seeds[0]), 'b': int(seeds[1])}
+        for name, seed in self.seeds.items():
+            leg_model.check_seed(seed, f'seeds.{name}')
+        self.config = lab_module.LabConfig() if arena is None else \
+            lab_module.LabConfig(arena=arena)
+        self.model_config = leg_model.load_model_config()
+        self.frames = frames.load_gait_table()
+        self.stream = int(stream)
+        self.trials = 0
+
+    def lab(self, key):
+        noise = {name: noise_seed(seed, self.stream, *key) for name, seed in self.seeds.items()}
+        return self.lab_module.Lab(self.config, model_config=self.model_config,
+                                   gait_table=self.frames, seeds=self.seeds, noise_seeds=noise)
+
+    def run_team(self, genes_a, genes_b, max_steps, key):
+        trial = self.lab_module.run_team(self.lab(key), genes_a, genes_b, max_steps=max_steps)
+        self.trials += 1
+        return trial_from_lab(trial, message=f'in-process lab, robots seeds {self.seeds["a"]} '
+                                             f'and {self.seeds["b"]}: {trial.end_reason}')
+
+
+# --------------------------------------------------------------------------------------------
+# The test log: every robot trial, durable before it is used
+
+class TestLog:
+    """robot_tests.jsonl: one JSON object per robot trial, keyed by (stage, generation, team).
+
+    append() writes, flushes and fsyncs the line before the trial is used; a torn last line
+    (a crash during the write) is dropped on load and that one trial runs again."""
+
+    def __init__(self, path=None):
+        self.path = pathlib.Path(path) if path is not None else None
+        self.entries = {}
+
+    @staticmethod
+    def key(stage, generation, team):
+        return (int(stage), int(generation), int(team))
+
+    def load(self):
+        self.entries = {}
+        if self.path is None or not self.path.exists():
+            return self
+        data = self.path.read_bytes()
+        good = 0
+        lines = data.split(b'\n')
+        for number, line in enumerate(lines, 1):
+            if not line.strip():
+                good += len(line) + 1
+                continue
+            try:
+                entry = json.loads(line)
+                key = self.key(*entry['key'])
+            except (ValueError, KeyError, TypeError):
+                if number == len(lines):   # torn last line: the trial was never logged
+                    break
+                raise ValueError(f'{self.path}: line {number} is not a robot test record') \
+                    from None
+            self.entries[key] = entry
+            good += len(line) + 1
+        if good < len(data):
+            os.truncate(self.path, min(good, len(data)))
+        return self
+
+    def get(self, key):
+        return self.entries.get(key)
+
+    def append(self, entry):
+        key = self.key(*entry['key'])
+        line = json.dumps(entry, sort_keys=True, separators=(',', ':'))
+        if self.path is not None:
+            with open(self.path, 'a', encoding='utf-8') as f:
+                f.write(line + '\n')
+                f.flush()
+                os.fsync(f.fileno())
+        self.entries[key] = json.loads(line)
+        return self.entries[key]
+
+    def upto(self, key):
+        """Entries with keys <= key, in key order (the trials a test at `key` may use)."""
+        return [self.entries[k] for k in sorted(self.entries) if k <= key]
+
+
+# --------------------------------------------------------------------------------------------
+# Fitness biasing
+
+def max_team_fitness(arena):
+    return (arena.arena_size - arena.box_start[0]) * (arena.arena_size - arena.box_start[1])
+
+
+def bias_factor(measured, predicted, epsilon, limit):
+    """beta = (measured + eps) / (predicted + eps), kept within 1/limit..limit."""
+    beta = (max(float(measured), 0.0) + epsilon) / (max(float(predicted), 0.0) + epsilon)
+    return min(limit, max(1.0 / limit, beta))
+
+
+class BiasMemory:
+    """The tested teams' chromosome bits and factors; member(robot, genes) is each
+    chromosome's bias share b_r (module docstring)."""
+
+    def __init__(self, halving_bits):
+        self.halving_bits = float(halving_bits)
+        self.bits = {'a': [], 'b': []}
+        self.log_beta = []
+
+    def __len__(self):
+        return len(self.log_beta)
+
+    def add(self, genes_a, genes_b, beta):
+        self.bits['a'].append(cga.encode(np.asarray(genes_a, np.uint8)[None])[0])
+        self.bits['b'].append(cga.encode(np.asarray(genes_b, np.uint8)[None])[0])
+        self.log_beta.append(math.log(beta))
+
+    def member(self, robot, genes):
+        genes = np.asarray(genes, np.uint8)
+        if genes.ndim == 3:
+            genes = genes[None]
+        if not self.log_beta:
+            return np.ones(genes.shape[0])
+        bits = cga.encode(genes).astype(np.int16)
+        tested = np.asarray(self.bits[robot], dtype=np.int16)
+        distance = (bits[:, None, :] != tested[None, :, :]).sum(axis=2)
+        weight = np.exp2(-distance / self.halving_bits)
+        total = weight.sum(axis=1)
+        log_b = 0.5 * (weight @ np.asarray(self.log_beta)) / np.maximum(1.0, total)
+        return np.exp(log_b)
+
+    def state(self):
+        return {'a': [b.tolist() for b in self.bits['a']],
+                'b': [b.tolist() for b in self.bits['b']], 'log_beta': list(self.log_beta)}
+
+    def restore(self, state):
+        self.bits = {r: [np.asarray(b, np.uint8) for b in state[r]] for r in ('a', 'b')}
+        self.log_beta = [float(v) for v in state['log_beta']]
+
+
+class BiasedEvaluator:
+    """An evaluator whose team fitness is the inner one's times b_a(A) * b_b(B); solo
+    (stage-1) fitness passes through."""
+
+    def __init__(self, inner, memory):
+        self.inner = inner
+        self.memory = memory
+
+    def __getattr__(self, name):   # trials, noisy, resolved, set_noise_key, warmup, ...
+        return getattr(self.inner, name)
+
+    def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None, trial_ids=None):
+        kwargs = {} if trial_ids is None else {'trial_ids': trial_ids}
+        raw = np.asarray(self.inner.evaluate_team(genes_a, genes_b, index_a, index_b, **kwargs),
+                         dtype=np.float64)
+        if not len(self.memory):
+            return raw
+        ba, bb = self.memory.member('a', genes_a), self.memory.member('b', genes_b)
+        if index_a is not None:
+            ba, bb = ba[np.asarray(index_a)], bb[np.asarray(index_b)]
+        return raw * ba * bb
+
+    def evaluate_solo(self, genes, robot='a', **kwargs):
+        return self.inner.evaluate_solo(genes, robot=robot, **kwargs)
+
+
+# --------------------------------------------------------------------------------------------
+# The learning
+
+def _same(x, y):
+    return np.array_equal(np.asarray(x, np.uint8), np.asarray(y, np.uint8))
+
+
+def _genes_list(genes):
+    return np.asarray(genes, np.uint8).tolist()
+
+
+def _fmt(value):
+    if isinstance(value, float):
+        return repr(value) if math.isfinite(value) else 'nan'
+    return str(value)
+
+
+def _atomic_text(path, text):
+    path = pathlib.Path(path)
+    tmp = path.with_name(f'.{path.name}.tmp')
+    with open(tmp, 'w', encoding='utf-8', newline='') as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+def _csv_text(fields, rows):
+    buffer = io.StringIO()
+    writer = csv.writer(buffer, lineterminator='\n')
+    writer.writerow(fields)
+    for row in rows:
+        writer.writerow([_fmt(row[f]) for f in fields])
+    return buffer.getvalue()
+
+
+class AnytimeLearning:
+    """The robot tests of one run and what they changed (module docstring).
+
+    config: the run's flat config; resolved: its first model (evolution.resolve_model's record);
+    output: the run folder or None; robots: an object with run_team(genes_a, genes_b,
+    max_steps, key) -> RobotTrial that raises RobotsUnavailableError or TrialInterruptedError
+    (None: a test pauses the run); on_message(text): one line per robot test (progress output).
+    """
+
+    stream_best = STREAM_BEST
+
+    def __init__(self, config, resolved, output=None, robots=None, on_message=None):
+        from pal_evolver.evolution import model_from_resolved
+        from servobot_sim import model
+        self.config = config
+        self.mode = config['anytime.update']
+        self.resolved = resolved
+        self.output = pathlib.Path(output) if output is not None else None
+        self.robots = robots
+        self.on_message = on_message
+        self.arena, self.start_tables = model_from_resolved(resolved)
+        self.tables = list(self.start_tables)
+        spread_spec = config['anytime.spread_table']
+        self.spread_tables = []
+        for table in self.start_tables:
+            if spread_spec == '' and table.has_spread:
+                self.spread_tables.append(table)
+                continue
+            spec = spread_spec or 'servobot'
+            try:
+                spread = model.load_gait_table(spec)
+            except (OSError, ValueError) as exc:
+                raise ValueError(f'anytime.spread_table = {spec!r}: {exc}') from None
+            if not spread.has_spread:
+                raise ValueError(f'anytime.spread_table = {spec!r}: the table has no measured '
+                                 'spread (distance_sd, turn_sd): give a calibrated table')
+            self.spread_tables.append(spread)
+        self.hyper = gait_estimate.Hyper(config['anytime.scale_sd'],
+                                         config['anytime.distance_offset_sd'],
+                                         config['anytime.turn_offset_sd'])
+        self.epsilon = BIAS_EPSILON_SHARE * max_team_fitness(self.arena)
+        self.bias = BiasMemory(config['anytime.bias_halving_bits'])
+        self.version = 0
+        self.tests = 0
+        self.robot_trials = 0
+        self.rows = []
+        self.models = [self._model_row(0, 0, 0, (0, 0))]
+        self.log = TestLog(self.output / LOG if self.output is not None else None)
+        self.base_evaluator = None
+
+    def due(self, stage, generation):
+        return test_due(self.config, stage, generation)
+
+    # --- the evaluator the run uses
+    def evaluator(self, base=None):
+        """The evaluator on the current model (model update) or with the biases (fitness
+        biasing); base: the run's evaluator on its first model."""
+        if base is not None:
+            self.base_evaluator = base
+        if self.mode == 'bias':
+            return BiasedEvaluator(self.base_evaluator, self.bias)
+        if self.version == 0:
+            return self.base_evaluator
+        from pal_evolver.evolution import make_evaluator
+        return make_evaluator(self.config, self.current_resolved())
+
+    def current_resolved(self):
+        """The resolved-model record of the current tables (the run's arena)."""
+        tables = {}
+        for robot, table in zip(('a', 'b'), self.tables):
+            name = (self.resolved['gait_tables'][robot]['name'] if self.version == 0 else
+                    f'anytime v{self.version}')
+            tables[robot] = {'name': name, 'source': table.source, 'sha256': table.sha256,
+                             'table': table.to_dict()}
+        return {'arena': self.resolved['arena'], 'gait_tables': tables}
+
+    # --- files
+    def start(self):
+        """A new run: the first model's files and empty tables of tests."""
+        if self.output is None:
+            return
+        if self.log.path.exists():
+            os.remove(self.log.path)    # a restarted run had no checkpoint, so no robot test
+        self._write_model_files(0)
+        self._write_csvs()
+
+    def _model_file(self, robot, version):
+        return pathlib.Path(MODELS_DIR) / f'gait_table_{robot}-v{version:03d}.yaml'
+
+    def _write_model_files(self, version):
+        """Each robot's table of this version, a gait table file servobot_sim loads."""
+        import yaml
+        (self.output / MODELS_DIR).mkdir(parents=True, exist_ok=True)
+        for robot, table in zip(('a', 'b'), self.tables):
+            header = (f'# anytime learning: robot {robot}, model version {version}\n'
+                      f'# sha256 {table.sha256} (servobot_sim.model.GaitTable.sha256)\n')
+            _atomic_text(self.output / self._model_file(robot, version),
+                         header + yaml.safe_dump(table.to_dict(), sort_keys=False, width=99))
+
+    def _write_csvs(self):
+        if self.output is None:
+            return
+        _atomic_text(self.output / ROWS_CSV, _csv_text(ROW_FIELDS, self.rows))
+        _atomic_text(self.output / MODELS_CSV, _csv_text(MODEL_FIELDS, self.models))
+
+    def _model_row(self, stage, generation, trials, cycles):
+        return {'version': self.version, 'stage': stage, 'generation': generation,
+                'robot_trials': trials, 'observed_cycles_a': cycles[0],
+                'observed_cycles_b': cycles[1], 'sha256_a': self.tables[0].sha256,
+                'sha256_b': self.tables[1].sha256,
+                'file_a': str(self._model_file('a', self.version)),
+                'file_b': str(self._model_file('b', self.version))}
+
+    # --- one robot test
+    def candidates(self, stage, genes_a, genes_b, fa, fb, evaluation):
+        """The teams to run: the elite team, then the i-th fittest of A with the i-th fittest
+        of B (distinct teams), 1 + anytime.extra_teams in all."""
+        want = 1 + self.config['anytime.extra_teams']
+        order_a = np.argsort(-np.asarray(fa), kind='stable')
+        order_b = np.argsort(-np.asarray(fb), kind='stable')
+        if stage == 1:
+            push = self.config['stage1.push_cycle']
+            pairs = [(cga.stage1_genes(genes_a[ia], push), cga.stage1_genes(genes_b[ib], push))
+                     for ia, ib in zip(order_a, order_b)]
+        else:
+            pairs = [(evaluation.elite_a, evaluation.elite_b)]
+            pairs += [(genes_a[ia], genes_b[ib]) for ia, ib in zip(order_a, order_b)]
+        teams = []
+        for ga, gb in pairs:
+            if not any(_same(ga, ta) and _same(gb, tb) for ta, tb in teams):
+                teams.append((np.array(ga, np.uint8), np.array(gb, np.uint8)))
+            if len(teams) == want:
+                break
+        return teams
+
+    def score(self, evaluator, teams, stream, generation):
+        """Team fitness of each team (with execution noise: the mean of rescore_trials noisy
+        trials), and the trials spent."""
+        noisy = bool(getattr(evaluator, 'noisy', False))
+        n = self.config['evaluator.rescore_trials'] if noisy else 1
+        setter = getattr(evaluator, 'set_noise_key', None)
+        before = getattr(evaluator, 'noise_key', None)
+        scores = []
+        try:
+            if setter is not None:
+                setter((self.config['seed'], stream, generation))
+            for i, (ga, gb) in enumerate(teams):
+                index = np.zeros(n, np.int64)
+                kwargs = {'trial_ids': np.arange(i * n, (i + 1) * n, dtype=np.int64)} \
+                    if noisy else {}
+                values = evaluator.evaluate_team(ga[None], gb[None], index, index, **kwargs)
+                scores.append(float(np.mean(values)))
+        finally:
+            if setter is not None:
+                setter(before)
+        return scores, n * len(teams)
+
+    def _run_trial(self, key, ga, gb):
+        if self.robots is None:
+            raise RobotsUnavailableError('no robots are connected to this run (it was opened '
+                                    'without its RunTeam action client)')
+        trial = self.robots.run_team(ga, gb, self.arena.max_steps, key)
+        if not trial.success:
+            raise RobotsUnavailableError(f'the robot trial ended with {trial.end_reason}'
+                                    f'{": " + trial.message if trial.message else ""}')
+        return trial
+
+    def punctuate(self, evolution, stage, generation, genes_a, genes_b, fa, fb, evaluation):
+        """Run the robot test of this generation (from the log where it already ran) and update
+        the learning. Returns (simulated trials spent, whether the evaluator changed).
+        Raises RobotsUnavailableError / TrialInterruptedError before anything is applied."""
+        teams = self.candidates(stage, genes_a, genes_b, fa, fb, evaluation)
+        raw = self.base_evaluator if self.mode == 'bias' else evolution.evaluator
+        predicted, spent = self.score(raw, teams, STREAM_PREDICT, generation)
+        trials = []
+        for i, (ga, gb) in enumerate(teams):
+            key = TestLog.key(stage, generation, i)
+            entry = self.log.get(key)
+            if entry is not None:
+                if not (_same(entry['genes_a'], ga) and _same(entry['genes_b'], gb)):
+                    from pal_evolver.evolution import RunError
+                    raise RunError(f'{self.log.path}: the robot test of stage {stage} '
+                                   f'generation {generation} team {i} ran another team than '
+                                   'this run has now: the folder was changed after the run')
+            else:
+                trial = self._run_trial(key, ga, gb)
+                entry = self.log.append({
+                    'key': list(key), 'genes_a': _genes_list(ga), 'genes_b': _genes_list(gb),
+                    'predicted_fitness': predicted[i], 'model_version': self.version,
+                    'robots': self.config['anytime.robots'],
+                    'action': config_mod.anytime_action(self.config),
+                    'trial': trial.to_dict()})
+            trials.append(RobotTrial.from_dict(entry['trial']))
+        # everything is logged: apply it
+        self.tests += 1
+        before = self.version
+        if self.mode == 'model':
+            counts = self._update_model(stage, generation)
+        else:
+            for (ga, gb), p, trial in zip(teams, predicted, trials):
+                self.bias.add(ga, gb, bias_factor(trial.fitness, p, self.epsilon,
+                                                  self.config['anytime.bias_limit']))
+            counts = None
+        new_evaluator = self.evaluator()
+        after, more = self.score(new_evaluator, teams, STREAM_PREDICT, generation)
+        spent += more
+        for i, (p, q, trial) in enumerate(zip(predicted, after, trials)):
+            self.robot_trials += 1
+            obs = [len(gait_estimate.cycle_observations(trial, r, self.arena))
+                   for r in ('a', 'b')]
+            self.rows.append({
+                'test': self.tests, 'stage': stage, 'generation': generation, 'team': i,
+                'robot_trial': self.robot_trials, 'model_version': before,
+                'predicted_fitness': p, 'measured_fitness': trial.fitness,
+                'reality_gap': reality_gap(trial.fitness, p), 'predicted_after': q,
+                'reality_gap_after': reality_gap(trial.fitness, q), 'steps': trial.steps,
+                'end_reason': trial.end_reason, 'cycles_a': obs[0], 'cycles_b': obs[1]})
+        if counts is not None:
+            self.models.append(self._model_row(stage, generation, self.robot_trials, counts))
+            if self.output is not None:
+                self._write_model_files(self.version)
+        self._write_csvs()
+        if self.on_message is not None:
+            first = self.rows[-len(teams)]
+            what = (f'model v{self.version}' if self.mode == 'model' else
+                    f'{len(self.bias)} biases')
+            self.on_message(f'robot test {self.tests} (stage {stage}, generation {generation}, '
+                            f'{len(teams)} team(s)): elite measured '
+                            f'{first["measured_fitness"]:.0f}, predicted '
+                            f'{first["predicted_fitness"]:.0f}, reality gap '
+                            f'{first["reality_gap"]:+.2f}; {what}')
+        return spent, True
+
+    def _update_model(self, stage, generation):
+        """Re-estimate both tables from every robot trial up to this test; a new version."""
+        observations = {'a': [], 'b': []}
+        for entry in self.log.upto(TestLog.key(stage, generation, 1 << 30)):
+            trial = RobotTrial.from_dict(entry['trial'])
+            for robot in ('a', 'b'):
+                observations[robot] += gait_estimate.cycle_observations(trial, robot, self.arena)
+        self.version += 1
+        new = []
+        for robot, prior, spread in zip(('a', 'b'), self.start_tables, self.spread_tables):
+            table, _ = gait_estimate.estimate_table(
+                prior, spread, observations[robot], self.hyper,
+                description=f'anytime learning: robot {robot}, model version {self.version} '
+                            f'(stage {stage}, generation {generation})',
+                provenance={'robot': robot, 'version': self.version, 'stage': stage,
+                            'generation': generation, 'prior_sha256': prior.sha256},
+                source=f'anytime v{self.version}')
+            new.append(table)
+        self.tables = new
+        return len(observations['a']), len(observations['b'])
+
+    # --- checkpoint
+    def state(self):
+        return {'version': self.version, 'tests': self.tests,
+                'robot_trials': self.robot_trials, 'rows': copy.deepcopy(self.rows),
+                'models': copy.deepcopy(self.models),
+                'tables': [t.to_dict() for t in self.tables], 'bias': self.bias.state()}
+
+    def restore(self, state):
+        """Back to a checkpoint's state; the log is read again (it may hold trials made after
+        the checkpoint, which the resumed run uses instead of running them again)."""
+        from servobot_sim import model
+        self.version, self.tests = int(state['version']), int(state['tests'])
+        self.robot_trials = int(state['robot_trials'])
+        self.rows, self.models = list(state['rows']), list(state['models'])
+        self.tables = [model.GaitTable.from_dict(t, source=f'anytime v{self.version}')
+                       for t in state['tables']]
+        self.bias.restore(state['bias'])
+        self.log.load()
+        self._write_csvs()
+
+    def summary(self):
+        elite = [r for r in self.rows if r['team'] == 0]
+        return {'robot_tests': self.tests, 'robot_trials': self.robot_trials,
+                'model_version': self.version, 'biases': len(self.bias),
+                'last_reality_gap': elite[-1]['reality_gap'] if elite else math.nan}

@@ -1,0 +1,428 @@
+"""Anytime learning's pure parts, no ROS: the schedule, the bias rule, the gait-table estimator,
+the robot test log, and whole runs with the in-process lab robots (resume, pause, replay)."""
+import json
+import math
+import shutil
+import types
+
+import numpy as np
+import pytest
+
+from pal_evolver import anytime, config, gait_estimate
+from pal_evolver.evolution import Evolution, make_evaluator, read_csv
+from servobot_sim import model
+
+
+def small(**over):
+    cfg = config.default_config()
+    cfg.update({'population_size': 8, 'stage1.generations': 4, 'stage2.generations': 12,
+                'pal.period': 2, 'output.checkpoint_every': 100, 'anytime.robots': 'lab',
+                'anytime.every': 2, 'anytime.stage1_every': 2, 'anytime.extra_teams': 1})
+    cfg.update(over)
+    return config.validate(cfg)
+
+
+class Counting:
+    """LabRobots that count the trials they really ran, and can fail from a given call on."""
+
+    def __init__(self, fail_from=None, error=anytime.RobotsUnavailableError):
+        self.inner = anytime.LabRobots((3, 4))
+        self.calls = 0
+        self.fail_from, self.error = fail_from, error
+
+    def run_team(self, genes_a, genes_b, max_steps, key):
+        if self.fail_from is not None and self.calls >= self.fail_from:
+            raise self.error('lab/run_team: link_lost (the test pulled the plug)')
+        self.calls += 1
+        return self.inner.run_team(genes_a, genes_b, max_steps, key)
+
+
+# --- schedule, bias rule
+
+def test_the_schedule_tests_every_m_punctuated_periods_and_stage1_for_the_model_update():
+    cfg = small(**{'pal.period': 5, 'anytime.every': 3, 'anytime.stage1_every': 4})
+    assert [g for g in range(40) if anytime.test_due(cfg, 2, g)] == [15, 30]
+    assert [g for g in range(13) if anytime.test_due(cfg, 1, g)] == [0, 4, 8, 12]
+    bias = dict(cfg, **{'anytime.update': 'bias'})
+    assert not any(anytime.test_due(bias, 1, g) for g in range(13))   # no team fitness there
+    off = dict(cfg, **{'anytime.robots': 'off'})
+    assert not any(anytime.test_due(off, s, g) for s in (1, 2) for g in range(40))
+
+
+def test_the_bias_factor_is_measured_over_predicted_kept_within_its_limit():
+    eps = 156.25
+    assert anytime.bias_factor(0.0, 0.0, eps, 10.0) == 1.0
+    assert anytime.bias_factor(7000.0, 14000.0, eps, 10.0) == pytest.approx(
+        (7000 + eps) / (14000 + eps))
+    assert anytime.bias_factor(0.0, 15625.0, eps, 10.0) == pytest.approx(0.1)
+    assert anytime.bias_factor(15625.0, 0.0, eps, 10.0) == pytest.approx(10.0)
+    assert anytime.bias_factor(50.0, 0.0, eps, 10.0) < 1.5    # noise-level fitness barely moves
+
+
+def _genes(rng, n):
+    out = np.zeros((n, 2, 9, 2), np.uint8)
+    out[..., 0] = rng.integers(0, 32, (n, 2, 9))
+    out[..., 1] = rng.integers(0, 32, (n, 2, 9))
+    return out
+
+
+def test_bias_shares_split_a_tested_team_and_fade_with_hamming_distance():
+    rng = np.random.default_rng(1)
+    ga, gb = _genes(rng, 1)[0], _genes(rng, 1)[0]
+    memory = anytime.BiasMemory(halving_bits=4.0)
+    memory.add(ga, gb, 0.25)
+    share_a, share_b = memory.member('a', ga)[0], memory.member('b', gb)[0]
+    assert share_a == pytest.approx(0.5) and share_a * share_b == pytest.approx(0.25)
+    from pal_evolver import cga
+    bits = cga.encode(ga[None])
+    near = bits.copy()
+    near[0, :4] ^= 1                                     # 4 bits away: half the log-bias
+    assert memory.member('a', cga.decode(near))[0] == pytest.approx(0.25 ** 0.25)
+    far = _genes(rng, 20)
+    assert np.all(np.abs(memory.member('a', far) - 1.0) < 0.02)
+
+
+def test_the_biased_evaluator_moves_a_tested_team_to_its_measured_fitness(fake_evaluator):
+    rng = np.random.default_rng(2)
+    pop_a, pop_b = _genes(rng, 6), _genes(rng, 6)
+    raw = fake_evaluator.evaluate_team(pop_a, pop_b)
+    memory = anytime.BiasMemory(8.0)
+    biased = anytime.BiasedEvaluator(fake_evaluator, memory)
+    assert np.array_equal(biased.evaluate_team(pop_a, pop_b), raw)      # nothing tested yet
+    measured = raw[2] * 0.3
+    memory.add(pop_a[2], pop_b[2], 0.3)
+    idx = np.arange(6)
+    out = biased.evaluate_team(pop_a, pop_b, idx, idx)
+    assert out[2] == pytest.approx(measured)
+    assert np.array_equal(biased.evaluate_solo(pop_a), fake_evaluator.evaluate_solo(pop_a))
+
+
+# --- the estimator
+
+def _table(distance, turn, sd=(0.1, 0.5), cycles=12):
+    rows = [{'gait': g, 'distance': float(d), 'turn': float(t), 'distance_sd': sd[0],
+             'turn_sd': sd[1], 'cycles': cycles}
+            for g, (d, t) in enumerate(zip(distance, turn), 1)]
+    return model.GaitTable.from_dict({'gaits': rows})
+
+
+def test_the_estimate_finds_a_robot_and_shrinks_rarely_seen_gaits_to_the_corrected_prior():
+    prior = model.load_gait_table('ideal')
+    rng = np.random.default_rng(3)
+    true_d = 2.0 * prior.distance[1:] - 0.5          # a longer stride, and an offset
+    true_t = 0.6 * prior.turn[1:] + 2.0              # weaker turns, and a trim's turn
+    truth = _table(true_d, true_t)
+    seen = [3, 9, 14, 16, 20, 27]
+    obs = [(g, truth.distance[g] + rng.normal(0, 0.1), truth.turn[g] + rng.normal(0, 0.5))
+           for g in seen for _ in range(40)]
+    spread = _table(prior.distance[1:], prior.turn[1:])
+    table, summary = gait_estimate.estimate_table(prior, spread, obs)
+    for g in seen:
+        assert abs(table.distance[g] - truth.distance[g]) < 0.1
+        assert abs(table.turn[g] - truth.turn[g]) < 0.4
+    assert summary['distance_scale'] == pytest.approx(2.0, abs=0.1)
+    assert summary['turn_scale'] == pytest.approx(0.6, abs=0.05)
+    unseen = [g for g in range(1, 32) if g not in seen]
+    err_prior = np.abs(prior.turn[unseen] - truth.turn[unseen]).mean()
+    err_est = np.abs(table.turn[unseen] - truth.turn[unseen]).mean()
+    assert err_est < 0.2 * err_prior                  # the shared correction carries over
+    assert table.cycles[3] == 40 and table.cycles[1] is None
+    # the spread pools the calibration's (11 df of 0.1) with the observed
+    assert 0.07 < table.distance_sd[3] < 0.13
+
+
+def test_no_observations_leave_the_prior_and_one_cycle_barely_moves_it():
+    prior = model.load_gait_table('servobot')
+    table, _ = gait_estimate.estimate_table(prior, prior, [])
+    assert np.allclose(table.distance, prior.distance, atol=1e-6)
+    assert np.allclose(table.turn, prior.turn, atol=1e-6)
+    one, _ = gait_estimate.estimate_table(prior, prior, [(16, prior.distance[16] + 3.0,
+                                                          prior.turn[16])])
+    assert abs(one.distance[16] - prior.distance[16]) < 3.0
+    with pytest.raises(ValueError, match='spread'):
+        gait_estimate.estimate_table(prior, model.load_gait_table('ideal'), [])
+
+
+def _trial(steps, end=anytime.END_MAX_STEPS, contact_at=(), near_at=()):
+    """A straight walk of 10 units per cycle for A (gait 16) and B (gait 20), far apart."""
+    a = np.array([[10.0 + 10 * k, 50.0, 0.0] for k in range(steps + 1)])
+    b = np.array([[10.0 + 10 * k, 150.0, 0.0] for k in range(steps + 1)])
+    for k in near_at:
+        b[k] = a[k] + [3.0, 0.0, 0.0]
+    contact = tuple(k in contact_at for k in range(steps))
+    return anytime.RobotTrial(0.0, steps, end, {'a': a, 'b': b, 'box': np.zeros((steps + 1,
+                                                                                  2))},
+                              {'a': (16,) * steps, 'b': (20,) * steps},
+                              {'a': contact, 'b': (False,) * steps})
+
+
+def test_which_cycles_count_as_observations_of_a_gait():
+    arena = model.ArenaConfig()
+    obs = gait_estimate.cycle_observations(_trial(6), 'a', arena)
+    assert len(obs) == 5 and all(o[0] == 16 and o[1] == pytest.approx(10.0) for o in obs)
+    assert len(gait_estimate.cycle_observations(_trial(6, anytime.END_LEFT_ARENA), 'a',
+                                                arena)) == 4     # the cut-short last cycle
+    assert len(gait_estimate.cycle_observations(_trial(6, contact_at=(2, 3)), 'a',
+                                                arena)) == 3     # the box moved it
+    assert len(gait_estimate.cycle_observations(_trial(6, near_at=(3,)), 'a',
+                                                arena)) == 3     # rows 3: cycles 2 and 3
+    no_gaits = _trial(6)
+    no_gaits = anytime.RobotTrial(**{**no_gaits.__dict__, 'gaits': {'a': (), 'b': ()}})
+    assert gait_estimate.cycle_observations(no_gaits, 'a', arena) == []
+
+
+# --- the log and the RunTeam result
+
+def test_the_log_is_durable_and_a_torn_last_line_is_dropped(tmp_path):
+    log = anytime.TestLog(tmp_path / 'log.jsonl')
+    for g in (2, 4):
+        log.append({'key': [2, g, 0], 'trial': {'fitness': g}})
+    with open(log.path, 'a') as f:
+        f.write('{"key": [2, 6, 0], "tri')                 # a crash during the write
+    again = anytime.TestLog(log.path).load()
+    assert sorted(again.entries) == [(2, 2, 0), (2, 4, 0)]
+    assert log.path.read_text().count('\n') == 2         # cut back to the last whole line
+    assert [e['trial']['fitness'] for e in again.upto((2, 3, 99))] == [2]
+    log.path.write_text('not json\n' + log.path.read_text())
+    with pytest.raises(ValueError, match='line 1'):
+        anytime.TestLog(log.path).load()
+
+
+def _pose(x, y, heading):
+    from servobot_sim.units import to_metres
+    position = types.SimpleNamespace(x=to_metres(x), y=to_metres(y), z=0.0)
+    orientation = types.SimpleNamespace(x=0.0, y=0.0, z=math.sin(heading / 2),
+                                        w=math.cos(heading / 2))
+    return types.SimpleNamespace(pose=types.SimpleNamespace(position=position,
+                                                            orientation=orientation))
+
+
+def test_a_runteam_result_becomes_a_trial_and_missing_gaits_are_replayed():
+    from servobot_bridge import lab as lab_module
+    rng = np.random.default_rng(5)
+    ga, gb = _genes(rng, 2)
+    lab_trial = lab_module.run_team(lab_module.Lab(seeds={'a': 3, 'b': 4}), ga, gb)
+    result = types.SimpleNamespace(
+        steps=lab_trial.steps, fitness=lab_trial.fitness, end_reason=lab_trial.end_reason,
+        message='', predicted_fitness=math.nan, worst_offset_pulses=0,
+        robot_a_path=[_pose(*p) for p in lab_trial.paths['a']],
+        robot_b_path=[_pose(*p) for p in lab_trial.paths['b']],
+        box_path=[_pose(x, y, 0.0) for x, y in lab_trial.paths['box']],
+        robot_a_gaits=[], robot_b_gaits=[],            # a server that reports no gaits
+        robot_a_contact=list(lab_trial.contact['a']), robot_b_contact=list(lab_trial.contact['b']))
+    trial = anytime.trial_from_result(result, ga, gb)
+    assert trial.gaits == {k: tuple(v) for k, v in lab_trial.gaits.items()}
+    assert np.allclose(trial.paths['a'], lab_trial.paths['a'], atol=1e-9)
+    assert trial.fitness == lab_trial.fitness
+
+
+# --- whole runs with the in-process lab robots
+
+def started(cfg, folder, robots=None):
+    run = Evolution(cfg, make_evaluator(cfg), folder, robots=robots or Counting())
+    run.start()
+    return run
+
+
+def uninterrupted(cfg, folder):
+    run = started(cfg, folder)
+    assert run.run()
+    return folder
+
+
+def same_files(part, whole, names):
+    for name in names:
+        assert (part / name).read_bytes() == (whole / name).read_bytes(), name
+
+def test_a_model_update_run_logs_every_test_and_keeps_every_model(tmp_path):
+    cfg = small()
+    robots = Counting()
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path, robots=robots)
+    run.start()
+    assert run.run()
+    # stage 1 at 0, 2, 4; stage 2 at 4, 8, 12: six tests of two teams
+    log = anytime.TestLog(tmp_path / anytime.LOG).load()
+    assert sorted({k[:2] for k in log.entries}) == [(1, 0), (1, 2), (1, 4), (2, 4), (2, 8),
+                                                     (2, 12)]
+    assert len(log.entries) == robots.calls == 12
+    rows = list(__import__('csv').DictReader(open(tmp_path / anytime.ROWS_CSV)))
+    assert len(rows) == 12 and rows[-1]['robot_trial'] == '12'
+    models = list(__import__('csv').DictReader(open(tmp_path / anytime.MODELS_CSV)))
+    assert [m['version'] for m in models] == [str(v) for v in range(7)]
+    for m in models:
+        for robot in ('a', 'b'):
+            table = model.load_gait_table(tmp_path / m[f'file_{robot}'])
+            assert table.sha256 == m[f'sha256_{robot}']
+    gap = [float(r['reality_gap']) for r in rows]
+    assert all(math.isnan(g) or g >= -1.0 for g in gap)
+    assert (tmp_path / 'result.yaml').read_text().count('robot_trials: 12') == 1
+
+
+def test_the_model_update_learns_the_robots_gaits():
+    from servobot_bridge import calibrate
+    from servobot_bridge import lab as lab_module
+    cfg = small(**{'stage2.generations': 8, 'evaluator.gait_table': 'ideal',
+                   'anytime.extra_teams': 3})
+    run = Evolution(cfg, make_evaluator(cfg), robots=anytime.LabRobots((3, 4)))
+    run.run()
+    truth = model.GaitTable.from_dict(calibrate.calibrate_lab(
+        'a', lab=lab_module.Lab(seeds={'a': 3, 'b': 4})).table())
+    table, prior = run.anytime.tables[0], model.load_gait_table('ideal')
+    seen = [g for g in range(1, 32) if table.cycles[g]]
+    assert len(seen) >= 3
+    err = np.abs(table.distance[seen] - truth.distance[seen]).mean()
+    err_prior = np.abs(prior.distance[seen] - truth.distance[seen]).mean()
+    assert err < 0.3 * err_prior
+
+
+def test_fitness_biasing_tests_stage_2_only_and_biases_the_run(tmp_path):
+    cfg = small(**{'anytime.update': 'bias'})
+
+    class Measured(Counting):
+        """Robots that measure every team at 5000."""
+
+        def run_team(self, genes_a, genes_b, max_steps, key):
+            trial = super().run_team(genes_a, genes_b, max_steps, key)
+            return anytime.RobotTrial(**{**trial.__dict__, 'fitness': 5000.0})
+    robots = Measured()
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path, robots=robots)
+    run.start()
+    run.run()
+    log = anytime.TestLog(tmp_path / anytime.LOG).load()
+    assert sorted({k[:2] for k in log.entries}) == [(2, 4), (2, 8), (2, 12)]
+    assert len(run.anytime.bias) == 6 and run.anytime.version == 0
+    betas, moved = [], 0
+    raw, biased = run.anytime.base_evaluator, run.evaluator
+    for entry in log.entries.values():
+        ga, gb = np.array(entry['genes_a'], np.uint8), np.array(entry['genes_b'], np.uint8)
+        betas.append(anytime.bias_factor(entry['trial']['fitness'], entry['predicted_fitness'],
+                                         run.anytime.epsilon, 10.0))
+        share = run.anytime.bias.member('a', ga)[0] * run.anytime.bias.member('b', gb)[0]
+        zero = np.zeros(1, np.int64)
+        assert biased.evaluate_team(ga[None], gb[None], zero, zero)[0] == pytest.approx(
+            raw.evaluate_team(ga[None], gb[None], zero, zero)[0] * share)
+        moved += abs(share - 1.0) > 0.01
+    assert any(abs(b - 1.0) > 0.01 for b in betas) and moved > 0
+
+
+def test_a_stop_and_resume_is_byte_identical_and_never_repeats_a_robot_trial(tmp_path):
+    cfg = small()
+    whole = uninterrupted(cfg, tmp_path / 'whole')
+    part = tmp_path / 'part'
+    robots = Counting()
+    run = started(cfg, part, robots)
+
+    class StopAfter:
+        def is_set(self):
+            return run.stage == 2 and run.generation >= 6
+    run.run(StopAfter())
+    first = robots.calls
+    again = Counting()
+    resumed = Evolution.resume(part, robots=again)
+    assert resumed.run()
+    assert first + again.calls == 12
+    same_files(part, whole, ('generations.csv', anytime.ROWS_CSV, anytime.MODELS_CSV,
+                             anytime.LOG, 'best_team.yaml', 'elite_team.yaml'))
+
+
+def test_a_resume_from_an_old_checkpoint_replays_logged_trials_instead_of_rerunning(tmp_path):
+    """As after kill -9: trials logged after the last checkpoint are read back, not run."""
+    cfg = small()
+    whole = uninterrupted(cfg, tmp_path / 'whole')
+    part = tmp_path / 'part'
+    run = started(cfg, part)
+    saved = {}
+    original = run.checkpoint
+
+    def checkpoint():
+        original()
+        if run.stage == 2 and run.generation == 4 and 'copy' not in saved:
+            saved['copy'] = (part / 'checkpoint.npz').read_bytes()
+    run.checkpoint = checkpoint
+    run.run()
+    (part / 'checkpoint.npz').write_bytes(saved['copy'])   # back to before stage 2's tests
+    again = Counting()
+    resumed = Evolution.resume(part, robots=again)
+    assert resumed.run()
+    assert again.calls == 0                                 # every trial came from the log
+    same_files(part, whole, ('generations.csv', anytime.ROWS_CSV, anytime.LOG,
+                             'best_team.yaml'))
+
+
+def test_robots_that_vanish_pause_the_run_and_it_resumes_without_losing_work(tmp_path):
+    cfg = small()
+    whole = uninterrupted(cfg, tmp_path / 'whole')
+    part = tmp_path / 'part'
+    run = started(cfg, part, Counting(fail_from=7))   # the 4th test's second team fails
+    with pytest.raises(anytime.RobotsUnavailableError, match='link_lost'):
+        run.run()
+    log = anytime.TestLog(part / anytime.LOG).load()
+    assert len(log.entries) == 7                 # the one that ran is kept
+    rows = read_csv(part / 'generations.csv')
+    assert (rows[-1]['stage'], rows[-1]['generation']) == (2, 3)
+    again = Counting()
+    resumed = Evolution.resume(part, robots=again)
+    assert resumed.run() and again.calls == 5
+    same_files(part, whole, ('generations.csv', anytime.ROWS_CSV, anytime.LOG))
+
+
+def test_an_edited_log_is_refused_on_resume(tmp_path):
+    cfg = small()
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path, robots=Counting(fail_from=3))
+    run.start()
+    with pytest.raises(anytime.RobotsUnavailableError):
+        run.run()
+    lines = (tmp_path / anytime.LOG).read_text().splitlines()
+    entry = json.loads(lines[2])
+    entry['genes_a'][1][0][0] = (entry['genes_a'][1][0][0] + 1) % 32
+    lines[2] = json.dumps(entry)
+    (tmp_path / anytime.LOG).write_text('\n'.join(lines) + '\n')
+    from pal_evolver.evolution import RunError
+    resumed = Evolution.resume(tmp_path, robots=Counting())
+    with pytest.raises(RunError, match='another team'):
+        resumed.run()
+
+
+def test_bad_anytime_settings_name_the_key():
+    with pytest.raises(ValueError, match=r'anytime\.every = 0 is out of range'):
+        config.validate(dict(config.default_config(), **{'anytime.every': 0}))
+    with pytest.raises(ValueError, match=r"anytime\.update = 'x'"):
+        config.validate(dict(config.default_config(), **{'anytime.update': 'x'}))
+    assert config.flatten({'anytime': {'robots': False}})['anytime.robots'] is False
+    assert config.validate(dict(config.default_config(),
+                                **{'anytime.robots': False}))['anytime.robots'] == 'off'
+    cfg = small(**{'anytime.spread_table': 'ideal'})
+    with pytest.raises(ValueError, match='anytime.spread_table'):
+        Evolution(cfg, make_evaluator(cfg))
+
+
+def test_a_copied_folder_keeps_its_log(tmp_path):
+    cfg = small(**{'stage2.generations': 4})
+    run = Evolution(cfg, make_evaluator(cfg), tmp_path / 'a', robots=Counting(fail_from=2))
+    run.start()
+    with pytest.raises(anytime.RobotsUnavailableError):
+        run.run()
+    shutil.copytree(tmp_path / 'a', tmp_path / 'b')
+    again = Counting()
+    assert Evolution.resume(tmp_path / 'b', robots=again).run()
+    log = anytime.TestLog(tmp_path / 'b' / anytime.LOG).load()
+    assert again.calls + 2 == len(log.entries) == 8
+
+
+def test_lab_robots_are_chosen_by_seed_and_their_trials_repeat_by_key():
+    from servobot_bridge import lab as lab_module
+    lab = lab_module.Lab(seeds={'a': 7})
+    assert lab.robots['a'].legs.params.deviations.seed == 7
+    assert lab.robots['b'].legs.params.deviations.seed == 2       # the YAML's
+    for bad, field in (({'c': 3}, 'seeds'), ({'a': -1}, 'seeds.a')):
+        with pytest.raises(ValueError, match=field):
+            lab_module.Lab(seeds=bad)
+    rng = np.random.default_rng(11)
+    ga, gb = _genes(rng, 2)
+    robots = anytime.LabRobots((3, 4))
+    paths = [robots.run_team(ga, gb, 30, key).paths['a'] for key in ((2, 0, 0), (2, 0, 0),
+                                                                      (2, 0, 1))]
+    assert np.array_equal(paths[0], paths[1])
+    assert not np.array_equal(paths[0], paths[2])                  # other foot-slip draws
+    other = anytime.LabRobots((5, 6)).run_team(ga, gb, 30, (2, 0, 0)).paths['a']
+    assert not np.array_equal(paths[0], other)

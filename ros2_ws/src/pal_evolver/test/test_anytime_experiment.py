@@ -1,0 +1,86 @@
+"""`make anytime` on a tiny protocol: its figures, BENCH lines and plot, the default arena and
+table recorded, a rerun that reads its results back, and bad options refused."""
+import pathlib
+
+import yaml
+
+from pal_evolver import anytime_experiment
+from servobot_sim import model
+
+TINY = ['--runs', '1', '--generations', '4', '--stage1-generations', '2', '--population', '8',
+        '--set', 'pal.period=2', '--set', 'anytime.every=1', '--set', 'anytime.stage1_every=2',
+        '--deploy-trials', '2', '--jobs', '2', '--quiet',
+        '--conditions', 'ideal,calibrated,anytime,anytime-bias']
+
+
+def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
+    out = tmp_path / 'exp'
+    assert anytime_experiment.main(TINY + ['--output', str(out)]) == 0
+    printed = capsys.readouterr().out
+    for name in ('anytime_measured_fitness_ideal', 'anytime_measured_fitness_calibrated',
+                 'anytime_measured_fitness_anytime', 'anytime_measured_fitness_anytime_bias',
+                 'anytime_reality_gap_anytime', 'anytime_robot_trials'):
+        assert f'BENCH {name} ' in printed, name
+    assert f'arena {model.DEFAULT_ARENA}, default table {model.DEFAULT_GAIT_TABLE}' in printed
+    assert (out / 'anytime.png').stat().st_size > 10000
+    record = yaml.safe_load((out / 'anytime.yaml').read_text())
+    assert record['model']['arena'] == model.DEFAULT_ARENA
+    summary = record['summary']
+    assert summary['calibrated']['robot_trials_median'] == 2 * 32 * 3   # the calibration runs
+    # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each
+    assert summary['anytime']['robot_trials_median'] == 8
+    assert summary['anytime-bias']['robot_trials_median'] == 4          # stage 2 only
+    result = yaml.safe_load((out / 'results' / 'run-1-anytime.yaml').read_text())
+    assert len(result['deploy_fitness']) == 2 and result['robot_seeds'] == [3, 4]
+    assert [r[0] for r in result['curve']] == [1, 3, 5, 7]
+    again = tmp_path / 'again.txt'
+    assert anytime_experiment.main(TINY + ['--output', str(out)]) == 0
+    again.write_text(capsys.readouterr().out)
+    assert again.read_text().split('BENCH anytime_wall_s')[0] == \
+        printed.split('BENCH anytime_wall_s')[0]
+
+
+def test_changed_settings_and_bad_options_are_refused(tmp_path, capsys):
+    out = tmp_path / 'exp'
+    base = ['--runs', '1', '--generations', '2', '--stage1-generations', '0', '--population',
+            '4', '--set', 'pal.period=2', '--deploy-trials', '1', '--jobs', '1', '--quiet',
+            '--conditions', 'ideal', '--output', str(out)]
+    assert anytime_experiment.main(base) == 0
+    capsys.readouterr()
+    assert anytime_experiment.main(base[:-2] + ['--deploy-trials', '2', '--output',
+                                                str(out)]) == 2
+    assert 'deploy_trials differs' in capsys.readouterr().err
+    for bad, field in ((['--robot-seed', '1'], '--robot-seed'), (['--runs', '0'], '--runs'),
+                       (['--conditions', 'ideal,magic'], '--conditions'),
+                       (['--set', 'anytime.robots=lab'], 'anytime.robots')):
+        assert anytime_experiment.main(base + bad) == 2
+        assert field in capsys.readouterr().err
+    assert pathlib.Path(out / 'results' / 'run-1-ideal.yaml').exists()
+
+
+def test_an_interrupted_experiment_continues_where_it_stopped(tmp_path):
+    import signal
+    import subprocess
+    import time
+    exe = (pathlib.Path(__file__).resolve().parents[4] / 'ros2_ws' / 'install' / 'pal_evolver'
+           / 'lib' / 'pal_evolver' / 'anytime')
+    out = tmp_path / 'exp'
+    args = [str(exe), '--runs', '1', '--generations', '3000', '--stage1-generations', '10',
+            '--population', '16', '--conditions', 'anytime', '--deploy-trials', '1',
+            '--jobs', '1', '--quiet', '--output', str(out)]
+    proc = subprocess.Popen(args, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    csv_path = out / 'runs' / 'run-1' / 'anytime' / 'evolve' / 'generations.csv'
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and proc.poll() is None and \
+            (not csv_path.exists() or csv_path.stat().st_size < 4000):
+        time.sleep(0.05)
+    assert proc.poll() is None, 'the experiment finished before it could be interrupted'
+    proc.send_signal(signal.SIGINT)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 130, err
+    assert 'run the same command again to continue' in err
+    assert (csv_path.parent / 'checkpoint.npz').exists()
+    assert not (out / 'results' / 'run-1-anytime.yaml').exists()
+    done = subprocess.run(args, capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr
+    assert 'BENCH anytime_measured_fitness_anytime' in done.stdout

@@ -1,0 +1,178 @@
+"""`evolve --anytime lab` through the RunTeam action: against virtual_lab's lab/run_team, with
+no server (the run pauses, exit 75, and resumes), and with a server whose trial is aborted for
+a lost link (pauses, resumes without repeating a robot trial)."""
+import math
+import pathlib
+import signal
+import subprocess
+import threading
+
+import pytest
+import rclpy
+from rclpy.action import ActionServer
+from rclpy.executors import SingleThreadedExecutor
+import yaml
+
+from pal_evolver import anytime, config
+
+ROOT = pathlib.Path(__file__).resolve().parents[4]
+INSTALL = ROOT / 'ros2_ws' / 'install'
+EVOLVE = INSTALL / 'pal_evolver' / 'lib' / 'pal_evolver' / 'evolve'
+VIRTUAL_LAB = INSTALL / 'servobot_bridge' / 'lib' / 'servobot_bridge' / 'virtual_lab'
+TINY = {'population_size': 8, 'stage1.generations': 4, 'stage2.generations': 8,
+        'pal.period': 2, 'anytime.every': 2, 'anytime.stage1_every': 2,
+        'anytime.extra_teams': 0, 'anytime.server_timeout': 30.0}
+TESTS = 5          # stage 1 at 0, 2, 4; stage 2 at 4, 8
+
+
+def write_config(path, **values):
+    path.write_text(yaml.safe_dump(config.nest({**TINY, **values})))
+    return str(path)
+
+
+def evolve(*args, timeout=240):
+    return subprocess.run([str(EVOLVE), '--quiet', *args], capture_output=True, text=True,
+                          timeout=timeout)
+
+
+class VirtualLab:
+    def __init__(self, tmp_path):
+        self.proc = subprocess.Popen([str(VIRTUAL_LAB)], stdout=subprocess.DEVNULL,
+                                     stderr=open(tmp_path / 'lab.log', 'w'))
+
+    def stop(self):
+        if self.proc.poll() is None:
+            self.proc.send_signal(signal.SIGINT)
+            try:
+                self.proc.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                self.proc.kill()
+                self.proc.wait()
+
+
+@pytest.fixture
+def lab(tmp_path):
+    server = VirtualLab(tmp_path)
+    yield server
+    server.stop()
+
+
+def resume_with_lab(tmp_path, out):
+    server = VirtualLab(tmp_path)
+    try:
+        return evolve('--resume', str(out))
+    finally:
+        server.stop()
+
+
+def log_entries(folder):
+    return anytime.TestLog(folder / anytime.LOG).load().entries
+
+
+def test_anytime_lab_runs_its_robot_tests_through_lab_run_team(tmp_path, lab):
+    out = tmp_path / 'run'
+    done = evolve('--anytime', 'lab', '--config', write_config(tmp_path / 'c.yaml'),
+                  '--output', str(out))
+    assert done.returncode == 0, done.stderr
+    entries = log_entries(out)
+    assert len(entries) == TESTS
+    for entry in entries.values():
+        trial = entry['trial']
+        assert entry['action'] == 'lab/run_team'
+        assert trial['end_reason'] in anytime.SUCCEEDED
+        assert len(trial['gaits']['a']) == trial['steps'] == len(trial['paths']['a']) - 1
+        assert math.isfinite(trial['server_predicted'])   # lab/run_team's own prediction
+    assert 'robot test 5' in done.stderr
+    assert (out / 'models' / 'gait_table_a-v005.yaml').exists()
+
+
+def test_no_server_pauses_with_a_clear_message_and_the_run_resumes(tmp_path):
+    out = tmp_path / 'run'
+    paused = evolve('--anytime', 'lab', '--config',
+                    write_config(tmp_path / 'c.yaml', **{'anytime.server_timeout': 1.0}),
+                    '--output', str(out))
+    assert paused.returncode == 75, paused.stderr
+    assert 'paused at stage 1 generation 0' in paused.stderr
+    assert 'no RunTeam server answers on lab/run_team' in paused.stderr
+    assert f'--resume {out}' in paused.stderr
+    assert (out / 'checkpoint.npz').exists() and not log_entries(out)
+    resumed = resume_with_lab(tmp_path, out)
+    assert resumed.returncode == 0, resumed.stderr
+    assert len(log_entries(out)) == TESTS
+
+
+class FlakyServer:
+    """A RunTeam server in this process: runs the in-process lab, and aborts the goals from
+    `fail_from` on with link_lost, as deploy does when a bridge's link goes down."""
+
+    def __init__(self, fail_from):
+        from servobot_msgs.action import RunTeam
+        from servobot_sim import team_io, team_trial
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node('flaky_lab', context=self.context)
+        self.robots = anytime.LabRobots((1, 2))
+        self.goals, self.fail_from = 0, fail_from
+
+        def execute(handle):
+            self.goals += 1
+            team = team_io.team_from_msg(handle.request.team)
+            if self.goals > self.fail_from:
+                record = team_trial.TrialRecord(team_trial.END_LINK_LOST,
+                                                'robot_b: serial link lost')
+                return team_trial.finish_goal(handle, record, RunTeam.Result)
+            trial = self.robots.run_team(team.genes_a, team.genes_b, 200, (0, self.goals, 0))
+            record = team_trial.TrialRecord(trial.end_reason, fitness=trial.fitness,
+                                            steps=trial.steps, worst_offset_pulses=0,
+                                            gaits=dict(trial.gaits),
+                                            contacts=dict(trial.contact))
+            for k in range(trial.steps + 1):
+                record.add_row({n: tuple(p[k]) for n, p in trial.paths.items()}, 0.0)
+            return team_trial.finish_goal(handle, record, RunTeam.Result)
+        self.server = ActionServer(self.node, RunTeam, 'lab/run_team', execute)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.running = True
+        self.thread = threading.Thread(target=self._spin, daemon=True)
+        self.thread.start()
+
+    def _spin(self):
+        while self.running and self.context.ok():
+            self.executor.spin_once(timeout_sec=0.05)
+
+    def stop(self):
+        self.running = False
+        self.thread.join(timeout=5)
+        self.server.destroy()
+        self.node.destroy_node()
+        self.context.try_shutdown()
+
+
+def test_an_aborted_trial_pauses_and_resume_never_repeats_a_robot_trial(tmp_path):
+    out = tmp_path / 'run'
+    flaky = FlakyServer(fail_from=2)
+    try:
+        paused = evolve('--anytime', 'lab', '--config', write_config(tmp_path / 'c.yaml'),
+                        '--output', str(out))
+    finally:
+        flaky.stop()
+    assert paused.returncode == 75, paused.stderr
+    assert 'ended link_lost: robot_b: serial link lost' in paused.stderr
+    kept = log_entries(out)
+    assert sorted(kept) == [(1, 0, 0), (1, 2, 0)]
+    kept_lines = (out / anytime.LOG).read_text()
+    resumed = resume_with_lab(tmp_path, out)
+    assert resumed.returncode == 0, resumed.stderr
+    assert len(log_entries(out)) == TESTS
+    assert (out / anytime.LOG).read_text().startswith(kept_lines)   # the two were reused
+
+
+def test_anytime_needs_ros_and_refuses_no_ros(tmp_path):
+    done = evolve('--no-ros', '--anytime', 'lab', '--config',
+                  write_config(tmp_path / 'c.yaml'), '--output', str(tmp_path / 'run'))
+    assert done.returncode == 2
+    assert 'needs ROS' in done.stderr and 'lab/run_team' in done.stderr
+    assert not (tmp_path / 'run').exists()
+    bad = evolve('--anytime', 'lab', '--set', 'anytime.action=not a name', '--output',
+                 str(tmp_path / 'bad'))
+    assert bad.returncode == 2 and 'anytime.action' in bad.stderr

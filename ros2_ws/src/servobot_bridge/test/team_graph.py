@@ -1,0 +1,138 @@
+"""The test's side of a team-trial graph (deploy, the bridges, the lab): a RunTeam client, a
+tracker it can publish itself, /estop and deploy's stop. Its executor spins in a thread of its
+own, so the tracker keeps publishing while a test waits (test helper, not a test)."""
+import math
+import threading
+import time
+
+from geometry_msgs.msg import PoseStamped
+import rclpy
+from rclpy.action import ActionClient
+from rclpy.executors import SingleThreadedExecutor
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Bool
+from std_srvs.srv import Trigger
+
+from servobot_msgs.action import RunTeam
+from servobot_msgs.msg import Chromosome, Gene, Team
+from servobot_sim import team_trial
+
+TRACKER_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
+                         reliability=ReliabilityPolicy.BEST_EFFORT,
+                         durability=DurabilityPolicy.VOLATILE)
+START_POSES = {'a': (0.10, 0.05, 0.0), 'b': (0.05, 0.10, math.pi / 2), 'box': (1.25, 1.25, 0.0)}
+
+
+def chromosome(robot, approach, push=((16, 31),)):
+    pad = [(0, 0)] * 9
+    msg = Chromosome(robot=robot, fitness=math.nan)
+    msg.approach_cycle = [Gene(turn=t, repetitions=r) for t, r in (list(approach) + pad)[:9]]
+    msg.push_cycle = [Gene(turn=t, repetitions=r) for t, r in (list(push) + pad)[:9]]
+    return msg
+
+
+def goal(max_steps=3, from_start_poses=False, approach_a=((16, 31),), approach_b=((16, 31),),
+         robot_a=Chromosome.ROBOT_A):
+    team = Team(robot_a=chromosome(robot_a, approach_a),
+                robot_b=chromosome(Chromosome.ROBOT_B, approach_b), stage=Team.STAGE_TEAM,
+                fitness=math.nan)
+    return RunTeam.Goal(team=team, max_steps=max_steps, from_start_poses=from_start_poses)
+
+
+class TeamGraph:
+
+    def __init__(self, name='team_test', tracker=None, tracker_rate=40.0):
+        """tracker: a topic prefix to publish poses on (e.g. 'tracker'), or None."""
+        self.context = rclpy.Context()
+        rclpy.init(context=self.context)
+        self.node = rclpy.create_node(name, context=self.context)
+        self.action = ActionClient(self.node, RunTeam, 'run_team',
+                                   feedback_sub_qos_profile=QoSProfile(depth=1000))
+        self.lab_action = ActionClient(self.node, RunTeam, 'lab/run_team',
+                                       feedback_sub_qos_profile=QoSProfile(depth=1000))
+        self.stop_client = self.node.create_client(Trigger, 'stop')
+        self.estop = self.node.create_publisher(Bool, '/estop', 10)
+        self.lock = threading.Lock()
+        self.poses = dict(START_POSES)   # metres, radians; what the tracker reports
+        self.muted = set()
+        self.received = {}
+        if tracker:
+            self.pubs = {e: self.node.create_publisher(PoseStamped, f'{tracker}/{n}/pose',
+                                                       TRACKER_QOS)
+                         for e, n in (('a', 'robot_a'), ('b', 'robot_b'), ('box', 'box'))}
+            self.node.create_timer(1.0 / tracker_rate, self._publish)
+        self.executor = SingleThreadedExecutor(context=self.context)
+        self.executor.add_node(self.node)
+        self.thread = threading.Thread(target=self._spin, daemon=True)
+        self.thread.start()
+
+    def _spin(self):
+        while self.context.ok():
+            try:
+                self.executor.spin_once(timeout_sec=0.05)
+            except Exception:   # shutting down
+                if not self.context.ok():
+                    return
+                raise
+
+    def _publish(self):
+        stamp = self.node.get_clock().now().to_msg()
+        with self.lock:
+            poses = {e: p for e, p in self.poses.items() if e not in self.muted}
+        for entity, (x, y, heading) in poses.items():
+            msg = team_trial.pose_msg((x * 100.0, y * 100.0, heading), stamp)
+            self.pubs[entity].publish(msg)
+
+    def subscribe(self, msg_type, topic, qos=10):
+        store = []
+        self.node.create_subscription(msg_type, topic, store.append, qos)
+        return store
+
+    def set_pose(self, entity, pose=None, mute=False):
+        with self.lock:
+            if pose is not None:
+                self.poses[entity] = pose
+            (self.muted.add if mute else self.muted.discard)(entity)
+
+    @staticmethod
+    def wait(predicate, timeout, what='condition'):
+        end = time.monotonic() + timeout
+        while time.monotonic() < end:
+            if predicate():
+                return
+            time.sleep(0.02)
+        assert predicate(), f'timed out after {timeout} s waiting for {what}'
+
+    def send(self, goal_msg, feedback=None, lab=False, timeout=60.0):
+        client = self.lab_action if lab else self.action
+        self.wait(client.server_is_ready, timeout, f'{client._action_name} server')
+        future = client.send_goal_async(
+            goal_msg, feedback_callback=None if feedback is None else
+            (lambda msg: feedback.append(msg.feedback)))
+        self.wait(future.done, 30.0, 'the goal response')
+        handle = future.result()
+        assert handle.accepted   # refusals come as results with a reason
+        return handle
+
+    def result(self, handle, timeout):
+        """(status, result, monotonic time the result arrived)."""
+        future = handle.get_result_async()
+        self.wait(future.done, timeout, 'the result')
+        return future.result().status, future.result().result, time.monotonic()
+
+    def cancel(self, handle):
+        future = handle.cancel_goal_async()
+        self.wait(future.done, 30.0, 'the cancel response')
+        return future.result()
+
+    def call_stop(self):
+        self.wait(self.stop_client.service_is_ready, 30.0, 'deploy stop service')
+        future = self.stop_client.call_async(Trigger.Request())
+        self.wait(future.done, 30.0, 'stop response')
+        return future.result()
+
+    def close(self):
+        rclpy.try_shutdown(context=self.context)
+        self.thread.join(5.0)
+        self.executor.shutdown()
+        self.node.destroy_node()
