@@ -55,10 +55,8 @@ import numpy as np
 
 from pal_evolver import cga, gait_estimate
 from pal_evolver import config as config_mod
+from servobot_sim.team_trial import SUCCEEDED
 
-END_MAX_STEPS = 'max_steps'       # servobot_msgs/action/RunTeam END_* (servobot_sim.team_trial)
-END_LEFT_ARENA = 'left_arena'
-SUCCEEDED = (END_MAX_STEPS, END_LEFT_ARENA)
 LOG = 'robot_tests.jsonl'
 ROWS_CSV = 'anytime.csv'
 MODELS_CSV = 'models.csv'

@@ -43,9 +43,9 @@ import math
 import numpy as np
 
 from servobot_bridge.calibrate import cycle_motion as _measure
-from servobot_bridge.lab import END_LEFT_ARENA
 from servobot_sim import genes as genes_mod
 from servobot_sim import model
+from servobot_sim.team_trial import END_LEFT_ARENA
 
 GAITS = model.GAITS
 TURN_MAX_PER_CYCLE = 90.0      # degrees: no gait of a ServoBot turns more in one cycle

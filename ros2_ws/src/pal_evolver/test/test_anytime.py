@@ -10,7 +10,7 @@ import pytest
 
 from pal_evolver import anytime, config, gait_estimate
 from pal_evolver.evolution import Evolution, make_evaluator, read_csv
-from servobot_sim import model
+from servobot_sim import model, team_trial
 
 
 def small(**over):
@@ -143,7 +143,7 @@ def test_no_observations_leave_the_prior_and_one_cycle_barely_moves_it():
         gait_estimate.estimate_table(prior, model.load_gait_table('ideal'), [])
 
 
-def _trial(steps, end=anytime.END_MAX_STEPS, contact_at=(), near_at=()):
+def _trial(steps, end=team_trial.END_MAX_STEPS, contact_at=(), near_at=()):
     """A straight walk of 10 units per cycle for A (gait 16) and B (gait 20), far apart."""
     a = np.array([[10.0 + 10 * k, 50.0, 0.0] for k in range(steps + 1)])
     b = np.array([[10.0 + 10 * k, 150.0, 0.0] for k in range(steps + 1)])
@@ -160,7 +160,7 @@ def test_which_cycles_count_as_observations_of_a_gait():
     arena = model.ArenaConfig()
     obs = gait_estimate.cycle_observations(_trial(6), 'a', arena)
     assert len(obs) == 5 and all(o[0] == 16 and o[1] == pytest.approx(10.0) for o in obs)
-    assert len(gait_estimate.cycle_observations(_trial(6, anytime.END_LEFT_ARENA), 'a',
+    assert len(gait_estimate.cycle_observations(_trial(6, team_trial.END_LEFT_ARENA), 'a',
                                                 arena)) == 4     # the cut-short last cycle
     assert len(gait_estimate.cycle_observations(_trial(6, contact_at=(2, 3)), 'a',
                                                 arena)) == 3     # the box moved it

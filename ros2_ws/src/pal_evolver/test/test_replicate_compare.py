@@ -105,6 +105,7 @@ def test_compare_without_ray_says_how_to_get_it(tmp_path):
     (['--schemes', 'pal,ccaa'], "'ccaa' is not one of"),
     (['--set', 'ga.elitism=-1'], 'ga.elitism = -1 is out of range'),
     (['--population', '6'], 'scheme pal-sampled: pal.sample_size = 10 is out of range 1..6'),
+    (['--scheme', 'cca'], '--scheme: compare runs every scheme in --schemes'),
 ])
 def test_compare_bad_arguments_exit_2(tmp_path, args, match, capsys):
     assert compare.main([*args, '--output', str(tmp_path / 'c')]) == 2

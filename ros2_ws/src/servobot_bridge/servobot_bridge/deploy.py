@@ -25,6 +25,7 @@ from servobot_sim import model as sim
 from servobot_sim import team_trial
 from servobot_sim.units import to_metres, to_units
 
+from .calibrate import wrap_angle
 from .frames import PULSES_PER_CYCLE
 
 ROBOTS = ('a', 'b')
@@ -168,10 +169,6 @@ def start_poses(config):
             'box': (config.box_start[0], config.box_start[1], 0.0)}
 
 
-def _angle(a):
-    return math.atan2(math.sin(a), math.cos(a))
-
-
 def placement_offsets(view, config, settings, now):
     """(placed, [(entity, text)]): whether every entity stands within the tolerances of its
     start pose, as last tracked (a silent entity is not placed), and what is off."""
@@ -183,7 +180,7 @@ def placement_offsets(view, config, settings, now):
             off.append((entity, 'not seen by the tracker'))
             continue
         d = math.hypot(sample.x - x0, sample.y - y0)
-        turn = abs(_angle(sample.heading - h0)) if entity != 'box' else 0.0
+        turn = abs(wrap_angle(sample.heading - h0)) if entity != 'box' else 0.0
         if d > tolerance or turn > settings.heading_tolerance:
             where = f'at ({_m(sample.x)}, {_m(sample.y)}) m'
             if entity != 'box':

@@ -4,19 +4,20 @@ The arena follows servobot_sim's rules: 250 x 250 units, no walls, a centre that
 [0, 250]^2 ends the trial, the 18 x 18 box at (125, 125), robots that are points for the box and
 6-unit circles for each other. Contact is servobot_sim.model.resolve_contact itself, called once
 per pulse on the pulse's displacement (a pulse is one activation the robot's Stamp pulsed, held
-through a missed window or not). Endurance counts gait cycles, each 29 executed frames of that
-robot: through a cycle a lone pusher's pulses push with 2^-E of their force, so the cycle's
+through a missed window or not). Endurance counts gait cycles (in-process the trial's 29
+frames; on the serial path the bridge's run schedule, `set_schedule`; else 29 executed frames of
+that robot): through a cycle a lone pusher's pulses push with 2^-E of their force, so the cycle's
 pushes add up to the sim's F/2^E; at the end of a cycle in which it pushed alone E grows by one,
 and a joint push (both robots pushing in the same pulse) sets both to 0 at once. The bumper
 closes while a robot touches the box (it pushed or was put back by the box this pulse, or its
 centre is within `bumper_reach` of a face). No rclpy here: lab_node.py is the ROS layer.
 
 Three ways to drive it:
-- `stamp_pulse(name, pins, t)`: robot `name`'s (emulated) Stamp starts a servo pulse at time t.
-  The lab keeps one clock for both robots: first every robot walks the activation it holds up
-  to t, both at once through one contact resolution, then `name` holds `pins`. So two Stamps
-  that pulse a few ms apart move, push and meet as the lockstep run does, whichever thread
-  comes first. The lab node calls it from each emulator's on_pulse.
+- `stamp_pulse(name, pins, t)`: robot `name`'s (emulated) Stamp starts a servo pulse at time t,
+  ending the hold of its previous activation. That hold is walked and resolved together with
+  the partner's hold that ends within half a pulse period of it, as one lockstep pulse; so two
+  Stamps that pulse a few ms apart move, push and meet as the in-process run does, whichever
+  thread comes first. The lab node calls it from each emulator's on_pulse.
 - `pulse(name, servos, duration, frame=True)`: one robot's pulse alone; the other stands.
 - `run_gaits` / `run_team`: whole gait sequences or team trials in-process, both robots pulsing
   in lockstep with the Stamp's pulse period (`fast_pulse_s`), faster than real time.
@@ -29,12 +30,11 @@ import numpy as np
 
 from servobot_sim import genes
 from servobot_sim import model as sim
+from servobot_sim.team_trial import END_LEFT_ARENA, END_MAX_STEPS
 
 from . import commands, frames, leg_model, protocol
 
 ROBOTS = ('a', 'b')
-END_MAX_STEPS = 'max_steps'
-END_LEFT_ARENA = 'left_arena'
 PAIR_WINDOW = 0.5  # pulse periods: two robots' holds that end this close are one lockstep pulse
 HOLD_MAX_S = 0.1   # s: a Stamp loop lasts <= ~45 ms (a missed window); a longer hold between two
 # pulses of a robot is its host stalling, not time its servos saw
@@ -153,6 +153,9 @@ class Lab:
                 self.robots[name] = LabRobot(name, leg_model.LegModel(params, rest=rest), rest)
         self.ended = ''
         self.joint_pushes = 0
+        # stamp_pulse: holds resolved with the partner's, alone, the worst gap between paired
+        # pulses (s), and the longest hold walked
+        self.hold_stats = {'paired': 0, 'alone': 0, 'worst_pair_gap': 0.0, 'longest': 0.0}
         self.reset()
 
     # --- state
@@ -170,6 +173,7 @@ class Lab:
                 robot.servos = self.gait_table.stand_still
                 self._clear(robot)
                 robot.pushes = 0
+                robot.pending = None   # a hold in flight ends at the start pose, legs at rest
             self.box_x, self.box_y = cfg.box_start
             self.ended = ''
             self.joint_pushes = 0
@@ -339,6 +343,11 @@ class Lab:
             moves[robot.name] = self._walk(robot, hold.servos, hold.duration)
             frame_of[robot.name] = hold.frame
         t = max(robot.pending.t for robot in robots)
+        stats = self.hold_stats
+        stats['paired' if len(robots) > 1 else 'alone'] += len(robots)
+        stats['worst_pair_gap'] = max(stats['worst_pair_gap'],
+                                      t - min(robot.pending.t for robot in robots))
+        stats['longest'] = max([stats['longest']] + [r.pending.duration for r in robots])
         out = self._resolve(moves, t, frame_of)
         for robot in robots:
             window = robot.pending.window
@@ -477,6 +486,7 @@ class Lab:
                 'box': (self.box_x, self.box_y),
                 'ended': self.ended,
                 'joint_pushes': self.joint_pushes,
+                'holds': dict(self.hold_stats),
                 'robots': {n: dict(pose=r.pose, endurance=r.endurance, cycles=r.cycles,
                                    frames_in_cycle=r.frames_in_cycle, bumper=r.bumper,
                                    pushes=r.pushes, servos=r.servos)

@@ -2,10 +2,12 @@
 
 A thin rclpy layer over lab.Lab: each robot's StampEmulator (its own pty, `--link-a PATH`,
 `--link-b PATH`) runs the shipped firmware's protocol, so `stamp_bridge --port PATH` drives it
-exactly as hardware; every pulse the Stamp makes walks the robot through the leg model, and the
-robot's bumper is the Stamp's contact switch. The lab publishes what an overhead tracker would
-see, serves reset / place, and runs gait sequences and team trials (the RunTeam action
-lab/run_team) in-process, faster than real time.
+exactly as hardware; every pulse the Stamp makes walks the robot through the leg model (paired
+with the other robot's pulse of the same period, lab.stamp_pulse), and the robot's bumper is the
+Stamp's contact switch. The bridges' robot_a/gait_cycle and robot_b/gait_cycle give each run's
+schedule, on which the robots' endurance windows lie. The lab publishes what an overhead
+tracker would see, serves reset / place, and runs gait sequences and team trials (the RunTeam
+action lab/run_team) in-process, faster than real time.
 
     ./run servobot_bridge virtual_lab --link-a /tmp/servobot-a
     ./run servobot_bridge stamp_bridge --port /tmp/servobot-a --robot a
@@ -207,6 +209,10 @@ class VirtualLab(Node):
         status.message = f'trial ended: {snap["ended"]}' if snap['ended'] else 'running'
         values = {'box': f'{to_metres(snap["box"][0]):.4f} {to_metres(snap["box"][1]):.4f}',
                   'joint_pushes': snap['joint_pushes'], 'pulse_s': self.pulse_s}
+        holds = snap['holds']   # the serial path's pairing of the two Stamps' pulses
+        values.update(holds_paired=holds['paired'], holds_alone=holds['alone'],
+                      worst_pair_gap_ms=f'{holds["worst_pair_gap"] * 1e3:.1f}',
+                      longest_hold_ms=f'{holds["longest"] * 1e3:.1f}')
         for name, r in snap['robots'].items():
             x, y, h = r['pose']
             values[f'robot_{name}_pose'] = f'{to_metres(x):.4f} {to_metres(y):.4f} {h:.4f}'
@@ -214,6 +220,8 @@ class VirtualLab(Node):
                 values[f'robot_{name}_{key}'] = r[key]
             link = self.links.get(name)
             if link is not None:
+                # the bridge run whose gait cycles its endurance windows follow (0: none yet)
+                values[f'robot_{name}_schedule_run'] = self._schedule_runs.get(name, 0)
                 counts = link.emulator.counts
                 values[f'robot_{name}_frames'] = len(link.emulator.frames)
                 values[f'robot_{name}_stamp_pulses'] = counts.get('pulses', 0)
@@ -433,6 +441,9 @@ def main(args=None):
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:   # noqa: BLE001 - a Ctrl-C landing while a thread builds its wait set
+        if rclpy.ok():
+            raise
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

@@ -153,35 +153,6 @@ def firmware_for(config: ServoConfig, template: str = None,
     return text.replace(marker, note + marker, 1)
 
 
-# --- a check for calibrate: is the robot's left a mirror of its right?
-
-def turn_asymmetry(turn_deg: dict, tolerance_deg: float = 2.0) -> dict:
-    """Left/right asymmetry of measured turns, degrees per gait cycle (counter-clockwise +).
-
-    `turn_deg` maps gait index (1..31) to its measured turn. Gait k (1..15, left) and gait
-    32 - k (its mirror, right) should turn by opposite amounts, and gait 16 not at all; their
-    sum is the asymmetry. A mean asymmetry beyond `tolerance_deg` is the mark of a wrong trim
-    or polarity on one side (or a leg that differs), which `warning` says.
-    """
-    pairs = {}
-    for k in range(1, 16):
-        if k in turn_deg and 32 - k in turn_deg:
-            pairs[k] = float(turn_deg[k]) + float(turn_deg[32 - k])
-    if not pairs and 16 not in turn_deg:
-        raise ValueError('turn_deg needs gait 16 or a left gait with its mirror (k and 32 - k)')
-    mean = sum(pairs.values()) / len(pairs) if pairs else 0.0
-    straight = float(turn_deg.get(16, 0.0))
-    worst = max(pairs.items(), key=lambda kv: abs(kv[1]), default=(None, 0.0))
-    warning = ''
-    if abs(mean) > tolerance_deg or abs(straight) > tolerance_deg:
-        side = 'left' if (mean if pairs else straight) > 0 else 'right'
-        warning = (f'turns are biased {side} by {mean:+.1f} deg/cycle on average (gait 16: '
-                   f'{straight:+.1f}): check the servo config, invert mask and pulse widths of '
-                   'one side, on a scope')
-    return {'mean_deg': mean, 'straight_deg': straight, 'pairs': pairs,
-            'worst_gait': worst[0], 'worst_deg': worst[1], 'warning': warning}
-
-
 def main(argv=None):
     parser = argparse.ArgumentParser(
         prog='stamp_firmware',

@@ -6,7 +6,7 @@ procedure and measurement logic as a calibration through a stamp_bridge (calibra
 run_calibration: put back at rest, several runs, first cycle dropped, steady-cycle statistics,
 the same table writer); only the source of the poses differs, the lab's own poses at the cycle
 boundaries instead of the tracker's interpolated at the bridge's frame stamps, and
-test_calibrate_bridge.py holds those two paths equal within their stated tolerances. The lab is
+test_lab_bridge.py holds those two paths equal within their stated tolerances. The lab is
 deterministic in-process (seeded deviations and foot slip), so the regenerated table must equal
 the file to within its rounding.
 """

@@ -7,7 +7,7 @@ import time
 
 import pytest
 
-from servobot_bridge import protocol, servo_config
+from servobot_bridge import protocol
 from servobot_bridge.commands import Commander
 from servobot_bridge.emulator import StampEmulator
 from servobot_bridge.frames import HORIZONTAL, LEFT_LEGS, legs_mask, load_gait_table
@@ -17,7 +17,6 @@ from servobot_bridge.servo_config import (
     firmware_for,
     load_servo_config,
     servo_config_from_dict,
-    turn_asymmetry,
 )
 
 FIRMWARE = pathlib.Path(__file__).resolve().parent.parent / 'firmware' / 'servobot_receiver.bs2'
@@ -129,17 +128,3 @@ def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_b
     assert set(pulses) >= {s ^ LEFT_HORIZONTAL for s in walk[:40]}
     assert pulses[-1] == table.stand_still ^ LEFT_HORIZONTAL, 'stand-still, mirrored too'
     assert emu.pulse_period == protocol.pulse_period()
-
-
-def test_turn_asymmetry_flags_a_one_sided_bias():
-    symmetric = {k: 10.0 - 0.5 * k for k in range(1, 16)}
-    symmetric.update({32 - k: -v for k, v in list(symmetric.items())})
-    symmetric[16] = 0.2
-    assert turn_asymmetry(symmetric)['warning'] == ''
-    biased = {k: v + 3.0 for k, v in symmetric.items()}   # every gait turns 3 deg more left
-    report = turn_asymmetry(biased)
-    assert report['mean_deg'] == pytest.approx(6.0)
-    assert 'biased left' in report['warning'] and 'invert mask' in report['warning']
-    with pytest.raises(ValueError, match='turn_deg needs'):
-        turn_asymmetry({3: 1.0})
-    assert servo_config.KEYS   # every key is documented

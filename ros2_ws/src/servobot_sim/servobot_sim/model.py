@@ -282,6 +282,9 @@ def arena_options_from_dict(data, field='arena'):
     if unknown:
         raise ValueError(f'{field}.{unknown[0]} is not a known key; allowed: '
                          f'{", ".join(sorted(allowed))}')
+    description = data.get('description')
+    if description is not None and not isinstance(description, str):
+        raise ValueError(f'{field}.description must be a string, got {description!r}')
     options = preset_options(data.get('preset', DEFAULT_ARENA), f'{field}.preset')
     for name in OPTIONS:
         if name in data:

@@ -64,6 +64,7 @@ STATES = QoSProfile(depth=MAX_STEPS_PER_TICK, history=HistoryPolicy.KEEP_LAST,
                     durability=DurabilityPolicy.VOLATILE)
 COMMANDS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
+RUN_TEAM_ACTION = 'sim/run_team'
 # run_team's feedback comes as fast as the model runs: room for a whole paper trial's burst
 FEEDBACK = QoSProfile(depth=team_trial.MAX_STEPS_PAPER + 1, history=HistoryPolicy.KEEP_LAST,
                       reliability=ReliabilityPolicy.RELIABLE,
@@ -233,10 +234,6 @@ class Command:
     received: float  # time.monotonic() at the last arrival
 
 
-def yaw_quaternion(heading):
-    return 0.0, 0.0, math.sin(heading / 2.0), math.cos(heading / 2.0)
-
-
 def _colour(r, g, b, a=1.0):
     return ColorRGBA(r=float(r), g=float(g), b=float(b), a=float(a))
 
@@ -300,9 +297,11 @@ class SimNode(Node):
         self.create_service(RunTrial, 'run_trial', self._on_run_trial,
                             callback_group=MutuallyExclusiveCallbackGroup())
         # A team trial as the RunTeam action: one at a time, cancellable between gait cycles.
+        # Not `run_team`: that name is the robots' (deploy), and a client asking the robots must
+        # never be answered by a simulation.
         self._run_team_busy = threading.Lock()
         self._run_team = ActionServer(
-            self, RunTeam, 'run_team', execute_callback=self._on_run_team,
+            self, RunTeam, RUN_TEAM_ACTION, execute_callback=self._on_run_team,
             cancel_callback=lambda _goal: CancelResponse.ACCEPT,
             callback_group=ReentrantCallbackGroup(), feedback_pub_qos_profile=FEEDBACK)
         self._timer = None
@@ -623,7 +622,7 @@ class SimNode(Node):
         msg.header.stamp = stamp
         msg.pose.position.x, msg.pose.position.y = float(to_metres(x)), float(to_metres(y))
         q = msg.pose.orientation
-        q.x, q.y, q.z, q.w = yaw_quaternion(heading)
+        q.x, q.y, q.z, q.w = team_trial.yaw_quaternion(heading)
         return msg
 
     def _markers(self, snapshot, stamp):
@@ -689,7 +688,7 @@ def build_parser():
               '(visualization_msgs/MarkerArray, metres); subscribes robot_a/gait_command, '
               'robot_b/gait_command (servobot_msgs/GaitCommand) and team (servobot_msgs/Team, '
               'transient local); services run_trial (servobot_msgs/srv/RunTrial), reset and '
-              'clear_team (std_srvs/Trigger); action run_team (servobot_msgs/action/RunTeam, '
+              'clear_team (std_srvs/Trigger); action sim/run_team (servobot_msgs/action/RunTeam, '
               'a simulated trial as fast as it runs)')
     params = ', '.join(DEFAULTS)
     return argparse.ArgumentParser(
@@ -726,6 +725,9 @@ def main(args=None):
         executor.spin()
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
+    except Exception:   # noqa: BLE001 - a Ctrl-C landing while a thread builds its wait set
+        if rclpy.ok():
+            raise
     finally:
         node.destroy_node()
         rclpy.try_shutdown()

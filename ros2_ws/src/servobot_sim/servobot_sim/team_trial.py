@@ -113,9 +113,14 @@ def pose_msg(pose, stamp):
     msg.header.stamp = time_msg(stamp) if isinstance(stamp, (int, float)) else stamp
     msg.pose.position.x = to_metres(x)
     msg.pose.position.y = to_metres(y)
-    msg.pose.orientation.z = math.sin(heading / 2.0)
-    msg.pose.orientation.w = math.cos(heading / 2.0)
+    q = msg.pose.orientation
+    q.x, q.y, q.z, q.w = yaw_quaternion(heading)
     return msg
+
+
+def yaw_quaternion(heading):
+    """(x, y, z, w) of a rotation by `heading` radians about z."""
+    return 0.0, 0.0, math.sin(heading / 2.0), math.cos(heading / 2.0)
 
 
 def yaw_of(orientation):

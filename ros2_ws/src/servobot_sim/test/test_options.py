@@ -321,3 +321,15 @@ def test_noise_keys_are_validated():
         ArenaModel(CLASSIC, noise_key=(1, 2, 3, -1))
     with pytest.raises(ValueError, match=r'noise_key must be \(seed, stream, generation'):
         ArenaModel(CLASSIC, noise_key=(1, 2))
+
+
+def test_arena_description_must_be_a_string(tmp_path):
+    path = tmp_path / 'arena.yaml'
+    path.write_text('description: 5\npreset: classic\n')
+    with pytest.raises(ValueError, match=r'arena \(.*arena\.yaml\)\.description must be a '
+                                         r'string, got 5'):
+        model.arena_options(str(path))
+    with pytest.raises(ValueError, match=r'evaluator\.arena\.description must be a string'):
+        model.arena_options_from_dict({'description': ['x']}, 'evaluator.arena')
+    path.write_text('description:\npreset: classic\n')
+    assert model.arena_options(str(path)) == model.ARENA_PRESETS['classic']

@@ -1,4 +1,4 @@
-"""The sim node's RunTeam action server `run_team`, from another process: a simulated trial as
+"""The sim node's RunTeam action server `sim/run_team`, from another process: a simulated trial as
 fast as the model runs, equal to run_trial; refusals with a reason; one trial at a time; cancel.
 """
 import math
@@ -38,7 +38,7 @@ class Client:
         self.node = rclpy.create_node('run_team_test', context=self.context)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
-        self.action = ActionClient(self.node, RunTeam, 'run_team',
+        self.action = ActionClient(self.node, RunTeam, 'sim/run_team',
                                    feedback_sub_qos_profile=QoSProfile(depth=1000))
         self.run_trial = self.node.create_client(RunTrial, 'run_trial')
         self.clear_team = self.node.create_client(Trigger, 'clear_team')
@@ -129,6 +129,14 @@ def test_a_trial_equals_run_trial_with_one_feedback_per_gait_cycle(sim):
     assert feedback[-1].box.pose == result.box_path[-1].pose
     stamps = [p.header.stamp.sec + p.header.stamp.nanosec * 1e-9 for p in result.box_path]
     assert stamps[1] - stamps[0] == pytest.approx(29 * 0.025, abs=1e-6)   # simulated time
+
+
+def test_the_robots_action_name_is_left_to_the_robots(sim):
+    # `run_team` is deploy's (two ServoBots): a simulation answering it would pass for robots
+    sim.spin_until(sim.action.server_is_ready, STARTUP)
+    names = dict(sim.node.get_service_names_and_types())
+    assert '/sim/run_team/_action/send_goal' in names
+    assert '/run_team/_action/send_goal' not in names
 
 
 def test_from_where_the_live_arena_stands(sim):
