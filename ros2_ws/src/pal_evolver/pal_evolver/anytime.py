@@ -643,11 +643,12 @@ class AnytimeLearning:
             first = self.rows[-len(teams)]
             what = (f'model v{self.version}' if self.mode == 'model' else
                     f'{len(self.bias)} biases')
+            gap = first['reality_gap']
+            gap = f'{gap:+.2f}' if math.isfinite(gap) else 'undefined'
             self.on_message(f'robot test {self.tests} (stage {stage}, generation {generation}, '
                             f'{len(teams)} team(s)): elite measured '
                             f'{first["measured_fitness"]:.0f}, predicted '
-                            f'{first["predicted_fitness"]:.0f}, reality gap '
-                            f'{first["reality_gap"]:+.2f}; {what}')
+                            f'{first["predicted_fitness"]:.0f}, reality gap {gap}; {what}')
         return spent, True
 
     def _update_model(self, stage, generation):

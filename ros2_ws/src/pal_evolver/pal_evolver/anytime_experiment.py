@@ -422,6 +422,7 @@ def main(argv=None):
         print(f'BENCH anytime_reality_gap_{BENCH_NAMES[c]} {s["reality_gap_median"]:.4f}')
     if 'anytime' in summary:
         print(f'BENCH anytime_robot_trials {summary["anytime"]["robot_trials_median"]:.0f}')
+    print(f'BENCH anytime_jobs_wall_s {jobs_wall:.1f}')
     print(f'BENCH anytime_wall_s {wall:.1f}')
     return cli.EXIT_OK
 

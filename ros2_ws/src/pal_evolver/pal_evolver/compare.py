@@ -119,6 +119,9 @@ def main(argv=None):
     args = parser().parse_args(sys.argv[1:] if argv is None else argv)
     prog = 'compare'
     try:
+        if args.scheme:
+            raise ValueError(f'--scheme: compare runs every scheme in --schemes; give '
+                             f'--schemes {args.scheme} instead')
         schemes = [s.strip() for s in args.schemes.split(',') if s.strip()]
         for s in schemes:
             if s not in SCHEMES:

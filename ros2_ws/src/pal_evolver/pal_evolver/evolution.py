@@ -104,28 +104,7 @@ def model_from_resolved(resolved, source='resolved'):
     """(ArenaConfig, (table_a, table_b)) of a resolve_model record; ValueError naming the
     field. An option the record lacks (written before the option existed) is off."""
     from servobot_sim import model
-    try:
-        if not isinstance(resolved, dict) or not {'arena', 'gait_tables'} <= set(resolved):
-            raise ValueError('must be a mapping with arena and gait_tables')
-        arena = resolved['arena']
-        if not isinstance(arena, dict):
-            raise ValueError('arena must be a mapping of model options')
-        options = {name: option.off for name, option in model.OPTIONS.items()}
-        options.update(model.arena_options_from_dict({'preset': 'classic', **arena}, 'arena'))
-        tables = []
-        for robot in model.ROBOTS:
-            entry = resolved['gait_tables'].get(robot) if isinstance(
-                resolved['gait_tables'], dict) else None
-            if not isinstance(entry, dict) or 'table' not in entry:
-                raise ValueError(f'gait_tables.{robot} must hold the table')
-            table = model.GaitTable.from_dict(entry['table'], source=entry.get('source', ''))
-            if entry.get('sha256') and entry['sha256'] != table.sha256:
-                raise ValueError(f'gait_tables.{robot}: its content does not match its sha256 '
-                                 '(edited after the run started?)')
-            tables.append(table)
-        return model.ArenaConfig(**options), tuple(tables)
-    except ValueError as exc:
-        raise ValueError(f'{source}: {exc}') from None
+    return model.model_from_record(resolved, source)
 
 
 def make_evaluator(config, resolved=None):

@@ -161,6 +161,7 @@ def _descriptor(name, key):
 def _make_node_class():
     from rcl_interfaces.msg import SetParametersResult
     from rclpy.node import Node
+    from rclpy.parameter import Parameter
     from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
     from servobot_msgs.msg import Chromosome, Gene, GenerationStats, Team
@@ -216,7 +217,9 @@ def _make_node_class():
                 # flags outrank ROS parameters: declared with their values, since a read-only
                 # parameter cannot be set after its declaration
                 flags = config_mod.absolute_paths(cli.overrides_from(args))
-                values = self._declare(base, fixed=flags)
+                given = {key: '--' + flag.replace('_', '-') for flag, key in cli.FLAG_KEYS.items()
+                         if getattr(args, flag, None) is not None}
+                values = self._declare(base, fixed=flags, given=given)
                 config = config_mod.absolute_paths(config_mod.validate(values))
                 output = args.output or cli.default_output(config)
                 evolution = Evolution(config, make_evaluator(config), output,
@@ -229,7 +232,7 @@ def _make_node_class():
                 raise ConfigError(str(exc)) from None
             return evolution
 
-        def _declare(self, config, must_match=False, fixed=None):
+        def _declare(self, config, must_match=False, fixed=None, given=None):
             from rclpy.exceptions import (
                 InvalidParameterTypeException,
                 InvalidParameterValueException,
@@ -238,6 +241,8 @@ def _make_node_class():
             for name, key in config_mod.SCHEMA.items():
                 try:
                     if fixed and name in fixed:
+                        self._check_overridden(name, key, fixed[name],
+                                               (given or {}).get(name, '--set'))
                         value = self.declare_parameter(name, fixed[name], _descriptor(name, key),
                                                        ignore_override=True).value
                     else:
@@ -261,6 +266,28 @@ def _make_node_class():
                 cli.fail('evolve', msg)
                 raise ConfigError(msg)
             return values
+
+        def _check_overridden(self, name, key, flag_value, flag):
+            """A -p override that a flag outranks: still type- and range-checked, and the
+            override named in a warning rather than dropped silently."""
+            override = (getattr(self, '_parameter_overrides', None) or {}).get(name)
+            if override is None:
+                return
+            value = override.value
+            kinds = {int: Parameter.Type.INTEGER, float: Parameter.Type.DOUBLE,
+                     bool: Parameter.Type.BOOL}   # a string key's own check reads `off`
+            try:
+                if key.kind in kinds and override.type_ != kinds[key.kind]:
+                    raise ValueError(f'{name} must be {key.allowed()}, got {value!r}')
+                key.check(name, value)
+            except ValueError as exc:
+                msg = f'parameter {exc}'
+                cli.fail('evolve', msg)
+                raise ConfigError(msg) from None
+            if value != flag_value:
+                self.get_logger().warning(f'parameter {name} = {value!r} is overridden by '
+                                          f'{flag}: {flag_value!r} (flags outrank ROS '
+                                          'parameters)')
 
         def _on_set_parameters(self, params):
             for p in params:

@@ -117,10 +117,11 @@ def grid_from_dict(data, source='grid'):
             if not isinstance(entry.get(key, ''), str):
                 raise ValueError(f'{field}.{key} must be a string')
         overrides = config_mod.flatten(entry.get('config') or {}, f'{field}.config')
-        for key in overrides:
+        for key, value in overrides.items():
             if key in config_mod.FILE_KEYS:
                 raise ValueError(f"{field}.config.{key}: give it as the cell's "
                                  f'{key.split(".")[1]}')
+            config_mod.SCHEMA[key].check(f'{field}.config.{key}', value)
         out.append(Cell(name, entry.get('note', ''), arena, entry.get('gait_table', ''),
                         entry.get('gait_table_b', ''), overrides))
     bench = data.get('bench_cell', out[0].name)
@@ -144,7 +145,10 @@ def cell_config(base, cell, output):
         arena = str(path.resolve())
     config.update({'evaluator.arena': arena, 'evaluator.gait_table': cell.gait_table,
                    'evaluator.gait_table_b': cell.gait_table_b})
-    config = config_mod.absolute_paths(config_mod.validate(config))
+    try:
+        config = config_mod.absolute_paths(config_mod.validate(config))
+    except ValueError as exc:    # the keys' relations, with the grid's and flags' values
+        raise ValueError(f'cells[{cell.name}].config: {exc}') from None
     try:
         resolved = resolve_model(config)
     except ValueError as exc:
@@ -166,6 +170,21 @@ def cell_spec(config, resolved, runs):
 
 def _label(spec):
     return spec if os.sep not in spec else pathlib.Path(spec).stem
+
+
+# spec fields that cannot change a cell's results (how often a run checkpoints): recorded,
+# but left out when a saved cell is compared, so changing them still re-uses it
+RESULT_NEUTRAL = {'config': ('output',)}
+
+
+def _result_fields(spec):
+    if not isinstance(spec, dict):
+        return spec
+    out = dict(spec)
+    for section, keys in RESULT_NEUTRAL.items():
+        if isinstance(out.get(section), dict):
+            out[section] = {k: v for k, v in out[section].items() if k not in keys}
+    return out
 
 
 def _spec_difference(saved, spec, prefix=''):
@@ -246,7 +265,6 @@ def parser():
 def main(argv=None):
     args = parser().parse_args(sys.argv[1:] if argv is None else argv)
     prog = 'fidelity'
-    started = time.perf_counter()
     try:
         if args.arena or args.gait_table or args.gait_table_b:
             raise ValueError("--arena and --gait-table name a cell's model: give them in the "
@@ -290,7 +308,8 @@ def main(argv=None):
             spec = cell_spec(config, resolved, runs)
             saved = _read_result(output, cell.name)
             if saved is not None:
-                differs = _spec_difference(saved.get('spec'), spec)
+                differs = _spec_difference(_result_fields(saved.get('spec')),
+                                           _result_fields(spec))
                 if differs:
                     raise ValueError(f'{output}/results/{cell.name}.yaml was made with another '
                                      f'spec ({differs} differs): use another --output, or '
@@ -314,7 +333,7 @@ def main(argv=None):
         print(f'{prog}: stopped; finished cells are in {output}/results/: run the same '
               'command again to continue', file=sys.stderr)
         return cli.EXIT_STOPPED
-    return report(grid, cells, output, generations, bench, time.perf_counter() - started)
+    return report(grid, cells, output, generations, bench)
 
 
 def _read_result(output, name):
@@ -375,7 +394,7 @@ def _run_ray(cells, pending, runs, output, generations, address):
         jobs += _jobs(cell, config, resolved, runs, output)
     waiting = {name: runs for name in pending}
     done = {name: [] for name in pending}
-    started = time.perf_counter()
+    last = [time.perf_counter()]
 
     def on_result(index, result):
         name = jobs[index]['cell']
@@ -383,8 +402,21 @@ def _run_ray(cells, pending, runs, output, generations, address):
         waiting[name] -= 1
         if waiting[name] == 0:
             results = [r for _, r in sorted(done[name], key=lambda x: x[0])]
-            _finish(cells, name, results, generations, output, time.perf_counter() - started)
-    run_ray(jobs, address, on_result=on_result)
+            # the cells run together: each is timed from the previous one's end, so the
+            # cells' times add up to the grid's
+            now = time.perf_counter()
+            _finish(cells, name, results, generations, output, now - last[0])
+            last[0] = now
+    if not jobs:
+        return False   # every chosen cell is done: no cluster needed for the report
+    try:
+        run_ray(jobs, address, on_result=on_result)
+    except KeyboardInterrupt:
+        # Ray's runs are in memory on the workers: those of unfinished cells are lost
+        unfinished = [n for n in pending if waiting[n] > 0]
+        print(f'\nstopping: the runs of {", ".join(unfinished)} are dropped (they start '
+              'again on the next run)', file=sys.stderr)
+        return True
     return False
 
 
@@ -431,7 +463,7 @@ def format_tables(rows, generations):
     return '\n'.join(lines), '\n'.join(curve)
 
 
-def report(grid, cells, output, generations, bench, wall):
+def report(grid, cells, output, generations, bench):
     rows = [cells[c.name][4] for c in grid.cells if cells[c.name][4] is not None]
     if rows and rows[0]['generations'] != list(generations):
         generations = rows[0]['generations']
@@ -456,7 +488,8 @@ def report(grid, cells, output, generations, bench, wall):
         print(f'not run yet: {", ".join(missing)}')
     print(f'output: {output}')
     print(f'BENCH fidelity_cells_done {len(rows)}')
-    print(f'BENCH fidelity_wall_s {wall:.1f}')
+    # the grid's wall time: each finished cell's, timed when it ran (cells read back count)
+    print(f'BENCH fidelity_wall_s {sum(r["wall_time_s"] for r in rows):.1f}')
     s = cells[bench][4]
     if s is None:
         print(f'fidelity: bench cell {bench} has not run yet: no BENCH figures for it',

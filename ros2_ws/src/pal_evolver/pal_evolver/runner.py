@@ -209,21 +209,55 @@ def run_ray(jobs, address, on_result=None):
     if ray_missing():
         raise RuntimeError(ray_missing())
     import ray
-    ray.init(address=address, ignore_reinit_error=True, log_to_driver=False)
+    _check_ray_address(address)
+    try:
+        ray.init(address=address, ignore_reinit_error=True, log_to_driver=False)
+    except Exception as exc:   # ray raises ConnectionError, ValueError, RuntimeError...
+        raise RuntimeError(f'--ray {address}: {_first_line(exc)}') from None
     task = ray.remote(num_cpus=1)(_ray_job)
     # Ray workers do not share our disk: runs stay in memory and return their rows.
     futures = [task.remote(dict(job, output=None)) for job in jobs]
-    if on_result is None:
-        return ray.get(futures)
     index = {future: i for i, future in enumerate(futures)}
     results, pending = [None] * len(futures), list(futures)
-    while pending:
-        ready, pending = ray.wait(pending, num_returns=1)
-        for future in ready:
-            i = index[future]
-            results[i] = ray.get(future)
-            on_result(i, results[i])
+    try:
+        while pending:
+            ready, pending = ray.wait(pending, num_returns=1)
+            for future in ready:
+                i = index[future]
+                results[i] = ray.get(future)
+                if on_result is not None:
+                    on_result(i, results[i])
+    except ray.exceptions.RayError as exc:   # a task failed, or its worker died: one line
+        cause = getattr(exc, 'cause', None) or exc
+        os.environ.setdefault('RAY_IGNORE_UNHANDLED_ERRORS', '1')   # the others' same error
+        raise RuntimeError(f'a Ray task failed: {_first_line(cause)}') from None
+    finally:
+        for future in pending:   # Ctrl-C or an error: the cluster stops the runs still out
+            try:
+                ray.cancel(future, force=True)
+            except Exception:   # noqa: BLE001 - the driver's exit drops them anyway
+                pass
     return results
+
+
+def _first_line(exc):
+    text = str(exc).strip()
+    return f'{type(exc).__name__}: {text.splitlines()[0] if text else ""}'.rstrip(': ')
+
+
+def _check_ray_address(address, timeout=5.0):
+    """Refuse a host:port (or ray://host:port) where nothing listens: ray.init would retry
+    for minutes."""
+    import socket
+    host, _, port = address.removeprefix('ray://').rpartition(':')
+    if not host or not port.isdigit():
+        return   # 'auto', or a form ray.init checks itself
+    try:
+        socket.create_connection((host.strip('[]'), int(port)), timeout=timeout).close()
+    except OSError as exc:
+        raise RuntimeError(f'--ray {address}: no Ray cluster answers there '
+                           f'({exc.strerror or exc}); start one with `ray start --head` or '
+                           'give its address') from None
 
 
 def _ray_job(job):

@@ -38,6 +38,10 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
     again.write_text(capsys.readouterr().out)
     assert again.read_text().split('BENCH anytime_wall_s')[0] == \
         printed.split('BENCH anytime_wall_s')[0]
+    # the jobs' own times, stored with their results, count the jobs done earlier too
+    jobs_wall = sum(yaml.safe_load(p.read_text())['wall_s']
+                    for p in (out / 'results').glob('*.yaml'))
+    assert f'BENCH anytime_jobs_wall_s {jobs_wall:.1f}\n' in again.read_text()
 
 
 def test_changed_settings_and_bad_options_are_refused(tmp_path, capsys):

@@ -100,6 +100,27 @@ def test_evolve_refuses_an_undeclared_ros_parameter(tmp_path, param, words):
     assert not out.exists()
 
 
+@pytest.mark.parametrize('param, words', [
+    ('population_size:=abc', ['parameter population_size', 'must be int in 2..']),
+    ('population_size:=1', ['parameter population_size = 1 is out of range 2..']),
+    ('population_size:=4.0', ['parameter population_size', 'must be int in 2..']),
+])
+def test_evolve_checks_a_ros_parameter_a_flag_overrides(tmp_path, param, words):
+    out = tmp_path / 'out'
+    proc = run_tool('evolve', *TINY, '--output', str(out), '--ros-args', '-p', param)
+    assert_one_line_exit_2(proc, *words)
+    assert not out.exists()
+
+
+def test_evolve_warns_that_a_flag_overrides_a_ros_parameter(tmp_path):
+    out = tmp_path / 'out'
+    proc = run_tool('evolve', *TINY, '--output', str(out), '--ros-args',
+                    '-p', 'population_size:=8')
+    assert proc.returncode == 0, proc.stderr
+    assert 'parameter population_size = 8 is overridden by --population: 4' in proc.stderr
+    assert yaml.safe_load((out / 'config.yaml').read_text())['population_size'] == 4
+
+
 def test_evolve_accepts_use_sim_time_and_a_declared_parameter(tmp_path):
     out = tmp_path / 'out'
     proc = run_tool('evolve', *TINY, '--output', str(out), '--ros-args',

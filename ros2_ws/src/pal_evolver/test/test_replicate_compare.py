@@ -167,6 +167,16 @@ def test_fidelity_runs_a_tiny_grid_cell_by_cell_and_resumes(tmp_path, capsys):
     printed = capsys.readouterr().out
     assert (out / 'results' / 'heavy.yaml').stat().st_mtime_ns == mtime
     assert '| noisy | execution_noise 1 | A servobot, B ideal | ' in printed
+    # The checkpoint cadence cannot change results: finished cells are still read back.
+    assert fidelity.main(['--grid', str(grid), '--output', str(out), '--quiet',
+                          '--checkpoint-every', '7']) == 0
+    printed = capsys.readouterr().out
+    assert 'BENCH fidelity_cells_done 3' in printed
+    # the grid's wall time: every cell's, timed when it ran, not this invocation's
+    walls = [yaml.safe_load((out / 'results' / f'{c}.yaml').read_text())['wall_time_s']
+             for c in ('classic', 'heavy', 'noisy')]
+    assert f'BENCH fidelity_wall_s {sum(walls):.1f}\n' in printed
+    assert (out / 'results' / 'heavy.yaml').stat().st_mtime_ns == mtime
     noisy = yaml.safe_load((out / 'results' / 'noisy.yaml').read_text())
     assert noisy['spec']['gait_tables']['a']['name'] == 'servobot'
     assert (out / 'fidelity.png').stat().st_size > 0
@@ -185,6 +195,10 @@ def test_fidelity_runs_a_tiny_grid_cell_by_cell_and_resumes(tmp_path, capsys):
     ('cells:\n  - {name: a b}\n', "name = 'a b' must be"),
     ('cells:\n  - {name: a, colour: red}\n', r'cells\[0\]\.colour is not a known key'),
     ('cells:\n  - {name: a, config: {ga: {mutation_rat: 1}}}\n', "unknown key 'ga.mutation_rat'"),
+    ('cells:\n  - {name: a, config: {ga: {mutation_rate: 2.0}}}\n',
+     r'cells\[a\]\.config\.ga\.mutation_rate = 2\.0 is out of range'),
+    ('cells:\n  - {name: a, config: {ga: {elitism: 80}}}\n',
+     r'cells\[a\]\.config: ga\.elitism = 80 is out of range'),
     ('runs: 0\ncells:\n  - {name: a}\n', r'runs = 0 must be an integer in 1\.\.1000'),
     ('bench_cell: b\ncells:\n  - {name: a}\n', "bench_cell = 'b' is not a cell"),
     ('cells:\n  - {name: a, arena: nope}\n', r"evaluator\.arena = '\S*nope' is neither a preset"),

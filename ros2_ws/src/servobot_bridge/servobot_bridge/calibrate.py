@@ -512,14 +512,14 @@ def build_parser():
                              'before every run, instead of asking')
     parser.add_argument('--start', default=None, metavar='X,Y,HEADING',
                         help='lab start pose in metres and degrees (default 0.6,0.6,0)')
-    parser.add_argument('--gait-topic', default='gait_command',
+    parser.add_argument('--gait-topic',
                         help="the bridge's GaitCommand topic (default gait_command)")
-    parser.add_argument('--frame-topic', default='activation_frame',
+    parser.add_argument('--frame-topic',
                         help="the bridge's ActivationFrame topic (default activation_frame)")
     parser.add_argument('--restart', action='store_true',
                         help='discard the saved progress of an interrupted calibration '
                              '(OUTPUT.partial.yaml) instead of resuming it')
-    parser.add_argument('--timeout', type=float, default=30.0,
+    parser.add_argument('--timeout', type=float,
                         help='seconds to wait for the bridge, the tracker or a service '
                              '(default 30)')
     return parser
@@ -549,12 +549,46 @@ def check_options(options):
             raise ValueError(f'--start = {options.start!r} must be finite numbers')
         from servobot_sim.units import to_units
         start = (to_units(x), to_units(y), math.radians(heading))
-    if not (options.timeout > 0 and math.isfinite(options.timeout)):
+        if options.in_process:
+            check_lab_start(options.start, options.robot, start)
+    if options.timeout is not None and not (options.timeout > 0
+                                            and math.isfinite(options.timeout)):
         raise ValueError(f'--timeout = {options.timeout!r} must be a number of seconds > 0')
     if options.manual and options.lab:
         raise ValueError('--manual reads a tape measure: it cannot use --lab (a lab has a '
                          'tracker: use --pose-topic)')
+    # flags a mode never reads are refused, not ignored
+    given = [flag for flag, value in (('--lab', options.lab or None),
+                                      ('--pose-topic', options.pose_topic),
+                                      ('--gait-topic', options.gait_topic),
+                                      ('--frame-topic', options.frame_topic),
+                                      ('--timeout', options.timeout)) if value is not None]
+    if options.in_process and given:
+        raise ValueError(f'--in-process runs its own lab: it cannot use {given[0]} (that '
+                         'calibrates through a running stamp_bridge and virtual_lab)')
+    unread = [f for f in given if f in ('--lab', '--pose-topic', '--frame-topic')]
+    if options.fast and unread:
+        raise ValueError(f"--fast runs gaits through the lab's lab/run_gaits service: it cannot "
+                         f'use {unread[0]} (no bridge, no tracker; the lab places the robot)')
+    options.gait_topic = options.gait_topic or 'gait_command'
+    options.frame_topic = options.frame_topic or 'activation_frame'
+    options.timeout = 30.0 if options.timeout is None else options.timeout
     return gaits, start
+
+
+def check_lab_start(text, robot, start):
+    """Refuse a --start (given in metres) the in-process lab cannot place, in metres."""
+    from servobot_sim.units import to_metres
+    lab = lab_module.Lab()
+    size = to_metres(lab.config.arena.arena_size)
+    for value, axis in zip(start[:2], ('x', 'y')):
+        if not 0.0 <= to_metres(value) <= size:
+            raise ValueError(f"--start = {text!r}: {axis} = {to_metres(value):g} m is outside "
+                             f"the lab's arena 0..{size:g} m")
+    try:
+        lab.check_placement(**{f'robot_{robot}': start})
+    except ValueError as exc:
+        raise ValueError(f'--start = {text!r}: {exc}') from None
 
 
 def progress_settings(options, gaits, start, mode):

@@ -131,7 +131,9 @@ class CalibrateNode(Node):
                 PlanarPose(x=to_metres(x), y=to_metres(y), heading=heading))
         response = self.call(self.place_client, request, 'lab/place')
         if not response.success:
-            raise RuntimeError(f'lab/place refused the start pose: {response.message}')
+            raise RuntimeError(f'lab/place refused the start pose --start {to_metres(x):g},'
+                               f'{to_metres(y):g},{math.degrees(heading):g} (metres, degrees): '
+                               f'{response.message}')
 
     def run_in_lab(self, gait, cycles):
         request = RunGaits.Request(robot=self.robot, rest_legs=True,

@@ -180,6 +180,16 @@ def run_cli(*args, cwd=None):
     (['--gaits', '16', '--start', '1.25,1.25,0'], 'robot a at (125, 125) would be inside the '
                                                   'box'),
     (['--gaits', '16', '--timeout', 'nan'], '--timeout = nan must be a number of seconds > 0'),
+    (['--gaits', '16', '--start', '9,9,0'], "--start = '9,9,0': x = 9 m is outside the lab's "
+                                            'arena 0..2.5 m'),
+    (['--gaits', '16', '--start', '0.5,-0.1,0'], "--start = '0.5,-0.1,0': y = -0.1 m is "
+                                                 "outside the lab's arena 0..2.5 m"),
+    (['--gaits', '16', '--lab'], '--in-process runs its own lab: it cannot use --lab'),
+    (['--gaits', '16', '--pose-topic', 'p'], '--in-process runs its own lab: it cannot use '
+                                             '--pose-topic'),
+    (['--gaits', '16', '--gait-topic', 'g'], 'it cannot use --gait-topic'),
+    (['--gaits', '16', '--frame-topic', 'f'], 'it cannot use --frame-topic'),
+    (['--gaits', '16', '--timeout', '30'], 'it cannot use --timeout'),
 ])
 def test_bad_options_exit_2_with_one_line(tmp_path, args, message):
     proc = run_cli('--in-process', *args, cwd=tmp_path)
@@ -206,6 +216,11 @@ def test_cli_in_process_writes_a_table_servobot_sim_loads(tmp_path):
 def test_calibrate_over_ros_refuses_what_cannot_work(tmp_path):
     proc = run_cli('--manual', '--lab', cwd=tmp_path)
     assert proc.returncode == 2 and '--manual reads a tape measure' in proc.stderr
+    for flag, value in (('--pose-topic', 'p'), ('--frame-topic', 'f'), ('--lab', None)):
+        proc = run_cli('--fast', flag, *([value] if value else []), cwd=tmp_path)
+        assert proc.returncode == 2, proc.stdout + proc.stderr
+        assert f"--fast runs gaits through the lab's lab/run_gaits service: it cannot use " \
+               f'{flag}' in proc.stderr and len(proc.stderr.strip().splitlines()) == 1
     proc = run_cli('--gaits', '16', '--timeout', '1.5', cwd=tmp_path)   # no bridge anywhere
     assert proc.returncode == 2, proc.stdout + proc.stderr
     assert 'timed out after 1.5 s waiting for activation frames on activation_frame (is ' \

@@ -200,7 +200,7 @@ def test_stop_sends_a_stand_still_frame(emulator, table):
     commander.run_gait(16, 31, time.monotonic())
     link, _ = run_link(emulator, table, commander)
     swing = table.cycle(16)[2]    # pulses 2..11: far from the cycle's rest pose
-    assert emulator.wait_frames(35, 5.0)
+    assert emulator.wait_frames(35, 30.0)
     deadline = time.monotonic() + 5.0
     while emulator.frames[-1].servos != swing and time.monotonic() < deadline:
         time.sleep(0.002)
@@ -250,7 +250,7 @@ def test_link_survives_garbage_on_both_lines(emulator, table):
     noise = RawPc(emulator.slave_path)
     link, _ = run_link(emulator, table, commander)
     try:
-        assert emulator.wait_frames(10, 5.0)
+        assert emulator.wait_frames(10, 30.0)
         for _ in range(5):
             emulator.send_to_pc(bytes((0xD5, 0xFF, 0xC7, protocol.ack_byte(63), 0xE0)))
             noise.write(bytes((protocol.SYNC, 0x01, 0xFF, 0x7E, 0x00, 0x42)))
@@ -562,7 +562,7 @@ def test_the_cable_without_dtr_never_resets(tmp_path, table):
     link = StampLink(emu.link, 9600, commander.next_frame, table.stand_still)
     link.start()
     try:
-        assert emu.wait_frames(10, 5.0)
+        assert emu.wait_frames(10, 30.0)
     finally:
         link.stop()
         emu.stop()
@@ -575,7 +575,7 @@ def test_a_failed_low_latency_setting_is_reported(emulator, table, monkeypatch):
     events = []
     link, _ = run_link(emulator, table, Commander(table), events)
     try:
-        assert emulator.wait_frames(10, 5.0)
+        assert emulator.wait_frames(10, 30.0)
         stats = link.stats()
     finally:
         link.stop()

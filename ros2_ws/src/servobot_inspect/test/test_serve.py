@@ -121,7 +121,7 @@ class Client:
 def test_serve_bridges_generation_stats_and_the_latched_best_team(tmp_path):
     config = tmp_path / 'cfg.yaml'
     config.write_text(yaml.safe_dump({'population_size': 16, 'stage1': {'generations': 3},
-                                      'stage2': {'generations': 100000}}))
+                                      'stage2': {'generations': 10_000_000}}))  # until stopped
     server = Lines([str(INSPECT), 'serve', '--port', '0'])
     evolver = None
     try:

@@ -600,6 +600,35 @@ def load_gait_table(path=None):
         raise ValueError(f'gait table {path}: {exc}') from None
 
 
+def model_from_record(resolved, source='resolved'):
+    """(ArenaConfig, (table_a, table_b)) of a run's model record (the `resolved` section of an
+    evolve run's config.yaml: arena options, both gait tables with content and sha256);
+    ValueError naming the field. An option the record lacks (written before the option
+    existed) is off."""
+    try:
+        if not isinstance(resolved, dict) or not {'arena', 'gait_tables'} <= set(resolved):
+            raise ValueError('must be a mapping with arena and gait_tables')
+        arena = resolved['arena']
+        if not isinstance(arena, dict):
+            raise ValueError('arena must be a mapping of model options')
+        options = {name: option.off for name, option in OPTIONS.items()}
+        options.update(arena_options_from_dict({'preset': 'classic', **arena}, 'arena'))
+        tables = []
+        for robot in ROBOTS:
+            entry = resolved['gait_tables'].get(robot) if isinstance(
+                resolved['gait_tables'], dict) else None
+            if not isinstance(entry, dict) or 'table' not in entry:
+                raise ValueError(f'gait_tables.{robot} must hold the table')
+            table = GaitTable.from_dict(entry['table'], source=entry.get('source', ''))
+            if entry.get('sha256') and entry['sha256'] != table.sha256:
+                raise ValueError(f'gait_tables.{robot}: its content does not match its sha256 '
+                                 '(edited after the run started?)')
+            tables.append(table)
+        return ArenaConfig(**options), tuple(tables)
+    except ValueError as exc:
+        raise ValueError(f'{source}: {exc}') from None
+
+
 def robot_tables(table=None):
     """(table_a, table_b) from None (the default table for both), one GaitTable or name (the
     same for both), or a pair / {'a': ..., 'b': ...} of them."""

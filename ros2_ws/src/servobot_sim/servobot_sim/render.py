@@ -12,6 +12,7 @@ import sys
 from typing import Optional
 
 import numpy as np
+import yaml
 
 ROBOT_COLOURS = {'a': '#1f5fbf', 'b': '#c8371e'}
 BOX_COLOUR = '#8c6d3f'
@@ -253,15 +254,11 @@ def _check_options(args):
 def main(argv=None):
     args = build_parser().parse_args(sys.argv[1:] if argv is None else argv)
     try:
-        from servobot_sim import model
         from servobot_sim.team_io import load_team_yaml
 
         _check_options(args)
         team = load_team_yaml(args.team)
-        config = model.ArenaConfig(**model.arena_options(args.arena, '--arena'))
-        table = model.robot_tables((_table(args.gait_table, '--gait-table'),
-                                    _table(args.gait_table_b or args.gait_table,
-                                           '--gait-table-b')))
+        config, table, used = _model(args)
         png = args.png
         if png is None and args.gif is None:
             png = pathlib.Path(args.team).with_suffix('.png').name
@@ -273,8 +270,67 @@ def main(argv=None):
     for out in (png, args.gif):
         if out:
             print(f'wrote {out}')
+    print(f'model: {used}')
     print(f'fitness {track.fitness:.3f} steps {track.steps}')
+    if team.fitness is not None and not math.isclose(track.fitness, team.fitness,
+                                                     rel_tol=1e-6, abs_tol=5e-4):
+        print(f"render: warning: re-simulated fitness {track.fitness:.3f} differs from the "
+              f"file's {team.fitness:.3f}; model: {used}", file=sys.stderr)
     return 0
+
+
+def _model(args):
+    """(ArenaConfig, (table_a, table_b), description) to re-simulate the team on: the flags,
+    else the model recorded in the evolve run folder that holds the team file, else the
+    defaults."""
+    from servobot_sim import model
+    run = _run_model(args.team)
+    if args.arena is not None:
+        config = model.ArenaConfig(**model.arena_options(args.arena, '--arena'))
+        arena_label = f'--arena {args.arena}'
+    elif run is not None:
+        config = run[0]
+        preset = next((n for n, o in model.ARENA_PRESETS.items() if o == run[3]['arena']),
+                      'custom options')
+        arena_label = f'{preset} ({run[2]})'
+    else:
+        config = model.ArenaConfig(**model.arena_options('', '--arena'))
+        arena_label = f'{model.DEFAULT_ARENA} (default)'
+    tables, labels = [], []
+    b_flag = '--gait-table-b' if args.gait_table_b else '--gait-table'
+    for i, (flag, spec) in enumerate((('--gait-table', args.gait_table),
+                                      (b_flag, args.gait_table_b or args.gait_table))):
+        if spec:
+            tables.append(_table(spec, flag))
+            labels.append(f'{flag} {spec}')
+        elif run is not None:
+            tables.append(run[1][i])
+            name = str(run[3]['gait_tables'][model.ROBOTS[i]].get('name', ''))
+            labels.append(f'{pathlib.Path(name).name} ({run[2]})')
+        else:
+            tables.append(_table(None, flag))
+            labels.append(f'{model.DEFAULT_GAIT_TABLE} (default)')
+    return (config, model.robot_tables(tuple(tables)),
+            f'arena {arena_label}, gait tables A {labels[0]}, B {labels[1]}')
+
+
+def _run_model(team_path):
+    """(ArenaConfig, tables, config.yaml path, record) of the model an evolve run folder
+    records beside the team file (config.yaml's `resolved` section), or None."""
+    from servobot_sim import model
+    path = pathlib.Path(team_path).parent / 'config.yaml'
+    if not path.is_file():
+        return None
+    try:
+        data = yaml.safe_load(path.read_text())
+    except OSError as error:
+        raise ValueError(f'{path}: cannot read: {error.strerror or error}') from None
+    except yaml.YAMLError:
+        raise ValueError(f"{path}: not valid YAML (the run folder's config)") from None
+    if not isinstance(data, dict) or 'resolved' not in data:
+        return None
+    config, tables = model.model_from_record(data['resolved'], f'{path}: resolved')
+    return config, tables, path, data['resolved']
 
 
 def _table(spec, option):

@@ -306,6 +306,8 @@ class SimNode(Node):
             callback_group=ReentrantCallbackGroup(), feedback_pub_qos_profile=FEEDBACK)
         self._timer = None
         self._start_trial(team)
+        if team is not None:
+            self._check_recorded_fitness(team)
         self._timer = self.create_timer(self._tick_period(), self._tick,
                                         callback_group=self._live)
         s = self._settings
@@ -483,6 +485,22 @@ class SimNode(Node):
             return
         self.get_logger().info(f'running team (stage {team.stage}, generation '
                                f'{team.generation}, scheme {team.partner_scheme or "-"})')
+        self._check_recorded_fitness(team)
+
+    def _check_recorded_fitness(self, team):
+        """Warn when this node's model scores a team otherwise than its recorded fitness: it
+        was evolved on another arena or gait table, and will not do here what it did there."""
+        s = self._settings
+        if team.fitness is None or not math.isfinite(team.fitness) or s.config.execution_noise:
+            return   # with noise one trial is not the recorded mean over re-scoring trials
+        fitness = arena.run_trial(team.genes_a, team.genes_b, stage=team.stage,
+                                  config=s.config, table=s.tables).fitness
+        if not math.isclose(fitness, team.fitness, rel_tol=1e-6, abs_tol=5e-4):
+            model = self.get_parameter('arena').value or arena.DEFAULT_ARENA
+            self.get_logger().warning(
+                f"this team scores {fitness:.1f} on this node's model (arena {model!r}, "
+                f'gait_table {s.gait_table!r}) but records {team.fitness:.1f}: it was evolved '
+                "on another model; set the arena and gait_table parameters to the run's")
 
     def _on_team_qos(self, event):
         self.get_logger().warning(

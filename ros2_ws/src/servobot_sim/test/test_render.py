@@ -291,3 +291,54 @@ def test_cli_draws_a_team_with_named_tables_and_an_arena(tmp_path):
 def test_heading_of_the_nose_points_along_the_robot():
     xs, ys = render._nose((10.0, 5.0, math.pi / 2), 6.0)
     assert xs[0] == pytest.approx(xs[1]) and ys[1] > ys[0]
+
+
+def write_run_folder(folder, team, config, tables):
+    """An evolve run folder: the team file beside a config.yaml whose `resolved` section holds
+    the model it ran on (as pal_evolver writes it)."""
+    import yaml
+    folder.mkdir(parents=True, exist_ok=True)
+    resolved = {'arena': {name: getattr(config, name) for name in arena.OPTIONS},
+                'gait_tables': {r: {'name': 'ideal', 'source': t.source, 'sha256': t.sha256,
+                                    'table': t.to_dict()} for r, t in zip('ab', tables)}}
+    (folder / 'config.yaml').write_text(yaml.safe_dump({'seed': 1, 'resolved': resolved}))
+    team_io.save_team_yaml(team, folder / 'best_team.yaml')
+    return folder / 'best_team.yaml'
+
+
+def test_cli_renders_a_run_folders_team_on_the_model_it_evolved_on(tmp_path, capsys):
+    fitness = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL).fitness
+    default = arena.run_trial(TEAM.genes_a, TEAM.genes_b).fitness
+    assert abs(fitness - default) > 1.0          # the defaults would score it otherwise
+    team = write_run_folder(tmp_path / 'run', dataclasses.replace(TEAM, fitness=fitness),
+                            CLASSIC, (IDEAL, IDEAL))
+    assert render.main([str(team), '--png', str(tmp_path / 'o.png')]) == 0
+    out, err = capsys.readouterr()
+    assert f'fitness {fitness:.3f}' in out and 'warning' not in err, err
+    assert f'model: arena classic ({team.parent / "config.yaml"}), gait tables A ideal' in out
+    # an explicit flag wins, and a fitness other than the file's is said, with the model
+    assert render.main([str(team), '--png', str(tmp_path / 'o.png'), '--arena', 'paper']) == 0
+    out, err = capsys.readouterr()
+    rescored = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=arena.ArenaConfig(
+        **arena.preset_options('paper')), table=IDEAL).fitness
+    assert f'fitness {rescored:.3f}' in out
+    assert (f'render: warning: re-simulated fitness {rescored:.3f} differs from the '
+            f"file's {fitness:.3f}") in err and 'arena --arena paper' in err
+
+
+def test_cli_warns_when_a_loose_team_file_scores_otherwise(tmp_path, capsys):
+    team = tmp_path / 'best_team.yaml'
+    team_io.save_team_yaml(dataclasses.replace(TEAM, fitness=15385.0), team)
+    assert render.main([str(team), '--png', str(tmp_path / 'o.png')]) == 0
+    err = capsys.readouterr().err
+    assert "differs from the file's 15385.000" in err
+    assert f'arena {arena.DEFAULT_ARENA} (default)' in err
+
+
+def test_cli_refuses_a_run_folders_edited_model(tmp_path, capsys):
+    team = write_run_folder(tmp_path / 'run', TEAM, CLASSIC, (IDEAL, IDEAL))
+    text = (team.parent / 'config.yaml').read_text()
+    (team.parent / 'config.yaml').write_text(text.replace('sha256: ', 'sha256: 0', 1))
+    assert render.main([str(team), '--png', str(tmp_path / 'o.png')]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and 'config.yaml' in err[0] and 'sha256' in err[0], err

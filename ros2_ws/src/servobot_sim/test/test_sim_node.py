@@ -701,6 +701,30 @@ def test_team_file_at_start_in_a_namespace_and_clean_sigint(tmp_path):
     assert 'Traceback' not in text, text
 
 
+def test_a_team_that_scores_otherwise_on_this_model_is_named_in_a_warning(tmp_path):
+    from servobot_sim.batch import BatchEvaluator
+    genes = good_teams(1, seed=9)[0]
+    real = float(BatchEvaluator().evaluate_team(genes[0], genes[1])[0])
+    for recorded, warned in ((real, False), (real + 1000.0, True)):
+        path = tmp_path / f'team_{warned}.yaml'
+        team_io.save_team_yaml(team_io.TeamSpec(genes[0], genes[1], 2, fitness=recorded), path)
+        with tempfile.NamedTemporaryFile('w+', suffix='.log') as log:
+            proc = start_sim(log, '--team', str(path))
+            peer = None
+            try:
+                peer = Peer()
+                _wait_first_state(peer, proc, log)
+            finally:
+                if peer is not None:
+                    peer.close()
+                code = stop(proc)
+            text = _tail(log)
+        assert code == 0, text
+        assert ('it was evolved on another model' in text) == warned, text
+        if warned:
+            assert f'but records {recorded:.1f}' in text and f'scores {real:.1f}' in text
+
+
 def _wait_first_state(peer, proc, log):
     # the latched start pose says the sim is up (arena_state is volatile: its step 0 went by)
     peer.spin_until(lambda: proc.poll() is not None or 'robot_a/pose' in peer.last, STARTUP,
