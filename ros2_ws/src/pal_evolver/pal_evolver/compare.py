@@ -173,7 +173,12 @@ def main(argv=None):
     progress = None
     try:
         if args.ray:
-            results = run_ray(jobs, args.ray)
+            try:
+                results = run_ray(jobs, args.ray)
+            except KeyboardInterrupt:   # run_ray cancelled the tasks; Ray runs live in memory
+                print(f'{prog}: stopped; the Ray runs are dropped: run the same command to run '
+                      'them again', file=sys.stderr)
+                return cli.EXIT_STOPPED
         else:
             progress = MultiProgress(jobs, base['stage2.generations'] + 1,
                                      enabled=False if args.quiet else None)

@@ -209,3 +209,17 @@ def test_an_error_from_ray_init_names_the_address(grid, tmp_path, monkeypatch, c
     err = capsys.readouterr().err
     assert err == ('fidelity: error: --ray auto: ConnectionError: Could not find any running '
                    'Ray instance.\n')
+
+
+def test_ctrl_c_in_compare_on_ray_stops_without_a_traceback(grid, tmp_path, monkeypatch,
+                                                             capsys):
+    from pal_evolver import compare
+    out = tmp_path / 'compare'
+    fake = _fake(monkeypatch, out, order=list(range(4)), interrupt_after=1)
+    code = compare.main(['--schemes', 'pal,cca', '--seeds', '2', '--generations', '20',
+                         '--stage1-generations', '3', '--population', '6', '--output',
+                         str(out), '--quiet', '--ray', 'auto'])
+    err = capsys.readouterr().err
+    assert code == 130 and 'Traceback' not in err, err
+    assert 'stopped; the Ray runs are dropped' in err
+    assert sorted(fake.cancelled) == [1, 2, 3]

@@ -9,8 +9,9 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.expand_topic_name import expand_topic_name
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
-from servobot_inspect.errors import InspectError
+from servobot_inspect.errors import DefinitionError, InspectError
 from servobot_inspect.names import normalize_type
 
 
@@ -145,3 +146,65 @@ def resolve_topic(node, topic):
     except (ValueError, RuntimeError) as err:
         raise InspectError(f"'{topic}' is not a valid topic name: {err}".split(', at /')[0]) \
             from None
+
+
+class TopicFollower:
+    """Attaches to the wanted topics as their publishers appear (`record`, `serve`).
+
+    A subclass sets `verb` and `say` and implements `_attach(name, publishers)`, which adds to
+    `self._subscriptions` or raises InspectError / DefinitionError: a topic asked for by name
+    then sets `fatal`; one of --all is skipped, said once."""
+
+    verb = ''
+
+    def __init__(self, node, definitions, topics=None, exclude=None, include_hidden=False):
+        self.node = node
+        self.definitions = definitions
+        self.wanted = None if topics is None else set(topics)
+        self.exclude = exclude
+        self.include_hidden = include_hidden
+        self.fatal = None      # an explicitly requested topic cannot be followed
+        self._skipped = set()  # topics of --all that cannot be followed (said once)
+        self._subscriptions = {}
+
+    def say(self, text):
+        raise NotImplementedError
+
+    def _attach(self, name, publishers):
+        raise NotImplementedError
+
+    def _publishers(self, name):
+        return self.node.get_publishers_info_by_topic(name)
+
+    def _wants(self, name):
+        if name in self._subscriptions or name in self._skipped:
+            return False
+        if self.wanted is not None:
+            return name in self.wanted
+        if not self.include_hidden and topic_or_service_is_hidden(name):
+            return False
+        return not (self.exclude and self.exclude.search(name))
+
+    def discover(self):
+        for name, _ in self.node.get_topic_names_and_types():
+            if not self._wants(name):
+                continue
+            publishers = self._publishers(name)
+            if not publishers:
+                continue  # only subscribers so far: no type or QoS to match yet
+            try:
+                self._attach(name, publishers)
+            except (InspectError, DefinitionError) as err:
+                if self.wanted is not None:
+                    self.fatal = f'cannot {self.verb} {name}: {err}'
+                else:
+                    self.say(f'skipping {name}: {err}')
+                self._skipped.add(name)
+
+
+def single_type(publishers):
+    """The one type a topic's publishers share; InspectError if they disagree."""
+    types = sorted({p.topic_type for p in publishers})
+    if len(types) > 1:
+        raise InspectError(f'published with several types ({", ".join(types)})')
+    return types[0]

@@ -4,18 +4,19 @@ import sys
 import time
 
 from rclpy.executors import ExternalShutdownException
-from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
 from servobot_inspect.bag import BagError, BagWriter, Topic
 from servobot_inspect.graph import (
     InspectError,
+    TopicFollower,
     message_class,
     resolve_topic,
     ros_session,
+    single_type,
     subscription_qos,
     to_bag_qos,
 )
-from servobot_inspect.msgdefs import DefinitionError, DefinitionStore
+from servobot_inspect.msgdefs import DefinitionStore
 
 DISCOVERY_PERIOD = 0.25  # seconds between graph scans for new topics
 SUBSCRIPTION_DEPTH = 1000  # a slow disk must not drop messages in the middle layer
@@ -25,58 +26,29 @@ def _say(text):
     print(f'inspect record: {text}', file=sys.stderr, flush=True)
 
 
-class Recorder:
+class Recorder(TopicFollower):
     """Subscribes (raw CDR) to the wanted topics as their publishers appear."""
+
+    verb = 'record'
 
     def __init__(self, node, writer, definitions, topics=None, exclude=None,
                  include_hidden=False):
-        self.node = node
+        super().__init__(node, definitions, topics, exclude, include_hidden)
         self.writer = writer
-        self.definitions = definitions
-        self.wanted = None if topics is None else set(topics)
-        self.exclude = exclude
-        self.include_hidden = include_hidden
-        self.fatal = None      # an explicitly requested topic cannot be recorded
-        self._skipped = set()  # topics of --all that cannot be recorded (said once)
-        self._subscriptions = {}
         self.discover()
         node.create_timer(DISCOVERY_PERIOD, self.discover)
 
-    def _wants(self, name):
-        if name in self._subscriptions or name in self._skipped:
-            return False
-        if self.wanted is not None:
-            return name in self.wanted
-        if not self.include_hidden and topic_or_service_is_hidden(name):
-            return False
-        return not (self.exclude and self.exclude.search(name))
+    def say(self, text):
+        _say(text)
 
-    def discover(self):
-        for name, _ in self.node.get_topic_names_and_types():
-            if not self._wants(name):
-                continue
-            publishers = self.node.get_publishers_info_by_topic(name)
-            if not publishers:
-                continue  # only subscribers so far: nothing to record, no QoS to match yet
-            try:
-                self._subscribe(name, publishers)
-            except (InspectError, DefinitionError) as err:
-                if self.wanted is not None:
-                    self.fatal = f'cannot record {name}: {err}'
-                else:
-                    _say(f'skipping {name}: {err}')
-                self._skipped.add(name)
-
-    def _subscribe(self, name, publishers):
-        types = sorted({p.topic_type for p in publishers})
-        if len(types) > 1:
-            raise InspectError(f'published with several types ({", ".join(types)})')
-        definition = self.definitions.get(types[0])
+    def _attach(self, name, publishers):
+        msgtype = single_type(publishers)
+        definition = self.definitions.get(msgtype)
         graph_hash = str(publishers[0].topic_type_hash)
         if graph_hash.startswith('RIHS01_') and graph_hash != definition.rihs01:
             _say(f'warning: {name}: the type hash of the embedded definition '
                  f'({definition.rihs01}) differs from that of the publisher ({graph_hash})')
-        msg_class = message_class(types[0])
+        msg_class = message_class(msgtype)
         self.writer.add_topic(Topic(name, definition, [to_bag_qos(p.qos_profile)
                                                        for p in publishers]))
         write = self.writer.write
@@ -87,7 +59,7 @@ class Recorder:
         qos = subscription_qos(publishers, depth=SUBSCRIPTION_DEPTH)
         self._subscriptions[name] = self.node.create_subscription(
             msg_class, name, received, qos, raw=True)
-        _say(f'recording {name} [{types[0]}]')
+        _say(f'recording {name} [{msgtype}]')
 
 
 def run_record(args, ros_args):

@@ -19,16 +19,17 @@ import time
 
 from rclpy.executors import ExternalShutdownException
 from rclpy.qos import DurabilityPolicy
-from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 
 from servobot_inspect.graph import (
     InspectError,
+    TopicFollower,
     message_class,
     resolve_topic,
     ros_session,
+    single_type,
     subscription_qos,
 )
-from servobot_inspect.msgdefs import DefinitionError, DefinitionStore
+from servobot_inspect.msgdefs import DefinitionStore
 
 DISCOVERY_PERIOD = 0.5   # seconds between graph scans for new topics
 SUBSCRIPTION_DEPTH = 100
@@ -55,58 +56,32 @@ def is_loopback(host):
     return ipaddress.ip_address(host).is_loopback
 
 
-class Bridge:
+class Bridge(TopicFollower):
     """ROS topics -> Foxglove channels; latched last values replayed to late subscribers."""
+
+    verb = 'serve'
 
     def __init__(self, node, foxglove, definitions, topics=None, exclude=None,
                  include_hidden=False):
-        self.node = node
+        super().__init__(node, definitions, topics, exclude, include_hidden)
         self.foxglove = foxglove
-        self.definitions = definitions
-        self.wanted = None if topics is None else set(topics)
-        self.exclude = exclude
-        self.include_hidden = include_hidden
-        self.fatal = None
         self.channels = {}     # topic -> foxglove Channel
         self.latched = {}      # topic -> list of (log_time, bytes), newest last
         self.keep = {}         # topic -> how many latched messages to keep
         self.by_id = {}        # channel id -> topic
-        self._skipped = set()
-        self._subscriptions = {}
         self._lock = threading.Lock()
 
-    def _wants(self, name):
-        if name in self._subscriptions or name in self._skipped:
-            return False
-        if self.wanted is not None:
-            return name in self.wanted
-        if not self.include_hidden and topic_or_service_is_hidden(name):
-            return False
-        return not (self.exclude and self.exclude.search(name))
+    def say(self, text):
+        _say(text)
 
-    def discover(self):
-        for name, _ in self.node.get_topic_names_and_types():
-            if not self._wants(name):
-                continue
-            publishers = [p for p in self.node.get_publishers_info_by_topic(name)
-                          if p.node_name != self.node.get_name()]
-            if not publishers:
-                continue
-            try:
-                self._bridge(name, publishers)
-            except (InspectError, DefinitionError) as err:
-                if self.wanted is not None:
-                    self.fatal = f'cannot serve {name}: {err}'
-                else:
-                    _say(f'skipping {name}: {err}')
-                self._skipped.add(name)
+    def _publishers(self, name):
+        return [p for p in self.node.get_publishers_info_by_topic(name)
+                if p.node_name != self.node.get_name()]
 
-    def _bridge(self, name, publishers):
-        types = sorted({p.topic_type for p in publishers})
-        if len(types) > 1:
-            raise InspectError(f'published with several types ({", ".join(types)})')
-        definition = self.definitions.get(types[0])
-        msg_class = message_class(types[0])
+    def _attach(self, name, publishers):
+        msgtype = single_type(publishers)
+        definition = self.definitions.get(msgtype)
+        msg_class = message_class(msgtype)
         fox = self.foxglove
         schema = fox.Schema(name=definition.msgtype, encoding=definition.encoding,
                             data=definition.text.encode())
@@ -133,7 +108,7 @@ class Bridge:
 
         self._subscriptions[name] = self.node.create_subscription(
             msg_class, name, received, qos, raw=True)
-        _say(f'serving {name} [{types[0]}]{" (latched)" if latched else ""}')
+        _say(f'serving {name} [{msgtype}]{" (latched)" if latched else ""}')
 
     # --- foxglove.ServerListener
     def on_subscribe(self, client, channel):
