@@ -1,4 +1,5 @@
 """The thin rclpy layer shared by the verbs: graph queries, type import, QoS adaptation."""
+import abc
 import contextlib
 import importlib
 import os
@@ -148,17 +149,19 @@ def resolve_topic(node, topic):
             from None
 
 
-class TopicFollower:
+class TopicFollower(abc.ABC):
     """Attaches to the wanted topics as their publishers appear (`record`, `serve`).
 
-    A subclass sets `verb` and `say` and implements `_attach(name, publishers)`, which adds to
+    A subclass names its `verb` and implements `_attach(name, publishers)`, which adds to
     `self._subscriptions` or raises InspectError / DefinitionError: a topic asked for by name
-    then sets `fatal`; one of --all is skipped, said once."""
+    then sets `fatal`; one of --all is skipped, and `say` tells it once."""
 
     verb = ''
 
-    def __init__(self, node, definitions, topics=None, exclude=None, include_hidden=False):
+    def __init__(self, node, definitions, say, topics=None, exclude=None,
+                 include_hidden=False):
         self.node = node
+        self.say = say
         self.definitions = definitions
         self.wanted = None if topics is None else set(topics)
         self.exclude = exclude
@@ -167,11 +170,9 @@ class TopicFollower:
         self._skipped = set()  # topics of --all that cannot be followed (said once)
         self._subscriptions = {}
 
-    def say(self, text):
-        raise NotImplementedError
-
+    @abc.abstractmethod
     def _attach(self, name, publishers):
-        raise NotImplementedError
+        """Subscribe to the topic `name` of these publishers."""
 
     def _publishers(self, name):
         return self.node.get_publishers_info_by_topic(name)

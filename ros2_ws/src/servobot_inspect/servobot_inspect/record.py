@@ -33,13 +33,10 @@ class Recorder(TopicFollower):
 
     def __init__(self, node, writer, definitions, topics=None, exclude=None,
                  include_hidden=False):
-        super().__init__(node, definitions, topics, exclude, include_hidden)
+        super().__init__(node, definitions, _say, topics, exclude, include_hidden)
         self.writer = writer
         self.discover()
         node.create_timer(DISCOVERY_PERIOD, self.discover)
-
-    def say(self, text):
-        _say(text)
 
     def _attach(self, name, publishers):
         msgtype = single_type(publishers)

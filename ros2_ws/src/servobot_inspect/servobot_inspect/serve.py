@@ -63,16 +63,13 @@ class Bridge(TopicFollower):
 
     def __init__(self, node, foxglove, definitions, topics=None, exclude=None,
                  include_hidden=False):
-        super().__init__(node, definitions, topics, exclude, include_hidden)
+        super().__init__(node, definitions, _say, topics, exclude, include_hidden)
         self.foxglove = foxglove
         self.channels = {}     # topic -> foxglove Channel
         self.latched = {}      # topic -> list of (log_time, bytes), newest last
         self.keep = {}         # topic -> how many latched messages to keep
         self.by_id = {}        # channel id -> topic
         self._lock = threading.Lock()
-
-    def say(self, text):
-        _say(text)
 
     def _publishers(self, name):
         return [p for p in self.node.get_publishers_info_by_topic(name)
