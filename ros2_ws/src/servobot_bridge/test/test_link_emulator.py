@@ -205,6 +205,10 @@ def test_stop_sends_a_stand_still_frame(emulator, table):
     while emulator.frames[-1].servos != swing and time.monotonic() < deadline:
         time.sleep(0.002)
     link.stop()
+    # stop() has written the frame; the emulated Stamp's thread may not have read it yet
+    deadline = time.monotonic() + 5.0
+    while emulator.frames[-1].servos != table.stand_still and time.monotonic() < deadline:
+        time.sleep(0.002)
     n = len(emulator.frames)
     servos = servos_of(emulator)
     assert servos[-1] == table.stand_still

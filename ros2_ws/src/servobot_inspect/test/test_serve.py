@@ -132,6 +132,9 @@ def test_serve_bridges_generation_stats_and_the_latched_best_team(tmp_path):
         client = Client(uri)
         try:
             client.read(lambda: client.info is not None)
+            # the SDK advertises a channel a moment before it takes subscriptions to it (a
+            # subscribe in between is "unknown channel"): wait until the bridge is done
+            server.wait_for(r'serving /generation_stats ')
             client.subscribe('/generation_stats')
             channel = client.channels['/generation_stats']
             assert channel['encoding'] == 'cdr' and channel['schemaEncoding'] == 'ros2msg'
@@ -140,8 +143,10 @@ def test_serve_bridges_generation_stats_and_the_latched_best_team(tmp_path):
             try:
                 client.read(lambda: len(client.messages.get('/generation_stats', [])) >= 5, 180)
             except AssertionError as error:   # say whether the evolver died, and why
-                raise AssertionError(f'{error}; evolver exit {evolver.popen.poll()}: '
-                                     + '\n'.join(evolver.lines[-20:])) from None
+                raise AssertionError(
+                    f'{error}; got {len(client.messages.get("/generation_stats", []))}; '
+                    f'evolver exit {evolver.popen.poll()}: ' + '\n'.join(evolver.lines[-20:])
+                    + '\nserver: ' + '\n'.join(server.lines[-30:])) from None
             stats = [m for _, m in client.messages['/generation_stats']]
             keys = [(m.stage, m.generation) for m in stats]
             assert keys == sorted(keys) and len(set(keys)) == len(keys)

@@ -476,7 +476,9 @@ def test_resent_gait_commands_keep_walking_and_their_log_lines_are_throttled(sim
             sim.spin_for(1.0)                  # 7 gait cycles' time after the last resend
         finally:
             assert all(r.successful for r in sim.set(rate=200.0))
-    assert walked >= 5, f'{walked} steps: the resends kept it walking'
+    # resent every 50 ms, a cycle that restarted would never end: any steps at all show the
+    # resends kept their place (about 8 on an idle machine; fewer when the host is loaded)
+    assert walked >= 2, f'{walked} steps: the resends kept it walking'
     assert walked + 1 <= sim.states[-1].step <= walked + 2, 'the last command still ends'
     bad = _tail(sim.log, 10 ** 7).count('robot_b/gait_command turn = 41 is out of range') - before
     assert bad == 1, f'{bad} log lines for 24 identical bad commands: throttle them'
@@ -709,10 +711,11 @@ def test_a_team_that_scores_otherwise_on_this_model_is_named_in_a_warning(tmp_pa
         path = tmp_path / f'team_{warned}.yaml'
         team_io.save_team_yaml(team_io.TeamSpec(genes[0], genes[1], 2, fitness=recorded), path)
         with tempfile.NamedTemporaryFile('w+', suffix='.log') as log:
-            proc = start_sim(log, '--team', str(path))
+            # its own namespace: the module's sim publishes robot_a/pose in the default one
+            proc = start_sim(log, '--team', str(path), '--ros-args', '-r', '__ns:=/third')
             peer = None
             try:
-                peer = Peer()
+                peer = Peer(namespace='/third')
                 _wait_first_state(peer, proc, log)
             finally:
                 if peer is not None:
