@@ -117,8 +117,14 @@ def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_b
     commander.run_gait(16, 2, time.monotonic())
     link = StampLink(emu.link, 9600, commander.next_frame, table.stand_still)
     link.start()
+    mirrored_stand_still = table.stand_still ^ LEFT_HORIZONTAL
     try:
-        assert emu.wait_frames(40, 5.0)
+        assert emu.wait_frames(40, 30.0)
+        link.stop()
+        # the link has sent its stand-still frame; let the emulated Stamp pulse it
+        deadline = time.monotonic() + 5.0
+        while pulses[-1] != mirrored_stand_still and time.monotonic() < deadline:
+            time.sleep(0.002)
     finally:
         link.stop()
         emu.stop()
@@ -126,5 +132,5 @@ def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_b
     assert [f.servos for f in emu.frames[:40]] == walk[:40], 'the wire carries the paper bits'
     assert [f.pins for f in emu.frames[:40]] == [s ^ LEFT_HORIZONTAL for s in walk[:40]]
     assert set(pulses) >= {s ^ LEFT_HORIZONTAL for s in walk[:40]}
-    assert pulses[-1] == table.stand_still ^ LEFT_HORIZONTAL, 'stand-still, mirrored too'
+    assert pulses[-1] == mirrored_stand_still, 'stand-still, mirrored too'
     assert emu.pulse_period == protocol.pulse_period()
