@@ -103,6 +103,14 @@ class TeamGraph:
             time.sleep(0.02)
         assert predicate(), f'timed out after {timeout} s waiting for {what}'
 
+    def wait_for_bridges(self, timeout=60.0):
+        """Until both bridges' start services are in the graph: deploy refuses a goal while a
+        bridge is not up (it waits 2 s), and a loaded machine starts them slower than that."""
+        def up():
+            names = {name for name, _ in self.node.get_service_names_and_types()}
+            return {'/robot_a/start', '/robot_b/start'} <= names
+        self.wait(up, timeout, 'both bridges up')
+
     def send(self, goal_msg, feedback=None, lab=False, timeout=60.0):
         client = self.lab_action if lab else self.action
         self.wait(client.server_is_ready, timeout, f'{client._action_name} server')

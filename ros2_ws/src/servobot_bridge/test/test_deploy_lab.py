@@ -52,6 +52,7 @@ def lab(tmp_path_factory):
     graph.place = graph.node.create_client(PlaceLab, 'lab/place')
     graph.log = lambda: (folder / 'launch.log').read_text()
     try:
+        graph.wait_for_bridges()
         yield graph
     finally:
         graph.close()

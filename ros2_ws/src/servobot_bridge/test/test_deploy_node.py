@@ -47,6 +47,7 @@ class Rig:
             f'link_timeout:={LINK_TIMEOUT}', '-p', 'placement_timeout:=60.0']
         self.start('deploy', self.deploy_command)
         self.graph = TeamGraph('deploy_test', tracker='tracker')
+        self.graph.wait_for_bridges()
 
     def start(self, name, command):
         log = open(os.path.join(self.folder, f'{name}.log'), 'w')
