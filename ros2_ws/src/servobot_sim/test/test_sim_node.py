@@ -711,11 +711,13 @@ def test_a_team_that_scores_otherwise_on_this_model_is_named_in_a_warning(tmp_pa
         path = tmp_path / f'team_{warned}.yaml'
         team_io.save_team_yaml(team_io.TeamSpec(genes[0], genes[1], 2, fitness=recorded), path)
         with tempfile.NamedTemporaryFile('w+', suffix='.log') as log:
-            # its own namespace: the module's sim publishes robot_a/pose in the default one
-            proc = start_sim(log, '--team', str(path), '--ros-args', '-r', '__ns:=/third')
+            # a namespace of its own each time: the module's sim publishes robot_a/pose in the
+            # default one, and a stopping sim's latched pose must not count as this one's
+            namespace = f'/warn_{int(warned)}'
+            proc = start_sim(log, '--team', str(path), '--ros-args', '-r', f'__ns:={namespace}')
             peer = None
             try:
-                peer = Peer(namespace='/third')
+                peer = Peer(namespace=namespace)
                 _wait_first_state(peer, proc, log)
             finally:
                 if peer is not None:
