@@ -43,6 +43,7 @@ from launchfile import LaunchError  # noqa: E402
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 INSTALL = ROOT / 'ros2_ws' / 'install'
 STARTUP = 90.0     # s for the nodes of one file to appear on a loaded 2-core machine
+LIST_RETRY = 5.0   # s before list_parameters is asked again
 SETTLE = 1.5       # s the graph of a node must stay unchanged to be read
 IGNORED_TOPICS = {'/rosout', '/parameter_events'}
 RVIZ_TYPES = {
@@ -181,6 +182,7 @@ def resolve(name, namespace, node_name):
 
 class Graph:
     """A hidden rclpy node that reads the graph of this process's domain."""
+    made = 0
 
     def __init__(self):
         import rclpy
@@ -188,7 +190,9 @@ class Graph:
         self.rclpy = rclpy
         self.context = rclpy.Context()
         rclpy.init(args=[], context=self.context)
-        self.node = rclpy.create_node(f'_check_launch_{os.getpid()}', context=self.context,
+        Graph.made += 1
+        self.node = rclpy.create_node(f'_check_launch_{os.getpid()}_{Graph.made}',
+                                      context=self.context,
                                       enable_rosout=False, start_parameter_services=False)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)
@@ -216,10 +220,23 @@ class Graph:
         return keep(pubs), keep(subs)
 
     def parameters(self, fqn, timeout=60.0):   # a loaded machine is slow to answer
+        """The names of a node's parameters, or None if it does not answer in `timeout`."""
+        deadline = time.monotonic() + timeout
+        names = self._list_parameters(fqn, min(deadline, time.monotonic() + LIST_RETRY))
+        while names is None and time.monotonic() < deadline:
+            # Seen on Fast DDS when a node of the file died at start: this participant's new
+            # endpoints never matched the node's, while a new participant's did at once.
+            fresh = Graph()
+            try:
+                names = fresh._list_parameters(fqn, min(deadline, time.monotonic() + LIST_RETRY))
+            finally:
+                fresh.close()
+        return names
+
+    def _list_parameters(self, fqn, deadline):
         from rcl_interfaces.srv import ListParameters
         client = self.node.create_client(ListParameters, f'{fqn}/list_parameters')
         try:
-            deadline = time.monotonic() + timeout
             while not client.service_is_ready() and time.monotonic() < deadline:
                 self.executor.spin_once(timeout_sec=0.05)
             if not client.service_is_ready():

@@ -38,6 +38,7 @@ from . import protocol
 from .commands import Frame
 
 READY_TIMEOUT = 0.25   # s without a READY before the link counts as 'stamp_silent'
+FINAL_TRIES = 3        # stand-still frames tried on stop() before giving up
 READY_MARGIN = 0.008   # s: a READY older than LISTEN_MS minus this (and the latency) waits
 POLL = 0.01            # s: longest blocking read, so stop() is seen promptly
 SPIN = 0.001           # s before a deadline spent polling the clock instead of sleeping
@@ -383,16 +384,17 @@ class StampLink:
             self._error(f'no ACK of frame seq {seq} in the status: sending again')
 
     def _final_stand_still(self):
-        """Ctrl-C: leave the robot standing. A few tries within ~0.3 s, then give up."""
-        end = self.clock() + 0.3
-        ready_t = self._take_ready(0.1)   # settles the frame in flight, if any
+        """Ctrl-C: leave the robot standing. A few tries, each waiting as long as a READY may
+        take before the Stamp counts as silent; then give up, well within stop()'s join."""
+        end = self.clock() + FINAL_TRIES * (READY_TIMEOUT + self.period)
+        ready_t = self._take_ready(READY_TIMEOUT)   # settles the frame in flight, if any
         # a fresh seq: the Stamp may yet report the frame in flight as executed
         seq = self._seq if self._pending is None else (self._pending[1] + 1) % protocol.SEQ_MODULO
         self._pending = (Frame(self.stand_still, 0, 0, 'shutdown'), seq, self.clock())
         while ready_t is not None and self.clock() < end:
             self._sleep_until(ready_t + protocol.LISTEN_DELAY_S)
             self._send(self.clock())
-            ready_t = self._take_ready(0.1)
+            ready_t = self._take_ready(READY_TIMEOUT)
             if self._pending is None:
                 self.final_stand_still_sent = True
                 return
