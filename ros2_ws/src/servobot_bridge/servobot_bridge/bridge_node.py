@@ -535,12 +535,13 @@ def main(args=None):
                                      servo_config=servo).start()
             options.port = emulator.slave_path
         node = StampBridge(options)
-    except (ValueError, ParameterException) as exc:
-        print(f'stamp_bridge: {exc}', file=sys.stderr)
+    except (ValueError, ParameterException, KeyboardInterrupt) as exc:
+        if not isinstance(exc, KeyboardInterrupt):   # Ctrl-C before the node was up: quiet
+            print(f'stamp_bridge: {exc}', file=sys.stderr)
         if emulator is not None:
             emulator.stop()
         rclpy.try_shutdown()
-        return 2
+        return 0 if isinstance(exc, KeyboardInterrupt) else 2
     if emulator is not None:
         node.get_logger().info(f'dry run: emulated Stamp on {emulator.slave_path}')
     try:

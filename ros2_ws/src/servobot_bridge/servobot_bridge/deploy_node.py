@@ -607,6 +607,9 @@ def main(args=None):
         print(f'deploy: {" ".join(str(exc).split())}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    except KeyboardInterrupt:   # Ctrl-C before the node was up: as quiet as one after
+        rclpy.try_shutdown()
+        return 0
     stop = threading.Event()
     for signum in (signal.SIGINT, signal.SIGTERM):
         signal.signal(signum, lambda *_: stop.set())

@@ -166,8 +166,8 @@ class VirtualLab(Node):
                                      lambda msg, n=name: self._on_gait_cycle(n, msg),
                                      QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
                                                 durability=DurabilityPolicy.VOLATILE))
-        self.create_timer(1.0 / rate, self._publish_poses)
-        self.create_timer(1.0, self._publish_diagnostics)
+        self.create_timer(1.0 / rate, quiet_after_shutdown(self._publish_poses))
+        self.create_timer(1.0, quiet_after_shutdown(self._publish_diagnostics))
         for link in self.links.values():
             link.emulator.start()
         log = self.get_logger()
@@ -353,6 +353,18 @@ class VirtualLab(Node):
         super().destroy_node()
 
 
+def quiet_after_shutdown(callback):
+    """A timer callback that Ctrl-C may catch mid-publish: once rclpy's signal handler has
+    shut the context down, its error would only print as "exception never retrieved"."""
+    def run():
+        try:
+            callback()
+        except Exception:   # noqa: BLE001 - re-raised unless the context is gone
+            if rclpy.ok():
+                raise
+    return run
+
+
 def placement_from_request(request):
     """Lab.place keywords (arena units) from a PlaceLab request (metres); ValueError names the
     request's field."""
@@ -435,6 +447,9 @@ def main(args=None):
         print(f'virtual_lab: {" ".join(str(exc).split())}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    except KeyboardInterrupt:   # Ctrl-C before the node was up: as quiet as one after
+        rclpy.try_shutdown()
+        return 0
     executor = MultiThreadedExecutor(num_threads=3)
     executor.add_node(node)
     try:

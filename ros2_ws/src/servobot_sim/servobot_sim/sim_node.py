@@ -737,6 +737,9 @@ def main(args=None):
         print(f'sim: {" ".join(str(error).split())}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2
+    except KeyboardInterrupt:   # Ctrl-C before the node was up: as quiet as one after
+        rclpy.try_shutdown()
+        return 0
     try:
         executor = MultiThreadedExecutor(num_threads=2)
         executor.add_node(node)
