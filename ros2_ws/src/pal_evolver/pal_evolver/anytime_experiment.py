@@ -64,7 +64,7 @@ def parser():
         'robots, the reality gap and the robot trials each spent.')
     cli.add_config_flags(p)
     p.add_argument('--runs', type=int, default=DEFAULT_RUNS,
-                   help=f'runs per condition, 1..1000 (default {DEFAULT_RUNS})')
+                   help=f'runs per condition, 1..{runner.RUNS_MAX} (default {DEFAULT_RUNS})')
     p.add_argument('--conditions', default=None,
                    help=f'comma-separated, of {", ".join(CONDITIONS)} (default '
                    f'{",".join(DEFAULT_CONDITIONS)}; default only when the default table is not '
@@ -85,8 +85,8 @@ def parser():
 
 
 def check_options(args):
-    if not 1 <= args.runs <= 1000:
-        raise ValueError(f'--runs = {args.runs} is out of range 1..1000')
+    if not 1 <= args.runs <= runner.RUNS_MAX:
+        raise ValueError(f'--runs = {args.runs} is out of range 1..{runner.RUNS_MAX}')
     if not 1 <= args.deploy_trials <= 100:
         raise ValueError(f'--deploy-trials = {args.deploy_trials} is out of range 1..100')
     if args.robot_seed < 2 or args.robot_seed + 2 * args.runs > 2 ** 62:

@@ -123,9 +123,16 @@ def main(argv=None):
             raise ValueError(f'--scheme: compare runs every scheme in --schemes; give '
                              f'--schemes {args.scheme} instead')
         schemes = [s.strip() for s in args.schemes.split(',') if s.strip()]
-        for s in schemes:
+        if not schemes:
+            raise ValueError(f'--schemes = {args.schemes!r} names no scheme; give some of '
+                             f'{", ".join(SCHEMES)}')
+        for i, s in enumerate(schemes):
             if s not in SCHEMES:
                 raise ValueError(f'--schemes: {s!r} is not one of {", ".join(SCHEMES)}')
+            if s in schemes[:i]:   # its runs would share folders and count twice
+                raise ValueError(f'--schemes: {s!r} is given twice')
+        if args.jobs is not None and args.jobs < 1:
+            raise ValueError(f'--jobs = {args.jobs} is out of range 1..')
         if not 1 <= args.seeds <= 10000:
             raise ValueError(f'--seeds = {args.seeds} is out of range 1..10000')
         specs = [a.strip() for a in (args.arena or '').split(',') if a.strip()]

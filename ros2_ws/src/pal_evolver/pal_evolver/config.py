@@ -258,7 +258,7 @@ def load(path=None, overrides=None):
     config = default_config()
     if path is not None:
         try:
-            with open(path) as f:
+            with open(path, 'rb') as f:   # bytes: bad UTF-8 is then a YAML error
                 data = yaml.safe_load(f)
         except OSError as exc:
             raise ValueError(f'config file {path}: {exc.strerror}') from None

@@ -213,6 +213,94 @@ def team_genes(team):
                  for r in ('robot_a', 'robot_b'))
 
 
+def _is_int(x):
+    return isinstance(x, int) and not isinstance(x, bool)
+
+
+def _is_number(x):
+    return isinstance(x, (int, float)) and not isinstance(x, bool)
+
+
+def _check_checkpoint(meta, arrays, config):
+    """ValueError naming the field unless a checkpoint's state fits its (validated) config:
+    a hand-edited value must not surface later as a traceback or a silently different run."""
+    from servobot_sim.team_io import team_from_dict
+    stage = meta['stage']
+    if not _is_int(stage) or stage not in (STAGE_APPROACH, STAGE_TEAM):
+        raise ValueError(f'stage = {stage!r} must be {STAGE_APPROACH} or {STAGE_TEAM}')
+    last = config['stage1.generations' if stage == STAGE_APPROACH else 'stage2.generations']
+    top = last + 1 if stage == STAGE_TEAM else last
+    generation, finished = meta['generation'], meta['finished']
+    if not _is_int(generation) or not 0 <= generation <= top:
+        raise ValueError(f'generation = {generation!r} must be an integer in 0..{top}')
+    if not isinstance(finished, bool) or finished != (generation > last):
+        raise ValueError(f'finished = {finished!r} must be {generation > last} at stage '
+                         f'{stage}, generation {generation}')
+    for name in ('trials', 'csv_offset', 'timing_offset'):
+        if not _is_int(meta[name]) or meta[name] < 0:
+            raise ValueError(f'{name} = {meta[name]!r} must be an integer >= 0')
+    for name in ('wall_time', 'best_a', 'best_b'):
+        if not _is_number(meta[name]) or not math.isfinite(meta[name]):
+            raise ValueError(f'{name} = {meta[name]!r} must be a finite number')
+    for name in ('best_team', 'elite_team'):
+        team = meta.get(name)
+        if team is None:
+            continue
+        try:
+            if not isinstance(team, dict):
+                raise ValueError(f'must be a mapping, got {type(team).__name__}')
+            for robot in ('robot_a', 'robot_b'):
+                entry = team.get(robot)
+                if not isinstance(entry, dict) or not _is_int(entry.get('id')) \
+                        or not _is_number(entry.get('fitness')):
+                    raise ValueError(f'{robot} must be a mapping with an integer id and a '
+                                     'fitness')
+            if not _is_number(team.get('fitness')):
+                raise ValueError(f'fitness = {team.get("fitness")!r} must be a number')
+            team_from_dict({key: ({c: value[c] for c in ('approach_cycle', 'push_cycle')
+                                   if c in value} if key.startswith('robot_') else value)
+                            for key, value in team.items()})
+        except ValueError as exc:
+            raise ValueError(f'{name}: {exc}') from None
+    if meta['last'] is not None and not isinstance(meta['last'], dict):
+        raise ValueError(f'last = {meta["last"]!r} must be a mapping')
+    k = config['population_size']
+    single = config['scheme'] == 'single' and stage == STAGE_TEAM
+    shapes = {'bits': (k, 2 * cga.CHROMOSOME_BITS)} if single else \
+        {'bits_a': (k, cga.CHROMOSOME_BITS), 'bits_b': (k, cga.CHROMOSOME_BITS)}
+    for name in ('bits_a', 'bits_b', 'bits'):
+        value = arrays.get(name)
+        if name not in shapes:
+            if value is not None:
+                raise ValueError(f'{name} must not be there at stage {stage} of scheme '
+                                 f'{config["scheme"]}')
+            continue
+        if value is None:
+            raise ValueError(f'no {name} in it')
+        if value.dtype != np.uint8 or value.shape != shapes[name] or np.any(value > 1):
+            raise ValueError(f'{name} must be uint8 bits 0 or 1 of shape {shapes[name]} '
+                             f'(population_size = {k}), got {value.dtype} {value.shape}')
+    scheme = {name[len('scheme_'):]: value for name, value in arrays.items()
+              if name.startswith('scheme_')}
+    prefixes = {name.rsplit('_', 1)[0] for name in scheme}
+    for prefix in prefixes:
+        for name, shape in ((f'{prefix}_a', (2, 9, 2)), (f'{prefix}_b', (2, 9, 2)),
+                            (f'{prefix}_index', (2,))):
+            value = scheme.get(name)
+            if value is None:
+                raise ValueError(f'no scheme_{name} beside scheme_{prefix}_*')
+            if value.shape != shape or value.dtype.kind not in 'iu':
+                raise ValueError(f'scheme_{name} must be integers of shape {shape}, got '
+                                 f'{value.dtype} {value.shape}')
+        genes = np.concatenate([scheme[f'{prefix}_a'], scheme[f'{prefix}_b']])
+        if genes.min() < 0 or genes.max() > 31:
+            raise ValueError(f'scheme_{prefix}_a/b genes must be in 0..31')
+        index = scheme[f'{prefix}_index']
+        if index.min() < -1 or index.max() >= k:
+            raise ValueError(f'scheme_{prefix}_index = {index.tolist()} must be in '
+                             f'-1..{k - 1}')
+
+
 class Evolution:
     """A run of both stages. `run()` evaluates generations until done or `stop` is set.
 
@@ -556,6 +644,9 @@ class Evolution:
                                'csv_offset', 'timing_offset') if k not in meta]
         if missing:
             raise RunError(f'{path} is not a readable checkpoint (no {missing[0]} in it)')
+        if not isinstance(meta['config'], dict):
+            raise RunError(f'{path} is not a readable checkpoint (config must be a mapping, '
+                           f'got {type(meta["config"]).__name__})')
         try:
             # a checkpoint from before tables had names and the arena options: as it ran
             config = config_mod.upgrade(meta['config'], f'{path}')
@@ -567,9 +658,19 @@ class Evolution:
         except ValueError as exc:
             raise RunError(f'--resume {output}: {exc}') from None
         try:
+            _check_checkpoint(meta, arrays, config)
+        except ValueError as exc:
+            raise RunError(f'{path} is not a readable checkpoint ({exc}); it may have been '
+                           'edited: start the run again with another --output') from None
+        try:
             run = cls(config, evaluator, output, on_generation, resolved, robots)
         except ValueError as exc:
             raise RunError(f'--resume {output}: {exc}') from None
+        try:
+            run.rng.bit_generator.state = meta['rng']
+        except (TypeError, ValueError, KeyError) as exc:
+            raise RunError(f'{path} is not a readable checkpoint (rng: {exc}); it may have '
+                           'been edited: start the run again with another --output') from None
         run.stage, run.generation = meta['stage'], meta['generation']
         run.finished, run.trials, run.wall_time = meta['finished'], meta['trials'], \
             meta['wall_time']
@@ -577,7 +678,6 @@ class Evolution:
             meta['best_team']
         run.elite_team = meta.get('elite_team')
         run.last = meta['last']
-        run.rng.bit_generator.state = meta['rng']
         run.bits_a, run.bits_b, run.bits = (arrays.get(n) for n in ('bits_a', 'bits_b', 'bits'))
         run.scheme.restore({name[len('scheme_'):]: value for name, value in arrays.items()
                             if name.startswith('scheme_')})

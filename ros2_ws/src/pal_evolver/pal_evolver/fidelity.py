@@ -37,12 +37,11 @@ from pal_evolver import behaviour, cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, fitness_at, resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_fidelity
-from pal_evolver.runner import MultiProgress, ray_missing, run_local, run_ray
+from pal_evolver.runner import RUNS_MAX, MultiProgress, ray_missing, run_local, run_ray
 
 GRID_KEYS = ('description', 'runs', 'config', 'bench_cell', 'cells')
 CELL_KEYS = ('name', 'note', 'arena', 'gait_table', 'gait_table_b', 'config')
 NAME = re.compile(r'^[A-Za-z0-9][A-Za-z0-9_.+-]{0,63}$')
-RUNS_MAX = 1000
 
 
 class Cell:
@@ -64,7 +63,7 @@ def load_grid(path):
     """A Grid from a YAML file; ValueError naming the file and the field."""
     path = pathlib.Path(path)
     try:
-        data = yaml.safe_load(path.read_text(encoding='utf-8'))
+        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except OSError as exc:
         raise ValueError(f'--grid {path}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:

@@ -22,7 +22,7 @@ from pal_evolver import behaviour, cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, fitness_at, resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_figure5
-from pal_evolver.runner import MultiProgress, run_local
+from pal_evolver.runner import RUNS_MAX, MultiProgress, run_local
 
 PAPER_RUNS_AT_TARGET = 4
 DEFAULT_RUNS = 5
@@ -33,8 +33,8 @@ def parser():
         prog='replicate', description="Replicate the paper's Figure 5: several PAL runs, "
         "the elite team's fitness at generations 0..5000, and how many reach 14,000.")
     cli.add_config_flags(p)
-    p.add_argument('--runs', type=int, default=None, help=f'independent runs (default '
-                   f'{DEFAULT_RUNS})')
+    p.add_argument('--runs', type=int, default=None,
+                   help=f'independent runs, 1..{RUNS_MAX} (default {DEFAULT_RUNS})')
     p.add_argument('--jobs', type=int, default=None,
                    help='runs at a time (default: all of them, sharing the cores, so no core '
                    'idles while the last run finishes)')
@@ -48,11 +48,10 @@ def parser():
 def jobs_for(config, runs, output, resolved=None):
     """The runs of a replicate: seeds seed .. seed + runs - 1, one folder each, all on the
     same resolved model."""
-    return [{'name': f'run-{i + 1}', 'output': str(output / f'run-{i + 1}-seed'
-                                                    f'{config["seed"] + i}'),
-             'config': dict(config, seed=(config['seed'] + i) % (config_mod.SEED_MAX + 1)),
-             'resolved': resolved}
-            for i in range(runs)]
+    seeds = [(config['seed'] + i) % (config_mod.SEED_MAX + 1) for i in range(runs)]
+    return [{'name': f'run-{i + 1}', 'output': str(output / f'run-{i + 1}-seed{seed}'),
+             'config': dict(config, seed=seed), 'resolved': resolved}
+            for i, seed in enumerate(seeds)]
 
 
 def table(results, generations):
@@ -84,6 +83,8 @@ def main(argv=None):
     args = parser().parse_args(sys.argv[1:] if argv is None else argv)
     prog = 'replicate'
     started = time.perf_counter()
+    if args.jobs is not None and args.jobs < 1:
+        return cli.fail(prog, f'--jobs = {args.jobs} is out of range 1..')
     try:
         if args.resume:
             refused = cli.resume_refusal(args, 'a replicate with its own replicate.yaml',
@@ -94,8 +95,8 @@ def main(argv=None):
             config, runs, resolved = load_saved(output)
         else:
             runs = DEFAULT_RUNS if args.runs is None else args.runs
-            if runs < 1:
-                return cli.fail(prog, f'--runs = {runs} is out of range 1..')
+            if not 1 <= runs <= RUNS_MAX:
+                return cli.fail(prog, f'--runs = {runs} is out of range 1..{RUNS_MAX}')
             config = cli.config_from(args)
             output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
                 'replicate-' + datetime.datetime.now().strftime('%Y%m%d-%H%M%S'))
@@ -134,7 +135,7 @@ def load_saved(output):
     (ValueError). A record from before the arena options resumes as it ran."""
     path = output / 'replicate.yaml'
     try:
-        with open(path) as f:
+        with open(path, 'rb') as f:   # bytes: bad UTF-8 is then a YAML error
             saved = yaml.safe_load(f)
     except OSError:
         raise ValueError(f'{output} has no replicate.yaml: nothing to resume') from None
@@ -144,8 +145,8 @@ def load_saved(output):
         raise ValueError(f'{path} is not a replicate record: it must be a mapping with keys '
                          'config and runs')
     runs = saved['runs']
-    if isinstance(runs, bool) or not isinstance(runs, int) or runs < 1:
-        raise ValueError(f'{path}: runs = {runs!r} must be an integer in 1..')
+    if isinstance(runs, bool) or not isinstance(runs, int) or not 1 <= runs <= RUNS_MAX:
+        raise ValueError(f'{path}: runs = {runs!r} must be an integer in 1..{RUNS_MAX}')
     config = config_mod.upgrade(config_mod.flatten(saved['config'], str(path)), str(path))
     resolved = saved.get(config_mod.RESOLVED) or resolve_model(config)
     return config, runs, resolved

@@ -18,6 +18,8 @@ import yaml
 
 from pal_evolver.evolution import Evolution, make_evaluator, read_csv, team_genes
 
+RUNS_MAX = 1000   # runs of one experiment (replicate, fidelity cell, anytime condition)
+
 _progress_queue = None
 _stop_event = None
 

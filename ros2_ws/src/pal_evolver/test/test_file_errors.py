@@ -1,10 +1,13 @@
 """File and folder errors, malformed records and misspelt ROS parameters: one stderr line and
 exit code 2 from evolve (both modes), replicate and compare; never a traceback."""
+import io
+import json
 import os
 import pathlib
 import shutil
 import subprocess
 
+import numpy as np
 import pytest
 import rclpy
 import yaml
@@ -87,6 +90,86 @@ def test_evolve_file_errors_are_one_line_exit_2(tmp_path, checkpointed, mode, ca
     proc = run_tool('evolve', *mode, *flags, *args)
     assert_one_line_exit_2(proc, *words)
     assert not (tmp_path / 'out').exists()
+
+
+@pytest.mark.parametrize('flag', ['--config', '--gait-table', '--arena'])
+def test_a_file_that_is_not_utf8_is_named(tmp_path, flag):
+    bad = tmp_path / 'garbled.yaml'
+    bad.write_bytes(b'\x00\x01\xff\xfe')
+    proc = run_tool('evolve', '--no-ros', *TINY, flag, str(bad), '--output',
+                    str(tmp_path / 'out'))
+    assert_one_line_exit_2(proc, 'garbled.yaml', 'not valid YAML')
+
+
+def _edited_folder(tmp_path, checkpointed, edit):
+    """A copy of the checkpointed folder, its checkpoint.npz edited by `edit(meta, arrays)`."""
+    folder = tmp_path / 'edited'
+    shutil.copytree(checkpointed, folder)
+    with np.load(folder / 'checkpoint.npz') as data:
+        arrays = {name: data[name] for name in data.files}
+    meta = json.loads(str(arrays['meta']))
+    edit(meta, arrays)
+    arrays['meta'] = np.array(json.dumps(meta))
+    buffer = io.BytesIO()
+    np.savez(buffer, **arrays)
+    (folder / 'checkpoint.npz').write_bytes(buffer.getvalue())
+    return folder
+
+
+def _set(key, value):
+    return lambda meta, arrays: meta.update({key: value})
+
+
+HAND_EDITS = {
+    'stage': (_set('stage', 5), 'stage = 5 must be 1 or 2'),
+    'generation': (_set('generation', 'a'), "generation = 'a' must be an integer in 0..7"),
+    'negative_generation': (_set('generation', -5), 'generation = -5'),
+    'finished': (_set('finished', 'no'), "finished = 'no' must be False"),
+    'trials': (_set('trials', 'x'), "trials = 'x' must be an integer >= 0"),
+    'wall_time': (_set('wall_time', None), 'wall_time = None must be a finite number'),
+    'csv_offset': (_set('csv_offset', -1), 'csv_offset = -1'),
+    'rng': (_set('rng', None), 'rng: state must be a dict'),
+    'best_team': (_set('best_team', 5), 'best_team: must be a mapping'),
+    'best_team_gene': (lambda meta, arrays: meta['best_team']['robot_a'].update(
+        push_cycle=[[99, 1]] * 9), 'best_team: robot_a.push_cycle[0].turn = 99'),
+    'config': (_set('config', 5), 'config must be a mapping'),
+    'population_size': (lambda meta, arrays: meta['config'].update(population_size=8),
+                        'bits_a must be uint8 bits 0 or 1 of shape (8, 180)'),
+    'scheme': (lambda meta, arrays: meta['config'].update(scheme='single'),
+               'bits_a must not be there'),
+    'bits_rows': (lambda meta, arrays: arrays.update(bits_a=arrays['bits_a'][:2]),
+                  'bits_a must be uint8 bits 0 or 1 of shape (4, 180)'),
+    'bits_values': (lambda meta, arrays: arrays.update(bits_b=arrays['bits_b'] * 7),
+                    'bits_b must be uint8 bits 0 or 1'),
+    'no_bits': (lambda meta, arrays: arrays.pop('bits_a'), 'no bits_a in it'),
+    'alpha_missing': (lambda meta, arrays: arrays.pop('scheme_alpha_a'),
+                      'no scheme_alpha_a beside'),
+    'alpha_index': (lambda meta, arrays: arrays.update(
+        scheme_alpha_index=np.array([99, 99])), 'scheme_alpha_index = [99, 99] must be in'),
+}
+
+
+@pytest.mark.parametrize('case', sorted(HAND_EDITS))
+def test_resume_refuses_a_hand_edited_checkpoint_naming_the_field(tmp_path, checkpointed,
+                                                                  case):
+    edit, words = HAND_EDITS[case]
+    folder = _edited_folder(tmp_path, checkpointed, edit)
+    with pytest.raises(RunError, match='is not a readable checkpoint') as info:
+        Evolution.resume(folder)
+    assert words in str(info.value)
+
+
+def test_resume_of_an_unedited_copy_is_accepted(tmp_path, checkpointed):
+    run = Evolution.resume(_edited_folder(tmp_path, checkpointed, lambda meta, arrays: None))
+    run.close()
+    assert (run.stage, run.generation) == (2, 1)
+
+
+@pytest.mark.parametrize('mode', MODES, ids=['no-ros', 'ros'])
+def test_evolve_hand_edited_checkpoint_is_one_line_exit_2(tmp_path, checkpointed, mode):
+    folder = _edited_folder(tmp_path, checkpointed, _set('generation', 'a'))
+    proc = run_tool('evolve', *mode, '--quiet', '--resume', str(folder))
+    assert_one_line_exit_2(proc, 'checkpoint.npz', "generation = 'a'")
 
 
 @pytest.mark.parametrize('param, words', [

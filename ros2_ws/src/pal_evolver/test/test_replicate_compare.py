@@ -112,6 +112,38 @@ def test_compare_bad_arguments_exit_2(tmp_path, args, match, capsys):
     assert match in capsys.readouterr().err
 
 
+@pytest.mark.parametrize('args, match', [
+    (['--schemes', ','], "--schemes = ',' names no scheme"),
+    (['--schemes', 'pal,cca,pal'], "--schemes: 'pal' is given twice"),
+    (['--jobs', '0'], '--jobs = 0 is out of range 1..'),
+])
+def test_compare_refuses_no_scheme_a_scheme_twice_and_no_jobs(tmp_path, args, match, capsys,
+                                                              monkeypatch):
+    monkeypatch.setattr(compare, 'run_local', lambda *a, **k: pytest.fail('it ran'))
+    assert compare.main([*TINY, '--seeds', '1', *args, '--output', str(tmp_path / 'c')]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and match in err[0], err
+    assert not (tmp_path / 'c').exists()
+
+
+@pytest.mark.parametrize('args, match', [
+    (['--runs', '1001'], '--runs = 1001 is out of range 1..1000'),
+    (['--jobs', '-1'], '--jobs = -1 is out of range 1..'),
+])
+def test_replicate_bad_arguments_exit_2(tmp_path, args, match, capsys, monkeypatch):
+    monkeypatch.setattr(replicate, 'run_local', lambda *a, **k: pytest.fail('it ran'))
+    assert replicate.main([*TINY, *args, '--output', str(tmp_path / 'r')]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and match in err[0], err
+    assert not (tmp_path / 'r').exists()
+
+
+def test_replicate_folders_name_the_seed_each_run_has():
+    jobs = replicate.jobs_for({'seed': 4294967295}, 2, pathlib.Path('out'))
+    assert [(pathlib.Path(j['output']).name, j['config']['seed']) for j in jobs] == [
+        ('run-1-seed4294967295', 4294967295), ('run-2-seed0', 0)]
+
+
 def test_bench_prints_its_figures(capsys):
     assert bench.main(['--bench-generations', '20']) == 0
     out = capsys.readouterr().out

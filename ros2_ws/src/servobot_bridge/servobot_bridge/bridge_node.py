@@ -489,7 +489,7 @@ def build_parser():
                              'drive it instead of a serial port')
     parser.add_argument('--gait', type=int, metavar='TURN',
                         help='run this gait index (0..31, 16 = straight) at start')
-    parser.add_argument('--repetitions', type=int, default=1, metavar='R',
+    parser.add_argument('--repetitions', type=int, metavar='R',
                         help='gait cycles for --gait (0..31, default 1)')
     return parser
 
@@ -511,7 +511,12 @@ def check_options(options):
         load_servo_config(options.servo_config)
     if options.gait is not None:
         genes.check_turn(options.gait, '--gait')
+        if options.repetitions is None:
+            options.repetitions = 1
         genes.check_repetitions(options.repetitions, '--repetitions')
+    elif options.repetitions is not None:   # it would be dropped without a word
+        raise ValueError(f'--repetitions = {options.repetitions} is only for --gait: give '
+                         '--gait TURN too')
     options.reconnect_backoff_max = None
     options.bumper_debounce = None
 

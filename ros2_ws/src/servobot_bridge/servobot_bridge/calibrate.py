@@ -570,6 +570,13 @@ def check_options(options):
     if options.fast and unread:
         raise ValueError(f"--fast runs gaits through the lab's lab/run_gaits service: it cannot "
                          f'use {unread[0]} (no bridge, no tracker; the lab places the robot)')
+    if options.output is not None:   # refused now, not after the first gait's measurement
+        folder = os.path.dirname(options.output) or '.'
+        if os.path.isdir(options.output):
+            raise ValueError(f'--output = {options.output!r} is a folder: give the gait table '
+                             'file to write')
+        if not os.path.isdir(folder):
+            raise ValueError(f'--output = {options.output!r}: {folder} is not a folder')
     options.gait_topic = options.gait_topic or 'gait_command'
     options.frame_topic = options.frame_topic or 'activation_frame'
     options.timeout = 30.0 if options.timeout is None else options.timeout
@@ -643,7 +650,7 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
             source, options.robot, gaits, options.repetitions, options.cycles,
             progress=lambda g, r: print(format_result(r), flush=True),
             provenance=dict(info, **(provenance or {})), done=done, on_gait=saved.save)
-    except (ValueError, RuntimeError) as exc:
+    except (ValueError, RuntimeError, OSError) as exc:
         print(f'calibrate: {exc}', file=sys.stderr)
         if saved.samples:
             print(f'calibrate: progress kept in {saved.path}; run the same command again to '
@@ -651,7 +658,12 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
         return 2
     report(calibration)
     if len(calibration.rows()) == genes.TURN_MAX:
-        write_table(calibration, output, header_lines(calibration, command))
+        try:
+            write_table(calibration, output, header_lines(calibration, command))
+        except OSError as exc:
+            print(f'calibrate: --output {output}: {exc.strerror or exc}; progress kept in '
+                  f'{saved.path}: run the same command again to write it', file=sys.stderr)
+            return 2
         print(f'calibrate: wrote {output} (servobot_sim loads it: gait_table:={output})')
     else:
         print('calibrate: not every gait 1..31 was measured: no table written')

@@ -232,7 +232,7 @@ def load_gait_table(path=None) -> GaitTable:
         path = config_file('servobot_bridge', GAIT_FILE)
     path = pathlib.Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {exc}') from None
+        raise ValueError(f'{path.name}: not valid YAML: {" ".join(str(exc).split())}') from None
     return gait_table_from_dict(data, path.name)

@@ -150,9 +150,9 @@ def load_model_config(path=None) -> ModelConfig:
         path = config_file('servobot_bridge', CONFIG_FILE)
     path = pathlib.Path(path)
     try:
-        data = yaml.safe_load(path.read_text())
+        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {exc}') from None
+        raise ValueError(f'{path.name}: not valid YAML: {" ".join(str(exc).split())}') from None
     except OSError as exc:
         raise ValueError(f'{path}: cannot read: {exc.strerror}') from None
     return ModelConfig.from_dict(data, path.name)

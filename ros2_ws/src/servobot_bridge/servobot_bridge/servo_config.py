@@ -106,13 +106,13 @@ def load_servo_config(path=None, robot: str = 'a') -> ServoConfig:
     """Load and validate a servo config YAML; None = the shipped one of `robot`."""
     path = pathlib.Path(path) if path else robot_config_file(robot)
     try:
-        text = path.read_text()
+        text = path.read_bytes()   # bytes: YAML's reader names bad UTF-8 as a YAML error
     except OSError as exc:
         raise ValueError(f'servo config {path}: cannot read: {exc.strerror or exc}') from None
     try:
         data = yaml.safe_load(text)
     except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {exc}') from None
+        raise ValueError(f'{path.name}: not valid YAML: {" ".join(str(exc).split())}') from None
     return servo_config_from_dict(data, path.name)
 
 

@@ -611,6 +611,8 @@ def test_help_needs_no_ros_graph():
     (['--servo-config', '/nonexistent/servos.yaml'], 'servo config /nonexistent/servos.yaml: '
                                                      'cannot read'),
     (['--gait', '40'], '--gait = 40 is out of range 0..31'),
+    (['--dry-run', '--repetitions', '40'], '--repetitions = 40 is only for --gait'),
+    (['--dry-run', '--gait', '16', '--repetitions', '32'], '--repetitions = 32 is out of range'),
     (['--port', '/dev/null', '--ros-args', '-p', 'robot:=c'], "robot = 'c' is an unknown robot"),
     (['--port', '/dev/null', '--ros-args', '-p', 'command_timeout:=nan'], 'command_timeout'),
     (['--port', '/dev/null', '--ros-args', '-p', 'prot:=/dev/ttyUSB0'],

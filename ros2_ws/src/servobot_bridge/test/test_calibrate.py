@@ -190,6 +190,9 @@ def run_cli(*args, cwd=None):
     (['--gaits', '16', '--gait-topic', 'g'], 'it cannot use --gait-topic'),
     (['--gaits', '16', '--frame-topic', 'f'], 'it cannot use --frame-topic'),
     (['--gaits', '16', '--timeout', '30'], 'it cannot use --timeout'),
+    (['--gaits', '16', '-o', 'missing/table.yaml'],
+     "--output = 'missing/table.yaml': missing is not a folder"),
+    (['--gaits', '16', '-o', '.'], "--output = '.' is a folder"),
 ])
 def test_bad_options_exit_2_with_one_line(tmp_path, args, message):
     proc = run_cli('--in-process', *args, cwd=tmp_path)

@@ -6,11 +6,13 @@ import os
 import time
 
 import rclpy
+from rclpy.exceptions import NameValidationException
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.expand_topic_name import expand_topic_name
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
+from rclpy.validate_full_topic_name import validate_full_topic_name
 
 from servobot_inspect.errors import DefinitionError, InspectError
 from servobot_inspect.names import normalize_type
@@ -143,9 +145,12 @@ def ros_session(verb, ros_args):
 def resolve_topic(node, topic):
     """The fully qualified name of `topic` for `node`; InspectError if it is not a topic name."""
     try:
-        return expand_topic_name(topic, node.get_name(), node.get_namespace())
-    except (ValueError, RuntimeError) as err:
-        raise InspectError(f"'{topic}' is not a valid topic name: {err}".split(', at /')[0]) \
+        name = expand_topic_name(topic, node.get_name(), node.get_namespace())
+        validate_full_topic_name(name)   # expanding lets some through, e.g. '//x'
+        return name
+    except (ValueError, RuntimeError, NameValidationException) as err:
+        reason = str(err).splitlines()[0].rstrip(':')
+        raise InspectError(f"'{topic}' is not a valid topic name: {reason}".split(', at /')[0]) \
             from None
 
 

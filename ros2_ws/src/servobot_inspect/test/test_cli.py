@@ -42,6 +42,10 @@ def bad_input(tmp_path):
         (['record', '-o', tmp_path / 'new', '/x', '--flush', '0'], '--flush: must be'),
         (['record', '/x'], 'the following arguments are required: -o/--output'),
         (['echo', '1bad'], "'1bad' is not a valid topic name"),
+        (['echo', '//bad'], "'//bad' is not a valid topic name: Invalid topic name: topic name "
+                            "must not contain repeated '/'"),
+        (['record', '-o', tmp_path / 'new', '/a//b', '--duration', '3'],
+         "'/a//b' is not a valid topic name"),
         (['echo', '/no_such_topic', '--timeout', '0.5'], 'no publisher on /no_such_topic'),
         (['echo', '/x', '--count', '0'], "--count: must be an integer >= 1, got '0'"),
         (['list', '--wait', '-1'], '--wait: must be a number >= 0'),

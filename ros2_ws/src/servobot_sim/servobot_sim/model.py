@@ -263,7 +263,7 @@ def arena_options(spec, field='arena'):
         raise ValueError(f'{field} = {spec!r} is neither a preset ({", ".join(ARENA_PRESETS)},'
                          f' default) nor an arena file')
     try:
-        data = yaml.safe_load(path.read_text(encoding='utf-8'))
+        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except OSError as exc:
         raise ValueError(f'{field} = {spec!r}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:
@@ -589,7 +589,7 @@ def load_gait_table(path=None):
     path that cannot be read).
     """
     path = gait_table_path(path)
-    with open(path, encoding='utf-8') as stream:
+    with open(path, 'rb') as stream:   # bytes: YAML's reader names bad UTF-8 as a YAML error
         try:
             data = yaml.safe_load(stream)
         except yaml.YAMLError as exc:

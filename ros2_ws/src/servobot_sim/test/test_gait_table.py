@@ -179,3 +179,16 @@ def test_from_rows_accepts_pairs_and_precomputes_half_turns():
     assert table.distance[5] == 3.0
     assert table.cos_half[5] == math.cos(math.radians(60.0) / 2)
     assert (table.cos_half[0], table.sin_half[0]) == (1.0, 0.0)
+
+
+def test_a_file_that_is_not_utf8_is_refused_naming_it(tmp_path):
+    from servobot_sim import team_io
+    bad = tmp_path / 'garbled.yaml'
+    bad.write_bytes(b'\x00\x01\xff\xfe')
+    for load, words in ((model.load_gait_table, f'gait table {bad}: not valid YAML'),
+                        (lambda p: model.arena_options(str(p)), f"arena = '{bad}': not valid "
+                                                                'YAML'),
+                        (team_io.load_team_yaml, f'{bad}: not valid YAML')):
+        with pytest.raises(ValueError) as info:
+            load(bad)
+        assert type(info.value) is ValueError and str(info.value).startswith(words)
