@@ -15,6 +15,7 @@ import yaml
 
 from pal_evolver.cga import CROSSOVERS, SELECTIONS, STAGE1_PUSH
 from pal_evolver.schemes import CREDITS, SCHEMES
+from servobot_sim import yaml_files
 
 SEED_MAX = 2**32 - 1
 ANYTIME_ROBOTS = ('off', 'lab', 'robots')
@@ -170,7 +171,7 @@ def default_config():
     from servobot_sim.resources import config_file
     path = config_file('pal_evolver', 'default.yaml')
     with open(path) as f:
-        data = yaml.safe_load(f)
+        data = yaml_files.load(f)
     flat = flatten(data, str(path))
     missing = sorted(set(SCHEMA) - set(flat))
     if missing:
@@ -203,6 +204,8 @@ def flatten(data, source='config'):
             else:
                 if name not in SCHEMA:
                     _unknown(name, source)
+                if name in flat:   # 'ga.mutation_rate:' beside 'ga: {mutation_rate: }'
+                    raise ValueError(f'{source}: {name} is given twice')
                 flat[name] = value
     walk(data, '')
     return flat
@@ -259,11 +262,12 @@ def load(path=None, overrides=None):
     if path is not None:
         try:
             with open(path, 'rb') as f:   # bytes: bad UTF-8 is then a YAML error
-                data = yaml.safe_load(f)
+                data = yaml_files.load(f)
         except OSError as exc:
             raise ValueError(f'config file {path}: {exc.strerror}') from None
         except yaml.YAMLError as exc:
-            raise ValueError(f'config file {path}: not valid YAML ({exc})') from None
+            raise ValueError(f'config file {path}: not valid YAML ({yaml_files.describe(exc)})') \
+                from None
         config.update(flatten(data, str(path)))
     if overrides:
         config.update(flatten(nest(overrides), 'override'))

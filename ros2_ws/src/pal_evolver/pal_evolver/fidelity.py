@@ -38,6 +38,7 @@ from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, fitness_at, resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_fidelity
 from pal_evolver.runner import RUNS_MAX, MultiProgress, ray_missing, run_local, run_ray
+from servobot_sim import yaml_files
 
 GRID_KEYS = ('description', 'runs', 'config', 'bench_cell', 'cells')
 CELL_KEYS = ('name', 'note', 'arena', 'gait_table', 'gait_table_b', 'config')
@@ -63,11 +64,11 @@ def load_grid(path):
     """A Grid from a YAML file; ValueError naming the file and the field."""
     path = pathlib.Path(path)
     try:
-        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except OSError as exc:
         raise ValueError(f'--grid {path}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:
-        raise ValueError(f'--grid {path}: not valid YAML ({exc})') from None
+        raise ValueError(f'--grid {path}: not valid YAML ({yaml_files.describe(exc)})') from None
     try:
         return grid_from_dict(data, str(path))
     except ValueError as exc:
@@ -342,8 +343,8 @@ def _read_result(output, name):
     try:
         data = yaml.safe_load(path.read_text())
     except yaml.YAMLError as exc:
-        raise ValueError(f'{path}: not valid YAML ({exc}); remove it to run the cell '
-                         'again') from None
+        raise ValueError(f'{path}: not valid YAML ({yaml_files.describe(exc)}); remove it to '
+                         'run the cell again') from None
     if not isinstance(data, dict) or 'spec' not in data or 'runs_ge_14000' not in data:
         raise ValueError(f'{path} is not a cell result; remove it to run the cell again')
     return data

@@ -45,6 +45,12 @@ def test_partial_file_is_laid_over_the_defaults(tmp_path):
     ('scheme: pal-sampled\npopulation_size: 4\npal:\n  sample_size: 5\n',
      r'pal\.sample_size = 5 is out of range 1\.\.4'),
     ('- 1\n', 'must be a mapping'),
+    # a key given twice would silently drop the first (PyYAML keeps the last)
+    ('ga:\n  mutation_rate: 0.01\nga:\n  crossover_rate: 0.5\n',
+     r"not valid YAML \(.*key 'ga' is given twice \(first on line 1\).*line 3"),
+    ('ga:\n  mutation_rate: 0.01\n  mutation_rate: 0.02\n',
+     r"key 'mutation_rate' is given twice"),
+    ('ga.mutation_rate: 0.02\nga:\n  mutation_rate: 0.01\n', r'ga\.mutation_rate is given twice'),
 ])
 def test_bad_config_raises_naming_the_key(tmp_path, text, match):
     path = tmp_path / 'bad.yaml'

@@ -23,7 +23,7 @@ import pathlib
 
 import yaml
 
-from servobot_sim import genes
+from servobot_sim import genes, yaml_files
 
 SERVOS = 12
 LEGS = 6
@@ -232,7 +232,7 @@ def load_gait_table(path=None) -> GaitTable:
         path = config_file('servobot_bridge', GAIT_FILE)
     path = pathlib.Path(path)
     try:
-        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {" ".join(str(exc).split())}') from None
+        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
     return gait_table_from_dict(data, path.name)

@@ -21,6 +21,8 @@ import numba
 import numpy as np
 import yaml
 
+from servobot_sim import yaml_files
+
 from . import frames
 
 GRAVITY = 9.81
@@ -150,9 +152,9 @@ def load_model_config(path=None) -> ModelConfig:
         path = config_file('servobot_bridge', CONFIG_FILE)
     path = pathlib.Path(path)
     try:
-        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {" ".join(str(exc).split())}') from None
+        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
     except OSError as exc:
         raise ValueError(f'{path}: cannot read: {exc.strerror}') from None
     return ModelConfig.from_dict(data, path.name)

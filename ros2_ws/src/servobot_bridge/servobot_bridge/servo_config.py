@@ -21,6 +21,8 @@ import sys
 
 import yaml
 
+from servobot_sim import yaml_files
+
 from . import protocol
 from .frames import bits_of, frame_from_bits, load_gait_table
 
@@ -110,9 +112,9 @@ def load_servo_config(path=None, robot: str = 'a') -> ServoConfig:
     except OSError as exc:
         raise ValueError(f'servo config {path}: cannot read: {exc.strerror or exc}') from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml_files.load(text)
     except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {" ".join(str(exc).split())}') from None
+        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
     return servo_config_from_dict(data, path.name)
 
 

@@ -136,7 +136,7 @@ def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_b
     assert emu.pulse_period == protocol.pulse_period()
 
 
-@pytest.mark.parametrize('content', [b'\x00\x01\xff\xfe', b'invert: [\n'])
+@pytest.mark.parametrize('content', [b'\x00\x01\xff\xfe', b'invert: [\n', b'a: 1\na: 2\n'])
 def test_a_garbled_yaml_file_is_one_line_naming_the_file(tmp_path, content):
     from servobot_bridge import leg_model
     bad = tmp_path / 'garbled.yaml'

@@ -20,7 +20,7 @@ import statistics
 import numpy as np
 import yaml
 
-from . import genes
+from . import genes, yaml_files
 from .resources import config_file
 
 ROBOTS = ('a', 'b')
@@ -263,11 +263,12 @@ def arena_options(spec, field='arena'):
         raise ValueError(f'{field} = {spec!r} is neither a preset ({", ".join(ARENA_PRESETS)},'
                          f' default) nor an arena file')
     try:
-        data = yaml.safe_load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
     except OSError as exc:
         raise ValueError(f'{field} = {spec!r}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:
-        raise ValueError(f'{field} = {spec!r}: not valid YAML: {exc}') from None
+        raise ValueError(f'{field} = {spec!r}: not valid YAML: '
+                         f'{yaml_files.describe(exc)}') from None
     return arena_options_from_dict(data, f'{field} ({path})')
 
 
@@ -591,9 +592,10 @@ def load_gait_table(path=None):
     path = gait_table_path(path)
     with open(path, 'rb') as stream:   # bytes: YAML's reader names bad UTF-8 as a YAML error
         try:
-            data = yaml.safe_load(stream)
+            data = yaml_files.load(stream)
         except yaml.YAMLError as exc:
-            raise ValueError(f'gait table {path}: not valid YAML: {exc}') from None
+            raise ValueError(f'gait table {path}: not valid YAML: '
+                             f'{yaml_files.describe(exc)}') from None
     try:
         return GaitTable.from_dict(data, source=str(path))
     except ValueError as exc:

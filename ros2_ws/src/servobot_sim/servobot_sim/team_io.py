@@ -29,6 +29,7 @@ from typing import Optional
 import numpy as np
 import yaml
 
+from servobot_sim import yaml_files
 from servobot_sim.genes import APPROACH, PUSH, genes_from_cycles, validate_genes
 
 STAGE_APPROACH = 1
@@ -79,11 +80,13 @@ def load_team_yaml(path) -> TeamSpec:
     except OSError as error:
         raise ValueError(f'{path}: cannot read team file: {error.strerror or error}') from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml_files.load(text)
     except yaml.YAMLError as error:
         mark = getattr(error, 'problem_mark', None)
         where = f' (line {mark.line + 1})' if mark is not None else ''
-        raise ValueError(f'{path}: not valid YAML{where}') from None
+        problem = getattr(error, 'problem', None)
+        raise ValueError(f'{path}: not valid YAML{where}{": " + problem if problem else ""}') \
+            from None
     try:
         return team_from_dict(data)
     except ValueError as error:
