@@ -24,7 +24,7 @@ from pal_evolver import cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, resolve_model
 from pal_evolver.plots import TARGET, plot_compare
-from pal_evolver.runner import MultiProgress, ray_missing, run_local, run_ray
+from pal_evolver.runner import MultiProgress, ray_refusal, run_local, run_ray
 from pal_evolver.schemes import SCHEMES
 
 CURVE_POINTS = 200
@@ -136,6 +136,9 @@ def main(argv=None):
         if not 1 <= args.seeds <= 10000:
             raise ValueError(f'--seeds = {args.seeds} is out of range 1..10000')
         specs = [a.strip() for a in (args.arena or '').split(',') if a.strip()]
+        if args.arena is not None and not specs:
+            raise ValueError(f'--arena = {args.arena!r} names no arena; give presets or '
+                             'arena files, comma-separated, or leave --arena out')
         args.arena = None
         base = cli.config_from(args)
         arenas = {}                      # label -> (config of that arena, resolved model)
@@ -150,8 +153,8 @@ def main(argv=None):
             arenas[label] = (cfg, resolve_model(cfg))
     except ValueError as exc:
         return cli.fail(prog, str(exc))
-    if args.ray and ray_missing():
-        return cli.fail(prog, ray_missing())
+    if ray_refusal(args.ray):
+        return cli.fail(prog, ray_refusal(args.ray))
     output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
         'compare-' + datetime.datetime.now().strftime('%Y%m%d-%H%M%S'))
     jobs = []

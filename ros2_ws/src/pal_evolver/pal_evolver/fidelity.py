@@ -37,7 +37,7 @@ from pal_evolver import behaviour, cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, fitness_at, resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_fidelity
-from pal_evolver.runner import RUNS_MAX, MultiProgress, ray_missing, run_local, run_ray
+from pal_evolver.runner import RUNS_MAX, MultiProgress, ray_refusal, run_local, run_ray
 from servobot_sim import yaml_files
 
 GRID_KEYS = ('description', 'runs', 'config', 'bench_cell', 'cells')
@@ -296,8 +296,8 @@ def main(argv=None):
         base = config_mod.load(args.config, {**grid.config, **cli.overrides_from(args)})
     except ValueError as exc:
         return cli.fail(prog, str(exc))
-    if args.ray and ray_missing():
-        return cli.fail(prog, ray_missing())
+    if ray_refusal(args.ray):
+        return cli.fail(prog, ray_refusal(args.ray))
     output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
         f'fidelity-{grid_path.stem}')
     cells = {}

@@ -193,6 +193,17 @@ def _drain(q, progress):
             progress(*item)
 
 
+def ray_refusal(address):
+    """The message refusing a --ray flag before any work (blank, or no ray package), or None;
+    None also when the flag is not given."""
+    if address is None:
+        return None
+    if not address.strip():
+        return (f'--ray = {address!r} names no cluster: give its address (auto, host:port or '
+                'ray://host:port), or leave --ray out to run on this machine')
+    return ray_missing()
+
+
 def ray_missing():
     """The message refusing --ray when the optional ray package is absent, or None."""
     try:

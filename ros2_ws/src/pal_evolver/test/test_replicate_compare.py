@@ -116,6 +116,8 @@ def test_compare_bad_arguments_exit_2(tmp_path, args, match, capsys):
     (['--schemes', ','], "--schemes = ',' names no scheme"),
     (['--schemes', 'pal,cca,pal'], "--schemes: 'pal' is given twice"),
     (['--jobs', '0'], '--jobs = 0 is out of range 1..'),
+    (['--ray', ''], "--ray = '' names no cluster"),   # it ran here, silently
+    (['--arena', ',,'], "--arena = ',,' names no arena"),
 ])
 def test_compare_refuses_no_scheme_a_scheme_twice_and_no_jobs(tmp_path, args, match, capsys,
                                                               monkeypatch):
@@ -241,6 +243,16 @@ def test_fidelity_refuses_a_bad_grid_naming_the_field(tmp_path, capsys, text, ma
     assert fidelity.main(['--grid', str(grid), '--output', str(tmp_path / 'out')]) == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and re.search(match, err[0]), err
+
+
+def test_fidelity_refuses_a_blank_ray_address(tmp_path, capsys, monkeypatch):
+    monkeypatch.setattr(fidelity, 'run_local', lambda *a, **k: pytest.fail('it ran'))
+    grid = tmp_path / 'grid.yaml'
+    grid.write_text('cells:\n  - {name: a}\n')
+    assert fidelity.main(['--grid', str(grid), '--output', str(tmp_path / 'out'), '--ray',
+                          ' ']) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--ray = ' ' names no cluster" in err[0], err
 
 
 def test_the_default_grid_is_valid_and_names_its_cells():
