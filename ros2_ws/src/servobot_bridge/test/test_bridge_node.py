@@ -9,6 +9,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 from builtin_interfaces.msg import Time
@@ -25,7 +26,7 @@ from std_srvs.srv import Trigger
 from servobot_bridge import protocol
 from servobot_bridge.commands import ALIGN_TOLERANCE_PULSES
 from servobot_bridge.emulator import StampEmulator
-from servobot_bridge.frames import load_gait_table
+from servobot_bridge.frames import PULSES_PER_CYCLE, load_gait_table
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, GaitCycle, Gene, Team
 from servobot_msgs.srv import StartRun
 from servobot_sim import genes
@@ -238,6 +239,24 @@ def run_from(emulator, start, table):
     return servos, first
 
 
+def assert_ran(servos, first, want, table, cycles):
+    """The executed frames from `first` are `want`, then standing. A team run behind its
+    schedule (a loaded machine) may drop a frame equal to the two before it, at most
+    ALIGN_TOLERANCE_PULSES a cycle, as commands._drop_frames does; nothing else may differ."""
+    run, j, dropped = servos[first:], 0, [0] * cycles
+    for i, frame in enumerate(want):
+        pulse = i % PULSES_PER_CYCLE
+        if j < len(run) and run[j] == frame:
+            j += 1
+        elif 2 <= pulse < PULSES_PER_CYCLE - 1 and frame == want[i - 1] == want[i - 2] \
+                and dropped[i // PULSES_PER_CYCLE] < ALIGN_TOLERANCE_PULSES:
+            dropped[i // PULSES_PER_CYCLE] += 1
+        else:
+            pytest.fail(f'frame {i} of the run: {run[j:j + 3]} where {want[i:i + 3]} was due '
+                        f'(executed {run[:len(want)]}, held frames dropped {dropped})')
+    assert set(run[j:]) == {table.stand_still}, 'then the trial ended'
+
+
 def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(tmp_path, table):
     """Item 8: a fresh bridge that finds an old elite team latched must not walk away with it."""
     a = chromosome_msg([(26, 31)], robot=Chromosome.ROBOT_A)
@@ -258,9 +277,8 @@ def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(tmp_path, table
         assert harness.spin_until(lambda: any(c.last for c in harness.cycles), 8.0)
         harness.spin_for(1.0)
         servos, first = run_from(emulator, start, table)
-        want = expected(table, [(16, 2), (20, 1)], cycles=3)
-        assert servos[first:first + 87] == want, 'robot b ran its chromosome for 3 cycles'
-        assert set(servos[first + 87:]) == {table.stand_still}, 'then the trial ended'
+        # robot b ran its chromosome for 3 cycles, then the trial ended
+        assert_ran(servos, first, expected(table, [(16, 2), (20, 1)], cycles=3), table, 3)
         assert [(c.step, c.gait) for c in harness.cycles] == [(0, 16), (1, 16), (2, 20)]
         assert {c.robot for c in harness.cycles} == {Chromosome.ROBOT_B}
         # Ctrl-C in mid walk leaves it standing
@@ -639,15 +657,26 @@ def test_a_bad_servo_config_names_the_field(tmp_path):
 
 def test_dry_run_one_command():
     proc = subprocess.Popen(BRIDGE + ['--dry-run', '--gait', '16', '--repetitions', '2'],
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    lines = []
+    reader = threading.Thread(target=lambda: lines.extend(proc.stderr), daemon=True)
+    reader.start()
     try:
+        # a loaded machine may take seconds to start it: time the 2 cycles (1.45 s) from the
+        # link coming up, with room for late pulses
+        deadline = time.monotonic() + 60.0
+        while not any('link up' in line for line in lines) and time.monotonic() < deadline \
+                and proc.poll() is None:
+            time.sleep(0.05)
         time.sleep(3.0)
         proc.send_signal(signal.SIGINT)
-        _, err = proc.communicate(timeout=10)
+        proc.wait(timeout=10)
     finally:
         if proc.poll() is None:
             proc.kill()
-            proc.communicate()
+            proc.wait()
+        reader.join(5.0)
+    err = ''.join(lines)
     assert proc.returncode == 0, err
     assert 'dry run: emulated Stamp on /dev/pts/' in err
     executed = int(err.split('the emulated Stamp executed ')[1].split()[0])
@@ -663,5 +692,4 @@ def test_run_flag_runs_an_armed_team_as_a_trial(tmp_path, table):
         assert harness.spin_until(lambda: any(c.last for c in harness.cycles), 10.0)
         harness.spin_for(1.0)
         servos, first = run_from(emulator, 0, table)
-        assert servos[first:first + 58] == list(table.cycle(16)) * 2
-        assert set(servos[first + 58:]) == {table.stand_still}
+        assert_ran(servos, first, list(table.cycle(16)) * 2, table, 2)
