@@ -47,7 +47,7 @@ import yaml
 from pal_evolver import cga
 from pal_evolver import config as config_mod
 from pal_evolver.schemes import make_scheme
-from servobot_sim.genes import APPROACH, PUSH
+from servobot_sim.genes import APPROACH, PUSH, validate_genes
 
 STAGE_APPROACH = 1
 STAGE_TEAM = 2
@@ -284,18 +284,18 @@ def _check_checkpoint(meta, arrays, config):
               if name.startswith('scheme_')}
     prefixes = {name.rsplit('_', 1)[0] for name in scheme}
     for prefix in prefixes:
-        for name, shape in ((f'{prefix}_a', (2, 9, 2)), (f'{prefix}_b', (2, 9, 2)),
-                            (f'{prefix}_index', (2,))):
-            value = scheme.get(name)
-            if value is None:
+        for name in (f'{prefix}_a', f'{prefix}_b', f'{prefix}_index'):
+            if name not in scheme:
                 raise ValueError(f'no scheme_{name} beside scheme_{prefix}_*')
-            if value.shape != shape or value.dtype.kind not in 'iu':
-                raise ValueError(f'scheme_{name} must be integers of shape {shape}, got '
-                                 f'{value.dtype} {value.shape}')
-        genes = np.concatenate([scheme[f'{prefix}_a'], scheme[f'{prefix}_b']])
-        if genes.min() < 0 or genes.max() > 31:
-            raise ValueError(f'scheme_{prefix}_a/b genes must be in 0..31')
+        for name in (f'{prefix}_a', f'{prefix}_b'):   # one partner chromosome each
+            if scheme[name].ndim != 3:
+                raise ValueError(f'scheme_{name} must be one chromosome, got shape '
+                                 f'{scheme[name].shape}')
+            validate_genes(scheme[name], f'scheme_{name}')
         index = scheme[f'{prefix}_index']
+        if index.shape != (2,) or index.dtype.kind not in 'iu':
+            raise ValueError(f'scheme_{prefix}_index must be 2 integers, got {index.dtype} '
+                             f'{index.shape}')
         if index.min() < -1 or index.max() >= k:
             raise ValueError(f'scheme_{prefix}_index = {index.tolist()} must be in '
                              f'-1..{k - 1}')
