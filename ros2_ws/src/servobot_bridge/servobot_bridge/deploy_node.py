@@ -59,6 +59,8 @@ STRINGS = {'placement': 'wait', 'gait_table': '', 'arena': ''}
 DEFAULTS = {**{name: spec[0] for name, spec in deploy.PARAMETERS.items()}, **STRINGS}
 POLL = 0.02          # s between two looks at a running trial
 CALL_TIMEOUT = 2.0   # s for a bridge's or the lab's service to answer
+BRIDGE_WAIT = 5.0    # s a goal waits for a bridge's services to appear (discovery of a bridge
+# started at the same time takes seconds on a loaded host)
 DIAG_WAIT = 3.0      # s to wait for a bridge's first diagnostics (they come at 1 Hz); older
 # than this, the bridge is gone (a killed process keeps its services in the graph for a while)
 START_MARGIN = 0.2   # s before the shared start time by which both bridges must have answered
@@ -250,6 +252,11 @@ class Deploy(Node):
                 client.remove_pending_request(future)
         return out
 
+    def bridge_services_seen(self, robot):
+        """Whether this node's graph holds the robot's bridge's start and stop services."""
+        return all(c.service_is_ready() for c in (self.start_clients[robot],
+                                                   self.stop_clients[robot]))
+
     def stand_all(self):
         """Call both bridges' stop at once; the robots that did not answer."""
         answers = self._call(self.stop_clients, {r: Trigger.Request() for r in deploy.ROBOTS},
@@ -313,9 +320,9 @@ class Deploy(Node):
         """Why the two bridges cannot run a trial now, or None."""
         for robot in deploy.ROBOTS:
             for client in (self.start_clients[robot], self.stop_clients[robot]):
-                if not client.wait_for_service(timeout_sec=CALL_TIMEOUT):
+                if not client.wait_for_service(timeout_sec=BRIDGE_WAIT):
                     return (f"robot_{robot}'s bridge is not running: no "
-                            f'{client.srv_name} service')
+                            f'{self.resolve_service_name(client.srv_name)} service')
         end = time.monotonic() + DIAG_WAIT
         while True:
             with self._lock:
@@ -540,14 +547,16 @@ class Deploy(Node):
             links = {r: v[0] for r, v in self._link_state.items()}
             state, estop = self._state, self._estop
             monitor = self._monitor
+        unseen = [f'robot_{r}' for r in deploy.ROBOTS if not self.bridge_services_seen(r)]
         silent = [deploy.NAMES[e] for e, a in ages.items() if a > self.settings.tracker_timeout]
         level = DiagnosticStatus.OK
         if estop:
             level, message = DiagnosticStatus.ERROR, f'e-stop engaged ({ESTOP_TOPIC})'
-        elif silent or any(links.get(r) != 'up' for r in deploy.ROBOTS):
+        elif silent or unseen or any(links.get(r) != 'up' for r in deploy.ROBOTS):
             level = DiagnosticStatus.WARN
             message = f'{state}: ' + ', '.join(
                 [f'tracker silent: {", ".join(silent)}'] * bool(silent)
+                + [f'no {r}/start or {r}/stop service' for r in unseen]
                 + [f'robot_{r} link {links.get(r, "unknown")}' for r in deploy.ROBOTS
                    if links.get(r) != 'up'])
         else:
@@ -559,10 +568,12 @@ class Deploy(Node):
                 else f'{age:.3f}'
         for r in deploy.ROBOTS:
             values[f'robot_{r}_link_state'] = links.get(r, 'unknown')
+            values[f'robot_{r}_services'] = 'seen' if f'robot_{r}' not in unseen else 'not seen'
         if monitor is not None:
             values['step'] = monitor.begun(now)
             values['worst_offset_pulses'] = monitor.worst_offset()
-        status = DiagnosticStatus(level=level, name='deploy: team trials', hardware_id='deploy',
+        status = DiagnosticStatus(level=level, name='deploy: team trials',
+                                  hardware_id=self.get_fully_qualified_name(),
                                   message=message)
         status.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
         msg = DiagnosticArray(status=[status])

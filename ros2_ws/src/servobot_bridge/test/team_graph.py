@@ -5,6 +5,7 @@ import math
 import threading
 import time
 
+from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
 import rclpy
 from rclpy.action import ActionClient
@@ -41,11 +42,11 @@ def goal(max_steps=3, from_start_poses=False, approach_a=((16, 31),), approach_b
 
 class TeamGraph:
 
-    def __init__(self, name='team_test', tracker=None, tracker_rate=40.0):
+    def __init__(self, name='team_test', tracker=None, tracker_rate=40.0, namespace=None):
         """tracker: a topic prefix to publish poses on (e.g. 'tracker'), or None."""
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
-        self.node = rclpy.create_node(name, context=self.context)
+        self.node = rclpy.create_node(name, namespace=namespace, context=self.context)
         self.action = ActionClient(self.node, RunTeam, 'run_team',
                                    feedback_sub_qos_profile=QoSProfile(depth=1000))
         self.lab_action = ActionClient(self.node, RunTeam, 'lab/run_team',
@@ -56,6 +57,10 @@ class TeamGraph:
         self.poses = dict(START_POSES)   # metres, radians; what the tracker reports
         self.muted = set()
         self.received = {}
+        # (monotonic time, {key: value}) of the diagnostics of deploy in this namespace
+        self.deploy_name = f'{(namespace or "").rstrip("/")}/deploy'
+        self.deploy_status = []
+        self.node.create_subscription(DiagnosticArray, '/diagnostics', self._on_diagnostics, 50)
         if tracker:
             self.pubs = {e: self.node.create_publisher(PoseStamped, f'{tracker}/{n}/pose',
                                                        TRACKER_QOS)
@@ -74,6 +79,13 @@ class TeamGraph:
                 if not self.context.ok():
                     return
                 raise
+
+    def _on_diagnostics(self, msg):
+        for status in msg.status:
+            if status.name == 'deploy: team trials' and status.hardware_id == self.deploy_name:
+                with self.lock:
+                    self.deploy_status.append(
+                        (time.monotonic(), {kv.key: kv.value for kv in status.values}))
 
     def _publish(self):
         stamp = self.node.get_clock().now().to_msg()
@@ -103,13 +115,19 @@ class TeamGraph:
             time.sleep(0.02)
         assert predicate(), f'timed out after {timeout} s waiting for {what}'
 
-    def wait_for_bridges(self, timeout=60.0):
-        """Until both bridges' start services are in the graph: deploy refuses a goal while a
-        bridge is not up (it waits 2 s), and a loaded machine starts them slower than that."""
+    def wait_for_bridges(self, timeout=60.0, since=None):
+        """Until deploy itself (its diagnostics after monotonic time `since`) sees both bridges'
+        services and both links up: deploy refuses a goal while a bridge is not in its own
+        graph, and discovery of processes started together takes seconds on a loaded host."""
+        since = time.monotonic() if since is None else since
+
         def up():
-            names = {name for name, _ in self.node.get_service_names_and_types()}
-            return {'/robot_a/start', '/robot_b/start'} <= names
-        self.wait(up, timeout, 'both bridges up')
+            with self.lock:
+                values = [v for t, v in self.deploy_status if t >= since][-1:]
+            return bool(values) and all(
+                values[0].get(f'robot_{r}_services') == 'seen'
+                and values[0].get(f'robot_{r}_link_state') == 'up' for r in 'ab')
+        self.wait(up, timeout, "deploy's diagnostics to show both bridges up")
 
     def send(self, goal_msg, feedback=None, lab=False, timeout=60.0):
         client = self.lab_action if lab else self.action

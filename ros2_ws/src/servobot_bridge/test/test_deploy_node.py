@@ -272,7 +272,9 @@ def test_ctrl_c_on_deploy_during_a_trial_stands_both_robots_first(rig):
     assert rig.procs['deploy'].wait(30) == 0
     rig.stand_after(t)
     assert 'Traceback' not in rig.log('deploy')
+    t_restart = time.monotonic()
     rig.start('deploy', rig.deploy_command)   # again, for the tests after this one
+    rig.graph.wait_for_bridges(since=t_restart)
     status, result, _ = rig.run(goal(max_steps=1))
     assert result.success, result.message
 
@@ -296,6 +298,29 @@ def test_a_killed_bridge_aborts_the_trial_and_the_other_robot_stands(rig):
     assert "robot_b's bridge is silent: no diagnostics for" in result.message or \
         "robot_b's bridge is not running" in result.message, result.message
     assert not rig.walking('a', t0)
+
+
+def test_a_deploy_without_bridges_says_so_and_refuses_a_goal_naming_the_robot(tmp_path):
+    graph = TeamGraph('lonely_test', namespace='/no_bridges')
+    log = open(tmp_path / 'deploy.log', 'w')
+    proc = subprocess.Popen(DEPLOY + ['--ros-args', '-r', '__ns:=/no_bridges'], stdout=log,
+                            stderr=subprocess.STDOUT, env=dict(os.environ, PYTHONUNBUFFERED='1'))
+    try:
+        graph.wait(lambda: graph.deploy_status, 60.0, "deploy's diagnostics")
+        values = graph.deploy_status[-1][1]
+        assert values['robot_a_services'] == values['robot_b_services'] == 'not seen'
+        t0 = time.monotonic()
+        status, result, t = graph.result(graph.send(goal()), TRIAL)
+        assert status == GoalStatus.STATUS_ABORTED and result.end_reason == 'rejected'
+        assert result.message == "robot_a's bridge is not running: no " \
+            '/no_bridges/robot_a/start service', result.message
+        assert t - t0 >= 5.0   # BRIDGE_WAIT: a bridge coming up has that long to appear
+    finally:
+        graph.close()
+        proc.send_signal(signal.SIGINT)
+        assert proc.wait(30) == 0
+        log.close()
+    assert 'Traceback' not in (tmp_path / 'deploy.log').read_text()
 
 
 @pytest.mark.parametrize('args,words', [
