@@ -59,8 +59,8 @@ STRINGS = {'placement': 'wait', 'gait_table': '', 'arena': ''}
 DEFAULTS = {**{name: spec[0] for name, spec in deploy.PARAMETERS.items()}, **STRINGS}
 POLL = 0.02          # s between two looks at a running trial
 CALL_TIMEOUT = 2.0   # s for a bridge's or the lab's service to answer
-BRIDGE_WAIT = 5.0    # s a goal waits for a bridge's services to appear (discovery of a bridge
-# started at the same time takes seconds on a loaded host)
+BRIDGE_WAIT = 5.0    # s a goal waits for a bridge's (or the lab's) services to appear: discovery
+# of nodes started at the same time takes seconds on a loaded host
 DIAG_WAIT = 3.0      # s to wait for a bridge's first diagnostics (they come at 1 Hz); older
 # than this, the bridge is gone (a killed process keeps its services in the graph for a while)
 START_MARGIN = 0.2   # s before the shared start time by which both bridges must have answered
@@ -403,10 +403,12 @@ class Deploy(Node):
             place = PlaceLab.Request(set_robot_a=True, robot_a=pose('a'), set_robot_b=True,
                                      robot_b=pose('b'), set_box=True, box=pose('box'),
                                      rest_legs=True)
+            self.place_client.wait_for_service(timeout_sec=BRIDGE_WAIT)
             answer = self._call({'lab': self.place_client}, {'lab': place}, CALL_TIMEOUT)['lab']
             if answer is None:
-                return team_trial.refused(f"placement 'lab': {self.place_client.srv_name} did "
-                                          'not answer (is virtual_lab running?)', predicted)
+                name = self.resolve_service_name(self.place_client.srv_name)
+                return team_trial.refused(f"placement 'lab': {name} did not answer (is "
+                                          'virtual_lab running?)', predicted)
             if not answer.success:
                 return team_trial.refused(f'lab/place refused the start poses: '
                                           f'{answer.message}', predicted)
