@@ -85,8 +85,7 @@ def parser():
 
 
 def check_options(args):
-    if not 1 <= args.runs <= runner.RUNS_MAX:
-        raise ValueError(f'--runs = {args.runs} is out of range 1..{runner.RUNS_MAX}')
+    runner.check_runs(args.runs)
     if not 1 <= args.deploy_trials <= 100:
         raise ValueError(f'--deploy-trials = {args.deploy_trials} is out of range 1..100')
     if args.robot_seed < 2 or args.robot_seed + 2 * args.runs > 2 ** 62:

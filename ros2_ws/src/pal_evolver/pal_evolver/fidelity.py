@@ -37,7 +37,7 @@ from pal_evolver import behaviour, cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, fitness_at, resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_fidelity
-from pal_evolver.runner import RUNS_MAX, MultiProgress, ray_refusal, run_local, run_ray
+from pal_evolver.runner import RUNS_MAX, MultiProgress, check_runs, ray_refusal, run_local, run_ray
 from servobot_sim import yaml_files
 
 GRID_KEYS = ('description', 'runs', 'config', 'bench_cell', 'cells')
@@ -82,9 +82,7 @@ def grid_from_dict(data, source='grid'):
     unknown = sorted(str(k) for k in set(data) - set(GRID_KEYS))
     if unknown:
         raise ValueError(f'{unknown[0]} is not a known key; allowed: {", ".join(GRID_KEYS)}')
-    runs = data.get('runs', 5)
-    if isinstance(runs, bool) or not isinstance(runs, int) or not 1 <= runs <= RUNS_MAX:
-        raise ValueError(f'runs = {runs!r} must be an integer in 1..{RUNS_MAX}')
+    runs = check_runs(data.get('runs', 5), 'runs')
     config = config_mod.flatten(data.get('config') or {}, 'config')
     cells = data.get('cells')
     if not isinstance(cells, list) or not cells:
@@ -275,9 +273,7 @@ def main(argv=None):
             from servobot_sim.resources import config_file
             grid_path = config_file('pal_evolver', 'fidelity.yaml')
         grid = load_grid(grid_path)
-        runs = grid.runs if args.runs is None else args.runs
-        if not 1 <= runs <= RUNS_MAX:
-            raise ValueError(f'--runs = {runs} is out of range 1..{RUNS_MAX}')
+        runs = grid.runs if args.runs is None else check_runs(args.runs)
         if args.jobs is not None and args.jobs < 1:
             raise ValueError(f'--jobs = {args.jobs} is out of range 1..')
         names = [c.name for c in grid.cells]

@@ -22,7 +22,7 @@ from pal_evolver import behaviour, cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, fitness_at, resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_figure5
-from pal_evolver.runner import RUNS_MAX, MultiProgress, run_local
+from pal_evolver.runner import RUNS_MAX, MultiProgress, check_runs, run_local
 
 PAPER_RUNS_AT_TARGET = 4
 DEFAULT_RUNS = 5
@@ -94,9 +94,10 @@ def main(argv=None):
             output = pathlib.Path(args.resume)
             config, runs, resolved = load_saved(output)
         else:
-            runs = DEFAULT_RUNS if args.runs is None else args.runs
-            if not 1 <= runs <= RUNS_MAX:
-                return cli.fail(prog, f'--runs = {runs} is out of range 1..{RUNS_MAX}')
+            try:
+                runs = DEFAULT_RUNS if args.runs is None else check_runs(args.runs)
+            except ValueError as exc:
+                return cli.fail(prog, str(exc))
             config = cli.config_from(args)
             output = pathlib.Path(args.output) if args.output else pathlib.Path('runs') / (
                 'replicate-' + datetime.datetime.now().strftime('%Y%m%d-%H%M%S'))
@@ -144,9 +145,7 @@ def load_saved(output):
     if not isinstance(saved, dict) or not {'config', 'runs'} <= set(saved):
         raise ValueError(f'{path} is not a replicate record: it must be a mapping with keys '
                          'config and runs')
-    runs = saved['runs']
-    if isinstance(runs, bool) or not isinstance(runs, int) or not 1 <= runs <= RUNS_MAX:
-        raise ValueError(f'{path}: runs = {runs!r} must be an integer in 1..{RUNS_MAX}')
+    runs = check_runs(saved['runs'], f'{path}: runs')
     config = config_mod.upgrade(config_mod.flatten(saved['config'], str(path)), str(path))
     resolved = saved.get(config_mod.RESOLVED) or resolve_model(config)
     return config, runs, resolved

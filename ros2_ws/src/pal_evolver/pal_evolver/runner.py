@@ -20,6 +20,13 @@ from pal_evolver.evolution import Evolution, make_evaluator, read_csv, team_gene
 
 RUNS_MAX = 1000   # runs of one experiment (replicate, fidelity cell, anytime condition)
 
+
+def check_runs(runs, field='--runs'):
+    """The runs of one experiment: an integer in 1..RUNS_MAX, or ValueError naming `field`."""
+    if isinstance(runs, bool) or not isinstance(runs, int) or not 1 <= runs <= RUNS_MAX:
+        raise ValueError(f'{field} = {runs!r} is out of range 1..{RUNS_MAX} (an integer)')
+    return runs
+
 _progress_queue = None
 _stop_event = None
 

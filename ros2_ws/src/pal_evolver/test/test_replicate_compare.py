@@ -233,7 +233,7 @@ def test_fidelity_runs_a_tiny_grid_cell_by_cell_and_resumes(tmp_path, capsys):
      r'cells\[a\]\.config\.ga\.mutation_rate = 2\.0 is out of range'),
     ('cells:\n  - {name: a, config: {ga: {elitism: 80}}}\n',
      r'cells\[a\]\.config: ga\.elitism = 80 is out of range'),
-    ('runs: 0\ncells:\n  - {name: a}\n', r'runs = 0 must be an integer in 1\.\.1000'),
+    ('runs: 0\ncells:\n  - {name: a}\n', r'runs = 0 is out of range 1\.\.1000'),
     ('bench_cell: b\ncells:\n  - {name: a}\n', "bench_cell = 'b' is not a cell"),
     ('cells:\n  - {name: a, arena: nope}\n', r"evaluator\.arena = '\S*nope' is neither a preset"),
 ])
