@@ -27,6 +27,7 @@ from rclpy.exceptions import (
     InvalidParameterTypeException,
     InvalidParameterValueException,
     NameValidationException,
+    ParameterException,
 )
 from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
@@ -733,7 +734,7 @@ def main(args=None):
     try:
         node = SimNode(team=team)
     except (InvalidParameterValueException, InvalidParameterTypeException,
-            NameValidationException, ValueError) as error:
+            NameValidationException, ParameterException, ValueError) as error:
         print(f'sim: {" ".join(str(error).split())}', file=sys.stderr)
         rclpy.try_shutdown()
         return 2

@@ -308,6 +308,7 @@ def test_thirty_row_gait_table_is_refused(table_30_rows):
     (['-p', 'rate:=-1.0'], 'rate'),
     (['-p', 'robot_a_start:=[10.0, .nan, 0.0]'], 'robot_a_start'),
     (['-p', 'rate:=5'], 'rate'),
+    (['-p', 'box_start:=[]'], 'box_start'),   # an empty list has no type: not initialized
     (['-p', 'gait_table:=TABLE30'], 'gait_table'),
     (['-p', 'team_topic:=1bad'], "team_topic = '1bad' is not a valid topic name"),
     (['-p', 'rat:=2.0'], "unknown parameter 'rat' (did you mean 'rate'?)"),
