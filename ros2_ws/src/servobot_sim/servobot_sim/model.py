@@ -590,6 +590,10 @@ def load_gait_table(path=None):
     path that cannot be read).
     """
     path = gait_table_path(path)
+    file = pathlib.Path(path)
+    if file.exists() and not (file.is_file() or file.is_dir()):   # a directory: open() says so
+        # a FIFO with no writer blocks open() for good, even against SIGTERM; a device never ends
+        raise ValueError(f'gait table {path}: not a regular file (a FIFO or a device)')
     with open(path, 'rb') as stream:   # bytes: YAML's reader names bad UTF-8 as a YAML error
         try:
             data = yaml_files.load(stream)
