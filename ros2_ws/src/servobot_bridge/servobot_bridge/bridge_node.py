@@ -321,6 +321,9 @@ class StampBridge(Node):
                 chromosome = self._genes_of(request.chromosome, 'start.chromosome')
             start = None
             stamp = request.start_time
+            if stamp.nanosec >= 10 ** 9:   # not a time: it would be echoed back as given
+                raise ValueError(f'start_time.nanosec = {stamp.nanosec} is out of range '
+                                 '0..999999999')
             if stamp.sec or stamp.nanosec:
                 start = now + (stamp.sec + stamp.nanosec * 1e-9 - self._ros_now())
             info = self._start_run(now, start, request.max_steps or None, chromosome,

@@ -492,7 +492,11 @@ def test_bad_inputs_are_rejected_and_never_sent(rig, table):
                              start_time=harness.ros_time(-2.0)),
                harness.start(chromosome=chromosome_msg([(16, 1)]),
                              start_time=harness.ros_time(120.0))]
+    soon = harness.ros_time(1.0)   # 1 s ahead, written with 3 s of nanoseconds: not a time
+    refused.append(harness.start(chromosome=chromosome_msg([(16, 1)]), start_time=Time(
+        sec=soon.sec - 3, nanosec=soon.nanosec + 3 * 10 ** 9)))
     assert not any(r.accepted for r in refused)
+    assert 'start_time.nanosec = ' in refused[3].message and '0..999999999' in refused[3].message
     assert 'start.chromosome.robot = 1 is robot b' in refused[0].message
     assert 's in the past' in refused[1].message and 'at most 60 s' in refused[2].message
     client = AsyncParameterClient(harness.node, 'stamp_bridge')
