@@ -264,7 +264,9 @@ class Commander:
                 chromosome, kind, ident, source = self._armed
             start = now + self.period if start is None else float(start)
             if not math.isfinite(start) or start < now - self.period / 2:
-                raise ValueError(f'start_time is {now - start:.3f} s in the past')
+                raise ValueError(f'start_time is {now - start:.3f} s in the past; at most half a '
+                                 f'pulse ({self.period * 500.0:.1f} ms) past, or zero for one '
+                                 'pulse from now')
             if start > now + START_AHEAD_MAX:
                 raise ValueError(f'start_time is {start - now:.1f} s ahead; at most '
                                  f'{START_AHEAD_MAX:g} s')

@@ -171,7 +171,8 @@ def test_start_refuses_nothing_armed_and_bad_times(table):
     with pytest.raises(ValueError, match='nothing is armed'):
         commander.start(10.0)
     commander.arm(chromosome([(16, 1)]), 'trial', 1, 'team', 10.0)
-    with pytest.raises(ValueError, match='in the past'):
+    with pytest.raises(ValueError, match=r'1.000 s in the past; at most half a pulse \(12.5 ms\) '
+                                         'past, or zero'):
         commander.start(10.0, 9.0)
     with pytest.raises(ValueError, match='ahead; at most 60 s'):
         commander.start(10.0, 75.0)
