@@ -156,7 +156,9 @@ def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
     """A RobotTrial of a servobot_msgs/action/RunTeam result (read by attribute: no rclpy).
     Poses come back to arena units and radians. The gaits are the result's; a server that
     reports none has them replayed from the chromosomes and the per-cycle contact (the
-    result's, else feedback_contact: {'a': [...], 'b': [...]} from the feedback)."""
+    result's, else feedback_contact: {'a': [...], 'b': [...]} from the feedback). ValueError
+    naming the field for a gait outside 0..31."""
+    from servobot_sim.genes import check_turn
     from servobot_sim.team_trial import yaw_of
     from servobot_sim.units import to_units
     steps = int(result.steps)
@@ -173,7 +175,10 @@ def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
         if len(reported) != steps and feedback_contact is not None:
             reported = list(feedback_contact.get(robot, ()))[:steps]
         contact[robot] = tuple(reported) if len(reported) == steps else ()
-        ran = [int(g) for g in getattr(result, f'robot_{robot}_gaits', ())]
+        # a gait outside 0..31 would index past the gait table in the model update, and be
+        # read back from the log on every resume
+        ran = [check_turn(g, f'result.robot_{robot}_gaits[{k}]')
+               for k, g in enumerate(getattr(result, f'robot_{robot}_gaits', ()))]
         if len(ran) == steps:
             gaits[robot] = tuple(ran)
         elif contact[robot]:

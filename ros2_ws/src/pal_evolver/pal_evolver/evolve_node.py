@@ -131,7 +131,11 @@ class ActionRobots:
             raise anytime.RobotsUnavailableError(
                 f'{what} on {self.action} ended {result.end_reason or "without a result"}'
                 f'{": " + result.message if result.message else ""}')
-        return anytime.trial_from_result(result, genes_a, genes_b, contact)
+        try:
+            return anytime.trial_from_result(result, genes_a, genes_b, contact)
+        except ValueError as exc:   # the server's fault: pause, use nothing of it
+            raise anytime.RobotsUnavailableError(
+                f'{what} on {self.action} returned a bad result: {exc}') from None
 
 
 def _descriptor(name, key):

@@ -214,6 +214,11 @@ def test_a_runteam_result_becomes_a_trial_and_missing_gaits_are_replayed():
     assert trial.gaits == {k: tuple(v) for k, v in lab_trial.gaits.items()}
     assert np.allclose(trial.paths['a'], lab_trial.paths['a'], atol=1e-9)
     assert trial.fitness == lab_trial.fitness
+    # a server reporting a gait outside 0..31 is refused, naming the field, before it is used
+    result.robot_a_gaits = list(lab_trial.gaits['a'])
+    result.robot_a_gaits[0] = 200
+    with pytest.raises(ValueError, match=r'result.robot_a_gaits\[0\] = 200 is out of range 0..31'):
+        anytime.trial_from_result(result, ga, gb)
 
 
 # --- whole runs with the in-process lab robots
