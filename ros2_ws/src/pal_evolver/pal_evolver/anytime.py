@@ -157,7 +157,7 @@ def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
     Poses come back to arena units and radians. The gaits are the result's; a server that
     reports none has them replayed from the chromosomes and the per-cycle contact (the
     result's, else feedback_contact: {'a': [...], 'b': [...]} from the feedback). ValueError
-    naming the field for a gait outside 0..31."""
+    naming the field for a gait outside 0..31 or a fitness that is not a number."""
     from servobot_sim.genes import check_turn
     from servobot_sim.team_trial import yaw_of
     from servobot_sim.units import to_units
@@ -185,7 +185,11 @@ def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
             gaits[robot] = replay_gaits(genes, contact[robot])
         else:
             gaits[robot] = ()    # nothing to attribute the cycles to: no observations
-    return RobotTrial(fitness=float(result.fitness), steps=steps,
+    fitness = float(result.fitness)
+    if not math.isfinite(fitness):   # fitness biasing would take it for the worst measurement
+        raise ValueError(f'result.fitness = {fitness!r}: a trial that ended '
+                         f'{result.end_reason!r} must carry its measured fitness')
+    return RobotTrial(fitness=fitness, steps=steps,
                       end_reason=str(result.end_reason), paths=paths, gaits=gaits,
                       contact=contact, message=str(result.message),
                       server_predicted=float(result.predicted_fitness),

@@ -219,6 +219,9 @@ def test_a_runteam_result_becomes_a_trial_and_missing_gaits_are_replayed():
     result.robot_a_gaits[0] = 200
     with pytest.raises(ValueError, match=r'result.robot_a_gaits\[0\] = 200 is out of range 0..31'):
         anytime.trial_from_result(result, ga, gb)
+    result.robot_a_gaits, result.fitness = list(lab_trial.gaits['a']), math.nan
+    with pytest.raises(ValueError, match='result.fitness = nan: a trial that ended .* must carry'):
+        anytime.trial_from_result(result, ga, gb)
 
 
 # --- whole runs with the in-process lab robots
