@@ -305,8 +305,13 @@ class Source(abc.ABC):
         """The steady samples of one run of `cycles` gait cycles of `gait` from rest."""
 
 
-def check_lab_run(gait, end_reason, contact, where):
-    """A lab run that left the arena or touched the box measured something else: refuse it."""
+def check_lab_run(gait, end_reason, contact, where, robot_contact=()):
+    """A lab run that left the arena, touched the box or ran into the other robot measured
+    something else: refuse it."""
+    if any(robot_contact):
+        raise RuntimeError(f'gait {gait}: the robot ran into the other robot during the '
+                           f'measurement (move that robot out of the way, or {where} clear '
+                           'of it)')
     if end_reason:
         raise RuntimeError(f'gait {gait}: the robot left the arena during the measurement '
                            f'({where} with more room)')
@@ -332,7 +337,8 @@ class LabSource(Source):
 
     def run(self, gait, cycles):
         run = lab_module.run_gaits(self.lab, self.robot, [(gait, cycles)])
-        check_lab_run(gait, run.end_reason, run.contact, 'start it somewhere')
+        check_lab_run(gait, run.end_reason, run.contact, 'start it somewhere',
+                      run.robot_contact)
         return steady_cycles(run.path)
 
 

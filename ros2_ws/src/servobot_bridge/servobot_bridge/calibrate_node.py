@@ -142,7 +142,7 @@ class CalibrateNode(Node):
         if not response.success:
             raise RuntimeError(f'lab/run_gaits refused: {response.message}')
         calibrate.check_lab_run(gait, response.end_reason, response.box_contact,
-                                'give --start a pose')
+                                'give --start a pose', response.robot_contact)
         return [(to_units(p.pose.position.x), to_units(p.pose.position.y),
                  yaw_of(p.pose.orientation)) for p in response.robot_path]
 

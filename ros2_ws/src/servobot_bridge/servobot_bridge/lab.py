@@ -119,6 +119,7 @@ class PulseOutcome:
     bumper: bool
     cycle_done: bool
     ended: str
+    blocked: bool = False   # its move would have run into the other robot, and was refused
 
 
 class Lab:
@@ -419,6 +420,10 @@ class Lab:
         xb, yb, dxb, dyb = moves.get('b') or _standing(b)
         scale_a = math.ldexp(1.0, -a.endurance) if a else 1.0
         scale_b = math.ldexp(1.0, -b.endurance) if b else 1.0
+        # the rule refuses a step that brings the robots closer than a diameter: say so
+        blocked = a is not None and b is not None and sim.robots_collide(
+            xa, ya, xa + dxa, ya + dya, xb, yb, xb + dxb, yb + dyb,
+            cfg.robot_diameter * cfg.robot_diameter)
         (box_x, box_y, xa1, ya1, pushed_a, moved_a, xb1, yb1, pushed_b,
          moved_b) = sim.resolve_contact(
             xa, ya, dxa, dya, scale_a, a is not None, xb, yb, dxb, dyb, scale_b, b is not None,
@@ -463,7 +468,7 @@ class Lab:
                     done = True
                     self._close_window(robot)
             out[robot.name] = PulseOutcome(robot.name, robot.pushing, robot.contact,
-                                           robot.bumper, done, self.ended)
+                                           robot.bumper, done, self.ended, blocked)
         return out
 
     def _update_bumpers(self):
@@ -535,6 +540,7 @@ class GaitRun:
     contact: tuple        # touched the box during cycle k
     end_reason: str       # '' or END_LEFT_ARENA
     pulse_s: float
+    robot_contact: tuple = ()   # ran into the other robot during cycle k
 
     @property
     def cycles(self):
@@ -572,23 +578,26 @@ def run_gaits(lab, robot, gaits, rest_legs=False, pulse_s=None):
         if rest_legs:
             r.legs.rest()
             r.servos = lab.gait_table.stand_still
-        path, box, run, contact = [r.pose], [(lab.box_x, lab.box_y)], [], []
+        path, box, run, contact, bumped = [r.pose], [(lab.box_x, lab.box_y)], [], [], []
         for turn, repetitions in gaits:
             for _ in range(repetitions):
                 if lab.ended:
                     break
-                touched = False
+                touched = blocked = False
                 for servos in lab.gait_table.cycle(turn):
                     outcome = lab.pulse_both({robot: servos}, pulse_s)[robot]
                     touched |= outcome.contact or outcome.bumper
+                    blocked |= outcome.blocked
                     if outcome.ended:
                         break
                 run.append(turn)
                 contact.append(touched)
+                bumped.append(blocked)
                 path.append(r.pose)
                 box.append((lab.box_x, lab.box_y))
         return GaitRun(robot=robot, gaits=tuple(run), path=np.array(path), box=np.array(box),
-                       contact=tuple(contact), end_reason=lab.ended, pulse_s=pulse_s)
+                       contact=tuple(contact), end_reason=lab.ended, pulse_s=pulse_s,
+                       robot_contact=tuple(bumped))
 
 
 @dataclasses.dataclass(frozen=True)

@@ -280,6 +280,7 @@ class VirtualLab(Node):
             response.box_path.append(pose_msg((box[0], box[1], 0.0), stamp))
         response.gaits_run = list(run.gaits)
         response.box_contact = list(run.contact)
+        response.robot_contact = list(run.robot_contact)
         response.end_reason = run.end_reason
         response.success = True
         response.message = (f'ran {run.cycles} gait cycles of robot {request.robot} in-process'

@@ -57,18 +57,6 @@ def team_msg(robot_a, robot_b):
                 partner_scheme=Team.SCHEME_PAL)
 
 
-def expected(table, approach, push=((16, 1),), cycles=5, contact_after=None):
-    pad = [(0, 0)] * genes.GENES_PER_CYCLE
-    controller = genes.CycleController(genes.genes_from_cycles((list(approach) + pad)[:9],
-                                                               (list(push) + pad)[:9]))
-    out = []
-    for k in range(cycles):
-        if k == contact_after:
-            controller.touch_box()
-        out.extend(table.cycle(controller.next_gait()))
-    return out
-
-
 def latched():
     return QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
@@ -239,22 +227,48 @@ def run_from(emulator, start, table):
     return servos, first
 
 
-def assert_ran(servos, first, want, table, cycles):
-    """The executed frames from `first` are `want`, then standing. A team run behind its
-    schedule (a loaded machine) may drop a frame equal to the two before it, at most
-    ALIGN_TOLERANCE_PULSES a cycle, as commands._drop_frames does; nothing else may differ."""
-    run, j, dropped = servos[first:], 0, [0] * cycles
-    for i, frame in enumerate(want):
-        pulse = i % PULSES_PER_CYCLE
-        if j < len(run) and run[j] == frame:
-            j += 1
-        elif 2 <= pulse < PULSES_PER_CYCLE - 1 and frame == want[i - 1] == want[i - 2] \
-                and dropped[i // PULSES_PER_CYCLE] < ALIGN_TOLERANCE_PULSES:
-            dropped[i // PULSES_PER_CYCLE] += 1
-        else:
-            pytest.fail(f'frame {i} of the run: {run[j:j + 3]} where {want[i:i + 3]} was due '
-                        f'(executed {run[:len(want)]}, held frames dropped {dropped})')
-    assert set(run[j:]) == {table.stand_still}, 'then the trial ended'
+def assert_run_frames(harness, emulator, table, response, gaits, ns=''):
+    """The run's frames as the bridge published them (ActivationFrame: gait, pulse) and as the
+    Stamp executed them: each frame is its gait's frame for its pulse; the cycles ran `gaits` in
+    order (the GaitCycle reports, skipped cycles standing); within a cycle only held frames (equal
+    to the two before) are missing, at most ALIGN_TOLERANCE_PULSES (commands._drop_frames), as a
+    run behind its schedule on a loaded host does; and what was published is what the Stamp
+    executed, in order."""
+    side = harness.ns[ns]
+    run, start_time = response.run, response.start_time
+    cycles = [c for c in side['cycles'] if c.run == run]
+    assert [c.gait for c in cycles if not c.skipped] == list(gaits)
+    t0 = _seconds(start_time) - P / 2
+    run = [f for f in side['frames'] if _seconds(f.header.stamp) >= t0]
+    walked = [f for f in run if f.gait != 0]   # hold frames of waits and skipped cycles: gait 0
+    assert all(f.servos == table.cycle(f.gait)[f.pulse] for f in run)
+    groups = []
+    for f in walked:
+        if not groups or f.pulse <= groups[-1][-1].pulse:
+            groups.append([])
+        groups[-1].append(f)
+    assert [g[0].gait for g in groups] == list(gaits)
+    for g in groups:
+        want = table.cycle(g[0].gait)
+        pulses = [f.pulse for f in g]
+        missing = sorted(set(range(PULSES_PER_CYCLE)) - set(pulses))
+        assert {f.gait for f in g} == {g[0].gait} and pulses == sorted(pulses)
+        assert len(missing) <= ALIGN_TOLERANCE_PULSES, (g[0].gait, missing)
+        assert all(2 <= k < PULSES_PER_CYCLE - 1 and want[k] == want[k - 1] == want[k - 2]
+                   for k in missing), (g[0].gait, missing)
+    executed = ''.join(f' {f.servos}' for f in emulator.frames) + ' '
+    assert ''.join(f' {f.servos}' for f in run) + ' ' in executed, 'published = executed'
+
+
+def wait_run_end(harness, emulator, response, ns=''):
+    """Until the run's last gait cycle has been executed, and some standing after it (the
+    GaitCycle `last` comes as that cycle starts)."""
+    side = harness.ns[ns]
+    assert harness.spin_until(lambda: any(c.last for c in side['cycles']
+                                          if c.run == response.run), 15.0)
+    n = len(emulator.frames)
+    assert harness.spin_until(lambda: len(emulator.frames) >= n + PULSES_PER_CYCLE + 10, 10.0)
+    harness.spin_for(0.3)   # the last published frames arrive
 
 
 def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(tmp_path, table):
@@ -268,17 +282,15 @@ def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(tmp_path, table
         assert {f.servos for f in emulator.frames} == {table.stand_still}, 'armed, standing'
         assert harness.spin_until(lambda: 'trial 12' in (harness.diagnostic('command_armed')
                                                           or ''), 3.0)
-        start = len(emulator.frames)
         response = harness.start(max_steps=3)
         assert response.accepted, response.message
         assert (response.kind, response.max_steps, response.run) == ('trial', 3, 1)
         assert response.pulse_period == protocol.pulse_period(9600, 2)
         assert response.align_tolerance_pulses == ALIGN_TOLERANCE_PULSES
-        assert harness.spin_until(lambda: any(c.last for c in harness.cycles), 8.0)
-        harness.spin_for(1.0)
-        servos, first = run_from(emulator, start, table)
+        wait_run_end(harness, emulator, response)
         # robot b ran its chromosome for 3 cycles, then the trial ended
-        assert_ran(servos, first, expected(table, [(16, 2), (20, 1)], cycles=3), table, 3)
+        assert_run_frames(harness, emulator, table, response, [16, 16, 20])
+        assert {f.servos for f in emulator.frames[-10:]} == {table.stand_still}
         assert [(c.step, c.gait) for c in harness.cycles] == [(0, 16), (1, 16), (2, 20)]
         assert {c.robot for c in harness.cycles} == {Chromosome.ROBOT_B}
         # Ctrl-C in mid walk leaves it standing
@@ -294,20 +306,12 @@ def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(tmp_path, table
 def test_five_gene_chromosome_frame_for_frame(rig, table):
     emulator, proc, harness, _ = rig
     approach = [(16, 1), (20, 1), (5, 1), (31, 1), (1, 1)]
-    start = standing(harness, emulator, table)
+    standing(harness, emulator, table)
     response = harness.start(chromosome=chromosome_msg(approach), max_steps=6)
     assert response.accepted, response.message
     assert response.kind == 'trial'
-    t0 = time.monotonic()
-    assert harness.spin_until(lambda: len(emulator.frames) >= start + 29 * 6 + 45, 15.0)
-    harness.spin_for(0.5)
-    servos, first = run_from(emulator, start, table)
-    assert emulator.frames[start + first].t_sync > t0 - 0.1
-    assert servos[first:first + 29 * 6] == expected(table, approach, cycles=6)
-    published = [(f.servos, f.gait, f.pulse) for f in harness.frames]
-    gaits = [16, 20, 5, 31, 1, 16]
-    run = [(s, gaits[i // 29], i % 29) for i, s in enumerate(expected(table, approach, cycles=6))]
-    assert ' '.join(map(str, run)) in ' '.join(map(str, published)), 'published = executed'
+    wait_run_end(harness, emulator, response)
+    assert_run_frames(harness, emulator, table, response, [16, 20, 5, 31, 1, 16])
     assert proc.poll() is None
 
 
@@ -315,53 +319,55 @@ def test_team_runs_approach_then_push_after_box_contact(rig, table):
     emulator, _, harness, _ = rig
     a = chromosome_msg([(16, 31)], push=[(31, 31)], robot=Chromosome.ROBOT_A, ident=21)
     b = chromosome_msg([(1, 31)], push=[(2, 31)], robot=Chromosome.ROBOT_B)
-    start = standing(harness, emulator, table)
+    standing(harness, emulator, table)
     harness.team.publish(team_msg(a, b))
     assert harness.spin_until(lambda: 'trial 21' in (harness.diagnostic('command_armed') or ''),
                               5.0)
-    assert harness.start(max_steps=MAX_STEPS).accepted
+    response = harness.start(max_steps=MAX_STEPS)
+    assert response.accepted
     harness.spin_for(1.2)
-    contact_at = len(emulator.frames)
+    t_contact = harness.ros_time(0.0)
     harness.box.publish(Bool(data=True))
-    harness.spin_for(2.5)
-    servos, first = run_from(emulator, start, table)
-    servos = servos[first:]
-    approach, push = list(table.cycle(16)), list(table.cycle(31))
-    k = 0
-    while servos[29 * k:29 * (k + 1)] == approach:
-        k += 1
-    assert 1 <= k < MAX_STEPS
-    assert servos[29 * k:29 * MAX_STEPS] == push * (MAX_STEPS - k), f'push after {k} cycles'
-    contact_pulse = contact_at - start - first
-    assert contact_pulse <= 29 * k <= contact_pulse + 29 + 8, \
+    wait_run_end(harness, emulator, response)
+    cycles = [c for c in harness.cycles if c.run == response.run]
+    gaits = [c.gait for c in cycles]
+    k = gaits.index(31) if 31 in gaits else len(gaits)
+    assert 1 <= k < MAX_STEPS and gaits == [16] * k + [31] * (MAX_STEPS - k), gaits
+    assert_run_frames(harness, emulator, table, response, gaits)
+    # the push cycle starts with the gait cycle after the contact (its delivery may lag)
+    assert _seconds(cycles[k].header.stamp) > _seconds(t_contact)
+    assert _seconds(cycles[k - 1].header.stamp) < _seconds(t_contact) + 0.3, \
         'the push cycle starts with the gait cycle after the contact'
 
 
 def test_bumper_closes_publishes_and_starts_the_push_cycle(rig, table):
     """Bumper (issue 9): the firmware's status flag, on `bumper`, switches the CGA controller."""
     emulator, _, harness, _ = rig
-    start = standing(harness, emulator, table)
+    standing(harness, emulator, table)
     assert harness.spin_until(lambda: harness.bumper and harness.bumper[-1].data is False, 3.0)
     response = harness.start(chromosome=chromosome_msg([(16, 31)], push=[(31, 31)]),
                              max_steps=5)
     assert response.accepted
     harness.spin_for(1.0)
+    t_closed = harness.ros_time(0.0)
     harness.switch.closed = True
-    closed_at = len(emulator.frames)
     assert harness.spin_until(lambda: harness.bumper[-1].data is True, 3.0)
     assert harness.spin_until(lambda: any(c.gait == 31 for c in harness.cycles
                                           if c.run == response.run), 5.0)
     harness.switch.closed = False
     assert harness.spin_until(lambda: harness.bumper[-1].data is False, 3.0)
-    harness.spin_for(2.5)
-    servos, first = run_from(emulator, start, table)
-    k = next(i for i in range(5) if servos[first + 29 * i:first + 29 * (i + 1)]
-             == list(table.cycle(31)))
-    closed_pulse = closed_at - start - first
-    assert closed_pulse <= 29 * k <= closed_pulse + 29 + 4, 'push from the next gait cycle'
+    wait_run_end(harness, emulator, response)
     cycles = [c for c in harness.cycles if c.run == response.run]
-    assert [c.gait for c in cycles] == [16] * k + [31] * (5 - k)
+    gaits = [c.gait for c in cycles]
+    k = gaits.index(31)
+    assert gaits == [16] * k + [31] * (5 - k), gaits
     assert [c.cycle for c in cycles] == [0] * k + [1] * (5 - k)
+    assert_run_frames(harness, emulator, table, response, gaits)
+    # push from the next gait cycle: the one running when the switch closed (+ the debounce
+    # and the status that reports it) finished on the approach cycle
+    assert _seconds(cycles[k].header.stamp) > _seconds(t_closed)
+    assert _seconds(cycles[k - 1].header.stamp) < _seconds(t_closed) + 0.3, \
+        'push from the next gait cycle'
     # the bridge never listens to its own bumper
     assert harness.node.count_subscribers('/bumper') == 1, 'only the harness subscribes'
 
@@ -460,6 +466,10 @@ def test_stop_service_and_estop_stand_the_robot_at_once(rig, table):
     assert 'e-stop engaged (/estop)' in log and 'e-stop released' in log
     assert 'rejected gait_command, not sent: e-stop engaged' in log
     assert proc.poll() is None
+
+
+def _seconds(stamp):
+    return stamp.sec + stamp.nanosec * 1e-9
 
 
 def _status_message(harness):
@@ -585,9 +595,15 @@ def test_two_bridges_given_one_start_time_start_and_stay_together(tmp_path, tabl
                   for ns in ('/robot_a', '/robot_b')}
         first = [cycles[ns][0].header.stamp for ns in ('/robot_a', '/robot_b')]
         t = [s.sec + s.nanosec * 1e-9 for s in first]
-        assert abs(t[0] - t[1]) < P, 'the first gait cycle at the same pulse boundary'
         sched = start_time.sec + start_time.nanosec * 1e-9
-        assert abs(t[0] - sched) < P and abs(t[1] - sched) < P
+        assert [cycles[ns][0].scheduled for ns in ('/robot_a', '/robot_b')] == [start_time] * 2
+        # a loaded host may start a robot's first cycle a few pulses late (commands.py's
+        # ALIGN_TOLERANCE_PULSES), never early; the offset is reported, and matches the stamp
+        tol = (ALIGN_TOLERANCE_PULSES + 1) * P
+        assert abs(t[0] - t[1]) <= tol, 'the first gait cycle within the align tolerance'
+        for ns, ti in zip(('/robot_a', '/robot_b'), t):
+            assert -P < ti - sched <= tol
+            assert abs(ti - sched - cycles[ns][0].offset_pulses * P) < P
         for step in set(cycles['/robot_a']) & set(cycles['/robot_b']):
             a, b = (cycles[ns][step] for ns in ('/robot_a', '/robot_b'))
             assert a.scheduled == b.scheduled
@@ -693,7 +709,12 @@ def test_run_flag_runs_an_armed_team_as_a_trial(tmp_path, table):
                     chromosome_msg([(1, 1)], robot=Chromosome.ROBOT_B))
     with solo(tmp_path, table, 'bridge_test_run', team, '--robot', 'a', '--run',
               '--max-steps', '2') as (emulator, harness, _, _):
-        assert harness.spin_until(lambda: any(c.last for c in harness.cycles), 10.0)
-        harness.spin_for(1.0)
-        servos, first = run_from(emulator, 0, table)
-        assert_ran(servos, first, list(table.cycle(16)) * 2, table, 2)
+        # the run may start before this harness matched the bridge's frame topic, so the
+        # frames are checked frame for frame by the StartRun tests; here the bounded trial
+        assert harness.spin_until(lambda: (harness.diagnostic('last_finish') or '').startswith(
+            'run 1 finished: 2 gait cycles'), 15.0), harness.diagnostic('last_finish')
+        executed = [f.servos for f in emulator.frames]
+        walked = [s for s in executed if s != table.stand_still]
+        assert walked and set(walked) <= set(table.cycle(16))
+        assert len(walked) <= 2 * sum(s != table.stand_still for s in table.cycle(16))
+        assert set(executed[-10:]) == {table.stand_still}

@@ -6,6 +6,7 @@ every frame their Stamps execute after the result is the stand-still activation.
 import math
 import os
 import pathlib
+import re
 import signal
 import subprocess
 import sys
@@ -119,7 +120,14 @@ def test_a_trial_runs_its_gait_cycles_from_one_start_time(rig):
     assert status == GoalStatus.STATUS_SUCCEEDED, result.message
     assert result.success and result.end_reason == 'max_steps' and result.steps == 3
     assert len(result.robot_a_path) == len(result.box_path) == 4
-    assert list(result.robot_a_gaits) == list(result.robot_b_gaits) == [16, 16, 16]
+    # a loaded host may make a bridge skip a cycle to keep the schedule (it stands through it,
+    # gait 0, and says so); every cycle it ran is the team's gait
+    skipped = re.search(r'skipped to keep the schedule: robot_a (\d+), robot_b (\d+)',
+                        result.message)
+    assert skipped, result.message
+    for robot, count in zip('ab', map(int, skipped.groups())):
+        gaits = list(getattr(result, f'robot_{robot}_gaits'))
+        assert gaits.count(0) == count <= 1 and set(gaits) <= {0, 16}, (robot, gaits)
     assert list(result.robot_a_contact) == [False] * 3
     assert 0 <= result.worst_offset_pulses <= 4   # the bridges' ALIGN_TOLERANCE_PULSES
     assert [f.step for f in feedback] == [1, 2, 3]

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from servobot_bridge import frames
+from servobot_bridge import calibrate, frames
 from servobot_bridge import lab as lab_core
 from servobot_sim import genes
 from servobot_sim import model as sim
@@ -152,6 +152,21 @@ def test_run_gaits_records_every_cycle(lab):
     assert run.path[2, 0] > 75.0                       # two straight cycles
     assert run.path[5, 2] - run.path[2, 2] > math.radians(30)   # three sharp left turns
     assert not any(run.contact) and run.end_reason == ''
+    assert run.robot_contact == (False,) * 6
+
+
+def test_run_gaits_says_in_which_cycle_the_robot_ran_into_the_other(lab):
+    # robot b stands 25 units ahead (centres a diameter, 6 units, apart at 19): the second
+    # straight cycle (10.7 units each) runs into it, and every one after
+    lab.place(robot_a=(60.0, 60.0, 0.0), robot_b=(85.0, 60.0, 0.0), rest_legs=True)
+    run = lab_core.run_gaits(lab, 'a', [(16, 4)])
+    assert run.robot_contact == (False, True, True, True), run.path[:, 0]
+    assert not any(run.contact)
+    (xa, ya, _), (xb, yb, _) = lab.poses()['a'], lab.poses()['b']
+    assert math.hypot(xa - xb, ya - yb) >= 6.0 - 1e-9
+    with pytest.raises(RuntimeError, match='gait 16: the robot ran into the other robot'):
+        calibrate.check_lab_run(16, run.end_reason, run.contact, 'start it somewhere',
+                                run.robot_contact)
 
 
 @pytest.mark.parametrize('gaits, message', [

@@ -11,6 +11,7 @@ import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from std_srvs.srv import Trigger
+import yaml
 
 from servobot_bridge.lab_node import TRACKER_QOS, yaw_of
 from servobot_msgs.msg import GaitCommand, Gene, PlanarPose
@@ -158,6 +159,10 @@ def test_a_stamp_bridge_walks_the_lab_robot_through_its_pty(rig):
 def test_calibrate_fast_measures_through_the_labs_service(rig):
     harness, tmp = rig
     from servobot_bridge import calibrate
+    # calibrate walks robot b from calibrate.LAB_START: the earlier tests left robot a in its
+    # path (where the bridge's real-time walk ended); put it back at its start pose
+    assert harness.call(harness.place, place_request(robot_a=(0.10, 0.05, 0.0),
+                                                     rest_legs=True)).success
     proc = subprocess.run([sys.executable, '-m', 'servobot_bridge.calibrate', '--fast',
                            '--robot', 'b', '--gaits', '16,31', '--repetitions', '2',
                            '--cycles', '4', '-o', str(tmp / 'fast.yaml')],
@@ -170,6 +175,27 @@ def test_calibrate_fast_measures_through_the_labs_service(rig):
         d0, d_sd, t0, t_sd, _ = truth.results[gait].stats()
         # the running lab's feet have walked before: other slip draws, the same robot
         assert abs(d - d0) < 3 * d_sd + 0.05 and abs(t - t0) < 3 * t_sd + 0.1, line
+
+
+def test_calibrate_fast_refuses_a_walk_into_the_other_robot(rig):
+    harness, tmp = rig
+    # robot a stands 25 cm ahead of calibrate's start (0.6, 0.6, 0): gait 16 runs into it
+    assert harness.call(harness.place, place_request(robot_a=(0.85, 0.60, 0.0),
+                                                     rest_legs=True)).success
+    try:
+        proc = subprocess.run([sys.executable, '-m', 'servobot_bridge.calibrate', '--fast',
+                               '--robot', 'b', '--gaits', '31,16', '--repetitions', '1',
+                               '--cycles', '4', '-o', str(tmp / 'blocked.yaml')],
+                              capture_output=True, text=True, timeout=120, cwd=tmp)
+    finally:
+        assert harness.call(harness.place, place_request(robot_a=(0.10, 0.05, 0.0),
+                                                         rest_legs=True)).success
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    assert 'gait 16: the robot ran into the other robot' in proc.stderr, proc.stderr
+    assert 'Traceback' not in proc.stderr
+    assert not (tmp / 'blocked.yaml').exists()
+    kept = yaml.safe_load((tmp / 'blocked.yaml.partial.yaml').read_text())['samples']
+    assert list(kept) == [31], 'the gait measured before is kept for a resume'
 
 
 def test_help_and_bad_options_exit_cleanly(tmp_path):

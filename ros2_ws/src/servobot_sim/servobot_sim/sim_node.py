@@ -306,9 +306,9 @@ class SimNode(Node):
             cancel_callback=lambda _goal: CancelResponse.ACCEPT,
             callback_group=ReentrantCallbackGroup(), feedback_pub_qos_profile=FEEDBACK)
         self._timer = None
-        self._start_trial(team)
-        if team is not None:
+        if team is not None:   # before the first (latched) state: that says the node is up
             self._check_recorded_fitness(team)
+        self._start_trial(team)
         self._timer = self.create_timer(self._tick_period(), self._tick,
                                         callback_group=self._live)
         s = self._settings
