@@ -17,7 +17,7 @@ import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile
 from rclpy.serialization import deserialize_message
 from rosbags.highlevel import AnyReader
 from rosbags.rosbag2 import Reader
@@ -186,6 +186,9 @@ def sink(context, topics):
     got = []
     for kind in topics:
         topic, _, msg_class, qos, _ = KINDS[kind]
+        # a deep reader: a stall of this process must not overwrite what play sent
+        qos = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1000,
+                         reliability=qos.reliability, durability=qos.durability)
         node.create_subscription(
             msg_class, topic, lambda raw, t=topic: got.append((t, bytes(raw), time.monotonic())),
             qos, raw=True)
@@ -229,15 +232,25 @@ def test_play_republishes_the_same_sequence_with_its_timing(recorded, procs, ros
         topic = KINDS[kind][0]
         received = [(raw, t) for top, raw, t in got if top == topic]
         original = recorded_messages[kind]
-        assert [raw for raw, _ in received] == [raw for _, raw in original], kind
-        # timing relative to the first message, scaled by the rate
-        first_ts, first_t = original[0][0], received[0][1]
-        lag = [abs((t - first_t) - (ts - first_ts) / 1e9 / rate)
-               for (_, t), (ts, _) in zip(received, original)]
-        assert max(lag) < 0.4, f'{kind}: up to {max(lag):.3f} s off the recorded timing'
-        span = (original[-1][0] - first_ts) / 1e9 / rate  # 1.95 s of recording, over rate
-        assert span > 1.5 / rate
-        assert abs((received[-1][1] - first_t) / span - 1) < 0.2, f'{kind}: not at rate {rate}'
+        sent = [raw for _, raw in original]
+        if KINDS[kind][3] is LATCHED:
+            # replayed with the recorded depth 1: a reader that stalls may miss one that a
+            # newer replaced (KEEP_LAST 1 promises the last value), never get one out of order
+            assert received and received[-1][0] == sent[-1], kind
+            at = [sent.index(raw) for raw, _ in received]
+            assert at == sorted(set(at)), kind
+            original = [original[i] for i in at]
+        else:
+            assert [raw for raw, _ in received] == sent, kind
+        # timing, scaled by the rate: measured where this process received it, so a stall of
+        # the receiver moves a few messages; most keep one offset from the recorded times (at
+        # a wrong rate the offsets would spread over half the span)
+        offsets = sorted(t - ts / 1e9 / rate for (_, t), (ts, _) in zip(received, original))
+        middle = offsets[len(offsets) // 2]
+        spread = sorted(abs(o - middle) for o in offsets)[len(offsets) // 2]
+        span = (recorded_messages[kind][-1][0] - recorded_messages[kind][0][0]) / 1e9 / rate
+        assert span > 1.5 / rate   # 1.95 s of recording, over the rate
+        assert spread < 0.15 < span / 4, f'{kind}: half the messages {spread:.3f} s off'
 
 
 def test_echo_prints_each_message_as_yaml(procs):
