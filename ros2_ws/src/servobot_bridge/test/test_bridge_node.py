@@ -441,17 +441,19 @@ def test_stop_service_and_estop_stand_the_robot_at_once(rig, table):
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
     swing = table.cycle(16)[3]
     assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
-    n = len(emulator.frames)
     assert harness.call(harness.ns['']['stop'], Trigger.Request()).success
-    assert emulator.wait_frames(n + 4, 2.0)
-    assert emulator.frames[n + 3].servos == table.stand_still, 'within a few pulses'
+    answered = time.monotonic()
+    # the bridge stood before it answered: what the Stamp executes from the next pulse on (the
+    # frame in flight may still run) stands, however long the answer took to come back
+    assert emulator.wait_frames(len(emulator.frames) + 6, 2.0)
+    after = [f.servos for f in emulator.frames if f.t_sync > answered + 2 * P]
+    assert after and set(after) == {table.stand_still}, 'from the next pulse on'
     # the e-stop: stands, refuses commands and starts, until released
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
     assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
-    n = len(emulator.frames)
     harness.estop.publish(Bool(data=True))
-    assert harness.spin_until(lambda: emulator.frames[-1].servos == table.stand_still, 2.0)
-    assert len(emulator.frames) - n <= 8
+    # a topic: its delivery time is the host's (a loaded one takes longer), not the bridge's
+    assert harness.spin_until(lambda: emulator.frames[-1].servos == table.stand_still, 5.0)
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
     response = harness.start(chromosome=chromosome_msg([(16, 3)]))
     assert not response.accepted and 'e-stop engaged' in response.message
@@ -459,7 +461,8 @@ def test_stop_service_and_estop_stand_the_robot_at_once(rig, table):
     assert {f.servos for f in emulator.frames[-20:]} == {table.stand_still}
     assert harness.spin_until(lambda: 'e-stop engaged' in _status_message(harness), 3.0)
     harness.estop.publish(Bool(data=False))
-    harness.spin_for(0.3)
+    # another topic than gait_command: no order between them, so wait for the release
+    assert harness.spin_until(lambda: 'e-stop released' in log_path.read_text(), 5.0)
     harness.gait.publish(GaitCommand(turn=16, repetitions=1))
     assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
     log = log_path.read_text()

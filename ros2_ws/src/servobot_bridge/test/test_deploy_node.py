@@ -198,9 +198,8 @@ def test_the_estop_topic_stands_every_robot_and_refuses_trials_until_released(ri
         assert result.end_reason == 'rejected' and 'e-stop engaged (/estop)' in result.message
     finally:
         rig.graph.estop.publish(Bool(data=False))
-        time.sleep(0.5)
-    status, result, _ = rig.run(goal(max_steps=1))
-    assert result.success, result.message
+    # the release reaches deploy and both bridges when the host delivers it: trials run again
+    rig.graph.wait(lambda: rig.run(goal(max_steps=1))[1].success, 60.0, 'a trial after release')
 
 
 def test_leaving_the_arena_ends_the_trial_as_the_paper_does(rig):

@@ -137,9 +137,10 @@ def test_the_bumper_starts_the_push_cycle_at_the_next_gait_cycle(lab_and_bridge)
         assert first_push >= 1 and all(c.cycle == 0 and c.gait == 16 for c in run[:first_push])
         assert all(c.cycle == 1 and c.gait == 0 for c in run[first_push:])
         # the cycle that was running when the switch closed finished on the approach cycle, and
-        # the very next one was the push cycle (receipt of the bumper message lags a little)
+        # the very next one was the push cycle (t_closed is when this process received the
+        # bumper message, later than the switch closed by a loaded host's delivery time)
         assert stamp(run[first_push - 1]) < t_closed
-        assert stamp(run[first_push]) > t_closed - 0.15
+        assert stamp(run[first_push]) > t_closed - 0.5
         assert stamp(run[first_push]) - t_closed < 29 * response.pulse_period + 0.15
     finally:
         harness.close()

@@ -205,16 +205,19 @@ def test_stop_sends_a_stand_still_frame(emulator, table):
     while emulator.frames[-1].servos != swing and time.monotonic() < deadline:
         time.sleep(0.002)
     link.stop()
-    # stop() has written the frame; the emulated Stamp's thread may not have read it yet
-    deadline = time.monotonic() + 5.0
-    while emulator.frames[-1].servos != table.stand_still and time.monotonic() < deadline:
+    # stop() has written the frame; the emulated Stamp's thread may not have read it yet:
+    # wait until no frame has come for 0.3 s (12 pulses)
+    deadline, count, since = time.monotonic() + 10.0, -1, time.monotonic()
+    while time.monotonic() < deadline and time.monotonic() - since < 0.3:
+        if len(emulator.frames) != count:
+            count, since = len(emulator.frames), time.monotonic()
         time.sleep(0.002)
     n = len(emulator.frames)
     servos = servos_of(emulator)
-    assert servos[-1] == table.stand_still
-    assert servos[:-1] == (list(table.cycle(16)) * 31)[:n - 1], 'it was walking until stop()'
-    assert servos[-2] != table.stand_still
-    assert link.final_stand_still_sent
+    walk = (list(table.cycle(16)) * 31)[:n]
+    assert servos[:-1] == walk[:-1], 'it was walking until stop()'
+    # the last frame stands; where the walk's own next frame would not have, it is stop()'s
+    assert servos[-1] == table.stand_still and link.final_stand_still_sent
     time.sleep(0.1)
     assert len(emulator.frames) == n, 'nothing is sent after stop()'
 

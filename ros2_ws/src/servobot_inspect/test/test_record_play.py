@@ -107,7 +107,7 @@ def recorded(tmp_path_factory):
         publisher = Proc(PUBLISHER + ['--ticks', '40', '--period', '0.05',
                                       '--wait-subscribers', '--linger', '0'])
         publisher.wait_for(publisher.out, 'DONE', 90)
-        time.sleep(1.0)  # the last messages cross DDS and are flushed
+        time.sleep(2.0)  # the last messages cross DDS (a loaded host is slower) and are flushed
         recorder.popen.send_signal(signal.SIGINT)
         assert recorder.finish(60) == 0, recorder.err
         publisher.finish(30)
