@@ -196,19 +196,23 @@ def run_plain(args, prog='evolve'):
             return fail(prog, str(exc))
         if config['anytime.robots'] != 'off':
             return fail(prog, _needs_ros(config))
-    evolution, code = open_run(args, prog, config)
-    if evolution is None:
-        return code
-    if evolution.anytime is not None:
-        evolution.close()
-        return fail(prog, _needs_ros(evolution.config))
-    progress = Progress(enabled=False if args.quiet else None)
-    evolution.on_generation = lambda ev, record, changed: progress.update(ev, record)
     stop = threading.Event()
 
     def handler(signum, frame):
         stop.set()
-    previous = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    try:   # a Ctrl-C while the run opens (a checkpoint loads, the kernel compiles): no traceback
+        evolution, code = open_run(args, prog, config)
+        if evolution is None:
+            return code
+        if evolution.anytime is not None:
+            evolution.close()
+            return fail(prog, _needs_ros(evolution.config))
+        progress = Progress(enabled=False if args.quiet else None)
+        evolution.on_generation = lambda ev, record, changed: progress.update(ev, record)
+        previous = {s: signal.signal(s, handler) for s in (signal.SIGINT, signal.SIGTERM)}
+    except KeyboardInterrupt:
+        print(f'{prog}: stopped before the first generation', file=sys.stderr)
+        return EXIT_STOPPED
     try:
         evolution.run(stop)
     finally:

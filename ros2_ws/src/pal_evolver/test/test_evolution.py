@@ -223,6 +223,17 @@ def test_ctrl_c_stops_cleanly_and_keeps_the_work(tmp_path):
     assert model.run_trial(genes_a, genes_b).fitness == run.best_team['fitness']
 
 
+def test_ctrl_c_while_the_run_opens_stops_without_a_traceback(tmp_path, monkeypatch, capsys):
+    from pal_evolver import cli
+
+    def interrupted(*args, **kwargs):   # a Ctrl-C while a checkpoint loads or the kernel compiles
+        raise KeyboardInterrupt
+    monkeypatch.setattr(cli, 'open_run', interrupted)
+    args = cli.evolve_parser().parse_args(['--no-ros', '--output', str(tmp_path / 'run')])
+    assert cli.run_plain(args) == cli.EXIT_STOPPED
+    assert capsys.readouterr().err == 'evolve: stopped before the first generation\n'
+
+
 def test_output_folder_holding_a_run_is_refused(tmp_path):
     cfg = small()
     run = Evolution(cfg, make_evaluator(cfg), tmp_path)
