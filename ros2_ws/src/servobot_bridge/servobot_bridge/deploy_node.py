@@ -528,7 +528,8 @@ class Deploy(Node):
             bx, by = (to_metres(v) for v in poses['box'])
             parts.append(f'measured fitness {fitness:.1f} (box at ({bx:.4f}, {by:.4f}) m, '
                          f'tracked {stamp - t_end:+.2f} s after the end), predicted '
-                         f'{predicted:.1f}, reality gap {gap:+.3f}')
+                         f'{predicted:.1f}, reality gap '
+                         + (f'{gap:+.3f}' if math.isfinite(gap) else 'undefined'))
         else:
             parts.append('no box pose to measure')
         skipped = monitor.skipped()

@@ -185,6 +185,10 @@ class VirtualLab(Node):
                 ).to_msg()
 
     def _publish_poses(self):
+        if self._run_team_busy.locked():
+            # an in-process trial holds the lab (faster than real time, its poses come as its
+            # feedback); waiting here would block the services that refuse meanwhile
+            return
         now = time.monotonic()
         with self.lab.lock:
             captures = {}
@@ -203,6 +207,10 @@ class VirtualLab(Node):
         self._ended_logged = ended
 
     def _publish_diagnostics(self):
+        if self._run_team_busy.locked():   # the trial holds the lab: say so, do not wait
+            return self._publish_status(DiagnosticStatus(
+                level=DiagnosticStatus.OK, name='virtual_lab', hardware_id='lab',
+                message='lab/run_team trial running'))
         snap = self.lab.snapshot()
         status = DiagnosticStatus(level=DiagnosticStatus.WARN if snap['ended']
                                   else DiagnosticStatus.OK, name='virtual_lab', hardware_id='lab')
@@ -227,6 +235,9 @@ class VirtualLab(Node):
                 values[f'robot_{name}_stamp_pulses'] = counts.get('pulses', 0)
                 values[f'robot_{name}_stamp_timeouts'] = counts.get('timeouts', 0)
         status.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
+        self._publish_status(status)
+
+    def _publish_status(self, status):
         msg = DiagnosticArray(status=[status])
         msg.header.stamp = self.get_clock().now().to_msg()
         self.diag_pub.publish(msg)
@@ -243,14 +254,28 @@ class VirtualLab(Node):
 
     # --- services
     def _on_reset(self, request, response):
+        busy = self._trial_refusal()
+        if busy:
+            response.success, response.message = False, busy
+            return response
         self.lab.reset()
         response.success = True
         response.message = 'robots at their start poses, legs at rest; box at its start'
         self.get_logger().info('lab reset')
         return response
 
+    def _trial_refusal(self):
+        """Why lab/place and lab/run_gaits cannot run now (a trial holds the lab), or None."""
+        if self._run_team_busy.locked():
+            return ('a lab/run_team trial is running and holds the lab until it ends; cancel '
+                    'it first')
+        return None
+
     def _on_place(self, request, response):
         try:
+            busy = self._trial_refusal()
+            if busy:
+                raise ValueError(busy)
             placement = placement_from_request(request)
             self.lab.place(**placement, rest_legs=request.rest_legs)
         except ValueError as exc:
@@ -265,6 +290,9 @@ class VirtualLab(Node):
     def _on_run_gaits(self, request, response):
         start = self.get_clock().now()
         try:
+            busy = self._trial_refusal()
+            if busy:
+                raise ValueError(busy)
             if request.robot not in self.lab.robots:
                 raise ValueError(f'robot = {request.robot!r} is not in this lab (robots: '
                                  f'{", ".join(self.lab.robots)})')

@@ -21,8 +21,8 @@ from action_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 import pytest
 
-from servobot_msgs.msg import PlanarPose
-from servobot_msgs.srv import PlaceLab
+from servobot_msgs.msg import Gene, PlanarPose
+from servobot_msgs.srv import PlaceLab, RunGaits
 from servobot_sim import team_trial
 from servobot_sim.units import to_units
 
@@ -109,6 +109,32 @@ def test_in_process_lab_run_team_is_faster_than_real_time(lab):
     print(f'lab/run_team: {result.steps} gait cycles ({result.steps * 0.725:.1f} s of pulses) '
           f'in {wall:.2f} s of wall time, the result held {team_trial.FEEDBACK_GRACE} s; '
           f'{result.message}')
+
+
+def test_place_and_run_gaits_are_refused_while_a_lab_trial_holds_the_lab(lab):
+    feedback = []
+    long_trial = goal(max_steps=100000, from_start_poses=True, approach_a=((0, 1),),
+                      approach_b=((0, 1),))   # robots that stand: it runs until cancelled
+    handle = lab.send(long_trial, feedback, lab=True)
+    try:
+        lab.wait(lambda: feedback, 60.0, 'the trial to run')
+        request = PlaceLab.Request(set_box=True, box=PlanarPose(x=1.25, y=1.25, heading=0.0))
+        future = lab.place.call_async(request)
+        lab.wait(future.done, 10.0, 'lab/place to answer while the trial runs')
+        assert not future.result().success
+        assert 'a lab/run_team trial is running' in future.result().message
+        runs = lab.node.create_client(RunGaits, 'lab/run_gaits')
+        lab.wait(runs.service_is_ready, 60.0, 'lab/run_gaits')
+        future = runs.call_async(RunGaits.Request(robot='a', gaits=[Gene(turn=16,
+                                                                          repetitions=1)]))
+        lab.wait(future.done, 10.0, 'lab/run_gaits to answer while the trial runs')
+        assert not future.result().success
+        assert 'cancel it first' in future.result().message
+    finally:
+        lab.cancel(handle)
+    status, result, _ = lab.result(handle, TRIAL)
+    assert result.end_reason == 'cancelled', result.message
+    place(lab, box=(1.25, 1.25, 0.0))   # free again
 
 
 def test_a_trial_from_the_start_poses_places_them_first(lab):
