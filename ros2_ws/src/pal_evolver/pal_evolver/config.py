@@ -261,8 +261,7 @@ def load(path=None, overrides=None):
     config = default_config()
     if path is not None:
         try:
-            with open(path, 'rb') as f:   # bytes: bad UTF-8 is then a YAML error
-                data = yaml_files.load(f)
+            data = yaml_files.load(yaml_files.read_bytes(path))
         except OSError as exc:
             raise ValueError(f'config file {path}: {exc.strerror}') from None
         except yaml.YAMLError as exc:

@@ -64,7 +64,7 @@ def load_grid(path):
     """A Grid from a YAML file; ValueError naming the file and the field."""
     path = pathlib.Path(path)
     try:
-        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(yaml_files.read_bytes(path))
     except OSError as exc:
         raise ValueError(f'--grid {path}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:

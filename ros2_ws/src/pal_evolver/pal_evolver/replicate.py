@@ -23,6 +23,7 @@ from pal_evolver import config as config_mod
 from pal_evolver.evolution import RunError, fitness_at, resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_figure5
 from pal_evolver.runner import RUNS_MAX, MultiProgress, check_runs, run_local
+from servobot_sim import yaml_files
 
 PAPER_RUNS_AT_TARGET = 4
 DEFAULT_RUNS = 5
@@ -136,10 +137,11 @@ def load_saved(output):
     (ValueError). A record from before the arena options resumes as it ran."""
     path = output / 'replicate.yaml'
     try:
-        with open(path, 'rb') as f:   # bytes: bad UTF-8 is then a YAML error
-            saved = yaml.safe_load(f)
-    except OSError:
+        saved = yaml_files.load(yaml_files.read_bytes(path))
+    except FileNotFoundError:
         raise ValueError(f'{output} has no replicate.yaml: nothing to resume') from None
+    except OSError as exc:
+        raise ValueError(f'{path}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:
         raise ValueError(f'{path}: not valid YAML ({exc})') from None
     if not isinstance(saved, dict) or not {'config', 'runs'} <= set(saved):

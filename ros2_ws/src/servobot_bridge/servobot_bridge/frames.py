@@ -232,7 +232,9 @@ def load_gait_table(path=None) -> GaitTable:
         path = config_file('servobot_bridge', GAIT_FILE)
     path = pathlib.Path(path)
     try:
-        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(yaml_files.read_bytes(path))
     except yaml.YAMLError as exc:
         raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
+    except OSError as exc:
+        raise ValueError(f'{path}: cannot read: {exc.strerror or exc}') from None
     return gait_table_from_dict(data, path.name)

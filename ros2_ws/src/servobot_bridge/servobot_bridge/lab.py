@@ -420,15 +420,17 @@ class Lab:
         xb, yb, dxb, dyb = moves.get('b') or _standing(b)
         scale_a = math.ldexp(1.0, -a.endurance) if a else 1.0
         scale_b = math.ldexp(1.0, -b.endurance) if b else 1.0
-        # the rule refuses a step that brings the robots closer than a diameter: say so
-        blocked = a is not None and b is not None and sim.robots_collide(
-            xa, ya, xa + dxa, ya + dya, xb, yb, xb + dxb, yb + dyb,
-            cfg.robot_diameter * cfg.robot_diameter)
         (box_x, box_y, xa1, ya1, pushed_a, moved_a, xb1, yb1, pushed_b,
          moved_b) = sim.resolve_contact(
             xa, ya, dxa, dya, scale_a, a is not None, xb, yb, dxb, dyb, scale_b, b is not None,
             self.box_x, self.box_y, cfg.half_box, cfg.robot_diameter * cfg.robot_diameter,
             cfg.contact_rules)
+        # the rule refuses a step that would bring the robots closer than a diameter: both
+        # stay where they were with no contact; any other step with a move changes a pose or
+        # reports a contact with the box
+        blocked = (a is not None and b is not None and (dxa, dya, dxb, dyb) != (0, 0, 0, 0)
+                   and (xa1, ya1, xb1, yb1) == (xa, ya, xb, yb)
+                   and not (pushed_a or moved_a or pushed_b or moved_b))
         self.box_x, self.box_y = box_x, box_y
         joint = pushed_a and pushed_b
         if joint:
@@ -578,12 +580,12 @@ def run_gaits(lab, robot, gaits, rest_legs=False, pulse_s=None):
         if rest_legs:
             r.legs.rest()
             r.servos = lab.gait_table.stand_still
-        path, box, run, contact, bumped = [r.pose], [(lab.box_x, lab.box_y)], [], [], []
+        path, box, run, contact, robot_contact = [r.pose], [(lab.box_x, lab.box_y)], [], [], []
         for turn, repetitions in gaits:
             for _ in range(repetitions):
                 if lab.ended:
                     break
-                touched = blocked = False
+                touched = blocked = False   # the box; the other robot
                 for servos in lab.gait_table.cycle(turn):
                     outcome = lab.pulse_both({robot: servos}, pulse_s)[robot]
                     touched |= outcome.contact or outcome.bumper
@@ -592,12 +594,12 @@ def run_gaits(lab, robot, gaits, rest_legs=False, pulse_s=None):
                         break
                 run.append(turn)
                 contact.append(touched)
-                bumped.append(blocked)
+                robot_contact.append(blocked)
                 path.append(r.pose)
                 box.append((lab.box_x, lab.box_y))
         return GaitRun(robot=robot, gaits=tuple(run), path=np.array(path), box=np.array(box),
                        contact=tuple(contact), end_reason=lab.ended, pulse_s=pulse_s,
-                       robot_contact=tuple(bumped))
+                       robot_contact=tuple(robot_contact))
 
 
 @dataclasses.dataclass(frozen=True)

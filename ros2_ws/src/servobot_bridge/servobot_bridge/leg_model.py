@@ -152,7 +152,7 @@ def load_model_config(path=None) -> ModelConfig:
         path = config_file('servobot_bridge', CONFIG_FILE)
     path = pathlib.Path(path)
     try:
-        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(yaml_files.read_bytes(path))
     except yaml.YAMLError as exc:
         raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
     except OSError as exc:

@@ -108,7 +108,7 @@ def load_servo_config(path=None, robot: str = 'a') -> ServoConfig:
     """Load and validate a servo config YAML; None = the shipped one of `robot`."""
     path = pathlib.Path(path) if path else robot_config_file(robot)
     try:
-        text = path.read_bytes()   # bytes: YAML's reader names bad UTF-8 as a YAML error
+        text = yaml_files.read_bytes(path)
     except OSError as exc:
         raise ValueError(f'servo config {path}: cannot read: {exc.strerror or exc}') from None
     try:

@@ -263,7 +263,7 @@ def arena_options(spec, field='arena'):
         raise ValueError(f'{field} = {spec!r} is neither a preset ({", ".join(ARENA_PRESETS)},'
                          f' default) nor an arena file')
     try:
-        data = yaml_files.load(path.read_bytes())   # bad UTF-8 is then a YAML error
+        data = yaml_files.load(yaml_files.read_bytes(path))
     except OSError as exc:
         raise ValueError(f'{field} = {spec!r}: cannot read: {exc.strerror or exc}') from None
     except yaml.YAMLError as exc:
@@ -590,16 +590,13 @@ def load_gait_table(path=None):
     path that cannot be read).
     """
     path = gait_table_path(path)
-    file = pathlib.Path(path)
-    if file.exists() and not (file.is_file() or file.is_dir()):   # a directory: open() says so
-        # a FIFO with no writer blocks open() for good, even against SIGTERM; a device never ends
-        raise ValueError(f'gait table {path}: not a regular file (a FIFO or a device)')
-    with open(path, 'rb') as stream:   # bytes: YAML's reader names bad UTF-8 as a YAML error
-        try:
-            data = yaml_files.load(stream)
-        except yaml.YAMLError as exc:
-            raise ValueError(f'gait table {path}: not valid YAML: '
-                             f'{yaml_files.describe(exc)}') from None
+    try:
+        data = yaml_files.load(yaml_files.read_bytes(path))
+    except yaml_files.NotRegularFileError as exc:
+        raise ValueError(f'gait table {path}: {exc.strerror}') from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f'gait table {path}: not valid YAML: '
+                         f'{yaml_files.describe(exc)}') from None
     try:
         return GaitTable.from_dict(data, source=str(path))
     except ValueError as exc:

@@ -76,7 +76,7 @@ def load_team_yaml(path) -> TeamSpec:
     """Read a team file (schema above); ValueError naming the key on any defect."""
     path = pathlib.Path(path)
     try:
-        text = path.read_bytes()   # bytes: YAML's reader names bad UTF-8 as a YAML error
+        text = yaml_files.read_bytes(path)
     except OSError as error:
         raise ValueError(f'{path}: cannot read team file: {error.strerror or error}') from None
     try:

@@ -3,7 +3,11 @@
 yaml.safe_load, except that a key given twice in one mapping is an error: PyYAML keeps the last
 one without a word, so half of a hand-edited section would be lost silently. The error is a
 yaml.YAMLError, so every loader's "not valid YAML" message reports it, with its line.
+read_bytes reads such a file, refusing a FIFO or a device as an OSError.
 """
+import errno
+import pathlib
+
 import yaml
 
 MERGE_TAG = 'tag:yaml.org,2002:merge'
@@ -27,6 +31,21 @@ class _StrictLoader(yaml.SafeLoader):
                     key_node.start_mark)
             seen[key] = key_node.start_mark
         return super().construct_mapping(node, deep)
+
+
+class NotRegularFileError(OSError):
+    """A FIFO or a device where a file is due: open() of a FIFO with no writer blocks for good
+    (even against SIGTERM), a device never ends."""
+
+
+def read_bytes(path):
+    """The bytes of the file at `path` (bytes: YAML's reader names bad UTF-8 as a YAML error);
+    OSError if it cannot be read, NotRegularFileError for a FIFO or a device, never opened."""
+    path = pathlib.Path(path)
+    if path.exists() and not (path.is_file() or path.is_dir()):   # a directory: open() says so
+        raise NotRegularFileError(errno.EINVAL, 'not a regular file (a FIFO or a device)',
+                                  str(path))
+    return path.read_bytes()
 
 
 def load(stream):
