@@ -23,8 +23,10 @@ RUNS_MAX = 1000   # runs of one experiment (replicate, fidelity cell, anytime co
 
 def check_runs(runs, field='--runs'):
     """The runs of one experiment: an integer in 1..RUNS_MAX, or ValueError naming `field`."""
-    if isinstance(runs, bool) or not isinstance(runs, int) or not 1 <= runs <= RUNS_MAX:
-        raise ValueError(f'{field} = {runs!r} is out of range 1..{RUNS_MAX} (an integer)')
+    if isinstance(runs, bool) or not isinstance(runs, int):
+        raise ValueError(f'{field} = {runs!r} must be an integer in 1..{RUNS_MAX}')
+    if not 1 <= runs <= RUNS_MAX:
+        raise ValueError(f'{field} = {runs!r} is out of range 1..{RUNS_MAX}')
     return runs
 
 _progress_queue = None

@@ -59,7 +59,7 @@ STRINGS = {'placement': 'wait', 'gait_table': '', 'arena': ''}
 DEFAULTS = {**{name: spec[0] for name, spec in deploy.PARAMETERS.items()}, **STRINGS}
 POLL = 0.02          # s between two looks at a running trial
 CALL_TIMEOUT = 2.0   # s for a bridge's or the lab's service to answer
-BRIDGE_WAIT = 5.0    # s a goal waits for a bridge's (or the lab's) services to appear: discovery
+SERVICE_WAIT = 5.0    # s a goal waits for a bridge's (or the lab's) services to appear: discovery
 # of nodes started at the same time takes seconds on a loaded host
 DIAG_WAIT = 3.0      # s to wait for a bridge's first diagnostics (they come at 1 Hz); older
 # than this, the bridge is gone (a killed process keeps its services in the graph for a while)
@@ -316,13 +316,17 @@ class Deploy(Node):
                 return 'timeout'
             time.sleep(POLL)
 
-    def _bridges_problem(self):
-        """Why the two bridges cannot run a trial now, or None."""
+    def _bridges_problem(self, goal_handle):
+        """Why the two bridges cannot run a trial now (a refusal's text, or the goal's
+        (end_reason, message) if it was interrupted meanwhile), or None."""
         for robot in deploy.ROBOTS:
             for client in (self.start_clients[robot], self.stop_clients[robot]):
-                if not client.wait_for_service(timeout_sec=BRIDGE_WAIT):
+                outcome = self._wait(goal_handle, client.service_is_ready, SERVICE_WAIT)
+                if outcome == 'timeout':
                     return (f"robot_{robot}'s bridge is not running: no "
                             f'{self.resolve_service_name(client.srv_name)} service')
+                if outcome != 'ok':
+                    return outcome
         end = time.monotonic() + DIAG_WAIT
         while True:
             with self._lock:
@@ -354,7 +358,10 @@ class Deploy(Node):
         if estop:
             return team_trial.refused(f'e-stop engaged ({ESTOP_TOPIC}): publish false on '
                                       f'{ESTOP_TOPIC} to release it')
-        problem = self._bridges_problem()
+        problem = self._bridges_problem(goal_handle)
+        if isinstance(problem, tuple):   # cancelled or stopped while it waited
+            reason, message = problem
+            return team_trial.TrialRecord(reason, f'{message}, before the trial started')
         if problem:
             return team_trial.refused(problem)
         predicted = team_trial.predicted_fitness(team, steps, self.config, self.table)
@@ -403,10 +410,15 @@ class Deploy(Node):
             place = PlaceLab.Request(set_robot_a=True, robot_a=pose('a'), set_robot_b=True,
                                      robot_b=pose('b'), set_box=True, box=pose('box'),
                                      rest_legs=True)
-            self.place_client.wait_for_service(timeout_sec=BRIDGE_WAIT)
+            name = self.resolve_service_name(self.place_client.srv_name)
+            outcome = self._wait(goal_handle, self.place_client.service_is_ready, SERVICE_WAIT)
+            if outcome == 'timeout':
+                return team_trial.refused(f"placement 'lab': no {name} service (is virtual_lab "
+                                          'running?)', predicted)
+            if outcome != 'ok':
+                return self._not_started(outcome, predicted, '')
             answer = self._call({'lab': self.place_client}, {'lab': place}, CALL_TIMEOUT)['lab']
             if answer is None:
-                name = self.resolve_service_name(self.place_client.srv_name)
                 return team_trial.refused(f"placement 'lab': {name} did not answer (is "
                                           'virtual_lab running?)', predicted)
             if not answer.success:
@@ -559,7 +571,8 @@ class Deploy(Node):
             level = DiagnosticStatus.WARN
             message = f'{state}: ' + ', '.join(
                 [f'tracker silent: {", ".join(silent)}'] * bool(silent)
-                + [f'no {r}/start or {r}/stop service' for r in unseen]
+                + [f'no {self.resolve_service_name(f"{r}/start")} or '
+                   f'{self.resolve_service_name(f"{r}/stop")} service' for r in unseen]
                 + [f'robot_{r} link {links.get(r, "unknown")}' for r in deploy.ROBOTS
                    if links.get(r) != 'up'])
         else:

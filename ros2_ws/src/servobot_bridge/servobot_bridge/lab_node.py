@@ -247,6 +247,8 @@ class VirtualLab(Node):
         (start_time + step * 29 * period, the bridge's `scheduled`) on this host's clock."""
         if self._schedule_runs.get(name) == msg.run:
             return
+        if self._run_team_busy.locked():   # the trial holds the lab: the run's next cycle retries
+            return
         self._schedule_runs[name] = msg.run
         start_ros = seconds_of(msg.scheduled) - msg.step * frames.PULSES_PER_CYCLE * self.pulse_s
         start = time.monotonic() - (self.get_clock().now().nanoseconds * 1e-9 - start_ros)

@@ -6,6 +6,7 @@ open); tests marked "item N" are issue 11's, "bumper" issue 9's, "e-stop" issue 
 import contextlib
 import math
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -452,8 +453,13 @@ def test_stop_service_and_estop_stand_the_robot_at_once(rig, table):
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
     assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
     harness.estop.publish(Bool(data=True))
-    # a topic: its delivery time is the host's (a loaded one takes longer), not the bridge's
-    assert harness.spin_until(lambda: emulator.frames[-1].servos == table.stand_still, 5.0)
+    # a topic: its delivery time is the host's, not the bridge's; from the moment the bridge
+    # logged it (the log line comes after the stand), what the Stamp executes stands
+    assert harness.spin_until(lambda: 'e-stop engaged (/estop)' in log_path.read_text(), 5.0)
+    engaged = time.monotonic()
+    assert emulator.wait_frames(len(emulator.frames) + 6, 2.0)
+    after = [f.servos for f in emulator.frames if f.t_sync > engaged + 2 * P]
+    assert after and set(after) == {table.stand_still}, 'from the next pulse on'
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
     response = harness.start(chromosome=chromosome_msg([(16, 3)]))
     assert not response.accepted and 'e-stop engaged' in response.message
@@ -719,5 +725,10 @@ def test_run_flag_runs_an_armed_team_as_a_trial(tmp_path, table):
         executed = [f.servos for f in emulator.frames]
         walked = [s for s in executed if s != table.stand_still]
         assert walked and set(walked) <= set(table.cycle(16))
-        assert len(walked) <= 2 * sum(s != table.stand_still for s in table.cycle(16))
+        # the cycles it ran, less the held frames it dropped, as it reports them
+        finish = re.match(r'run 1 finished: 2 gait cycles \((\d+) skipped, (\d+) pulses',
+                          harness.diagnostic('last_finish'))
+        skipped, dropped = map(int, finish.groups())
+        per_cycle = sum(s != table.stand_still for s in table.cycle(16))
+        assert (2 - skipped) * per_cycle - dropped <= len(walked) <= (2 - skipped) * per_cycle
         assert set(executed[-10:]) == {table.stand_still}

@@ -114,7 +114,7 @@ def test_in_process_lab_run_team_is_faster_than_real_time(lab):
 def test_place_and_run_gaits_are_refused_while_a_lab_trial_holds_the_lab(lab):
     feedback = []
     long_trial = goal(max_steps=100000, from_start_poses=True, approach_a=((0, 1),),
-                      approach_b=((0, 1),))   # robots that stand: it runs until cancelled
+                      approach_b=((0, 1),))   # robots that stand: 100,000 cycles outlast the test
     handle = lab.send(long_trial, feedback, lab=True)
     try:
         lab.wait(lambda: feedback, 60.0, 'the trial to run')

@@ -321,7 +321,13 @@ def test_a_deploy_without_bridges_says_so_and_refuses_a_goal_naming_the_robot(tm
         assert status == GoalStatus.STATUS_ABORTED and result.end_reason == 'rejected'
         assert result.message == "robot_a's bridge is not running: no " \
             '/no_bridges/robot_a/start service', result.message
-        assert t - t0 >= 5.0   # BRIDGE_WAIT: a bridge coming up has that long to appear
+        assert t - t0 >= 5.0   # SERVICE_WAIT: a bridge coming up has that long to appear
+        # a cancel ends that wait at once
+        handle = graph.send(goal())
+        graph.cancel(handle)
+        status, result, _ = graph.result(handle, TRIAL)
+        assert result.end_reason == 'cancelled', result.message
+        assert result.message == 'cancelled by the client, before the trial started'
     finally:
         graph.close()
         proc.send_signal(signal.SIGINT)

@@ -9,6 +9,7 @@ import json
 import os
 import pathlib
 import signal
+import statistics
 import subprocess
 import sys
 import time
@@ -238,7 +239,7 @@ def test_play_republishes_the_same_sequence_with_its_timing(recorded, procs, ros
             # newer replaced (KEEP_LAST 1 promises the last value), never get one out of order
             assert received and received[-1][0] == sent[-1], kind
             at = [sent.index(raw) for raw, _ in received]
-            assert at == sorted(set(at)), kind
+            assert at == sorted(set(at)) and len(at) >= (len(sent) + 1) // 2, (kind, at)
             original = [original[i] for i in at]
         else:
             assert [raw for raw, _ in received] == sent, kind
@@ -251,6 +252,13 @@ def test_play_republishes_the_same_sequence_with_its_timing(recorded, procs, ros
         span = (recorded_messages[kind][-1][0] - recorded_messages[kind][0][0]) / 1e9 / rate
         assert span > 1.5 / rate   # 1.95 s of recording, over the rate
         assert spread < 0.15 < span / 4, f'{kind}: half the messages {spread:.3f} s off'
+        # the rate: from the first half's to the second half's median times (a few stalls
+        # move no median), received against recorded over the rate
+        half = len(received) // 2
+        got_t, want_t = [t for _, t in received], [ts / 1e9 / rate for ts, _ in original]
+        ratio = ((statistics.median(got_t[half:]) - statistics.median(got_t[:half]))
+                 / (statistics.median(want_t[half:]) - statistics.median(want_t[:half])))
+        assert abs(ratio - 1) < 0.15, f'{kind}: played at {ratio:.2f} x rate {rate}'
 
 
 def test_echo_prints_each_message_as_yaml(procs):
