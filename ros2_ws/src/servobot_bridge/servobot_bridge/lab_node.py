@@ -267,7 +267,8 @@ class VirtualLab(Node):
         return response
 
     def _trial_refusal(self):
-        """Why lab/place and lab/run_gaits cannot run now (a trial holds the lab), or None."""
+        """Why lab/place, lab/run_gaits and lab/reset cannot run now (a trial holds the lab),
+        or None."""
         if self._run_team_busy.locked():
             return ('a lab/run_team trial is running and holds the lab until it ends; cancel '
                     'it first')
