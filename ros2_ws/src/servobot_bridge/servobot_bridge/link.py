@@ -391,7 +391,10 @@ class StampLink:
         # a fresh seq: the Stamp may yet report the frame in flight as executed
         seq = self._seq if self._pending is None else (self._pending[1] + 1) % protocol.SEQ_MODULO
         self._pending = (Frame(self.stand_still, 0, 0, 'shutdown'), seq, self.clock())
-        while ready_t is not None and self.clock() < end:
+        while self.clock() < end:
+            if ready_t is None:   # no READY yet (a busy host): wait again, up to the end
+                ready_t = self._take_ready(min(READY_TIMEOUT, max(0.0, end - self.clock())))
+                continue
             self._sleep_until(ready_t + protocol.LISTEN_DELAY_S)
             self._send(self.clock())
             ready_t = self._take_ready(READY_TIMEOUT)
