@@ -51,3 +51,5 @@ def test_a_fifo_is_refused_naming_the_file_not_waited_on(tmp_path, what):
 def test_a_device_is_refused_not_read_forever():
     with pytest.raises(ValueError, match='/dev/zero: cannot read team file: not a regular file'):
         team_io.load_team_yaml('/dev/zero')
+    with pytest.raises(ValueError, match='/dev/zero: not a regular file'):
+        model.load_gait_table('/dev/zero')

@@ -1,8 +1,6 @@
 """Gait tables: the shipped `ideal` table is the pulse-count model's output, tables are chosen
 by name or path, and files (with a calibration's optional keys) are checked."""
 import math
-import os
-import threading
 
 import numpy as np
 import pytest
@@ -29,26 +27,6 @@ def test_tables_are_chosen_by_name_or_path(tmp_path):
     assert model.load_gait_table(str(copy)) == ideal and model.load_gait_table(copy) == ideal
     with pytest.raises(OSError):
         model.load_gait_table(str(tmp_path / 'missing.yaml'))
-
-
-def test_a_fifo_or_a_device_is_refused_not_waited_on(tmp_path):
-    fifo = tmp_path / 'table.fifo'
-    os.mkfifo(fifo)
-    errors = []
-
-    def load():
-        with pytest.raises(ValueError) as info:
-            model.load_gait_table(str(fifo))
-        errors.append(str(info.value))
-    thread = threading.Thread(target=load, daemon=True)
-    thread.start()
-    thread.join(10.0)
-    if thread.is_alive():   # blocked in open(): a writer lets it go, so the test ends
-        os.close(os.open(fifo, os.O_WRONLY | os.O_NONBLOCK))
-        thread.join(10.0)
-    assert errors and 'not a regular file' in errors[0], 'open() of a FIFO blocked'
-    with pytest.raises(ValueError, match='/dev/zero: not a regular file'):
-        model.load_gait_table('/dev/zero')
 
 
 def test_the_servobot_table_loads_once_the_lab_has_written_it(monkeypatch):
