@@ -9,12 +9,12 @@ import pytest
 
 from pal_evolver import config, fidelity, replicate
 from servobot_bridge import frames, leg_model, servo_config
-from servobot_sim import model, team_io
+from servobot_sim import arena_config, gait_tables, team_io
 
 LOADERS = {
     'evolve --config': config.load,
-    'arena file': model.arena_options,
-    'sim gait table': model.load_gait_table,
+    'arena file': arena_config.arena_options,
+    'sim gait table': gait_tables.load_gait_table,
     'team file': team_io.load_team_yaml,
     'lab --model': leg_model.load_model_config,
     'tripod gait table': frames.load_gait_table,
@@ -52,4 +52,4 @@ def test_a_device_is_refused_not_read_forever():
     with pytest.raises(ValueError, match='/dev/zero: cannot read team file: not a regular file'):
         team_io.load_team_yaml('/dev/zero')
     with pytest.raises(ValueError, match='/dev/zero: not a regular file'):
-        model.load_gait_table('/dev/zero')
+        gait_tables.load_gait_table('/dev/zero')

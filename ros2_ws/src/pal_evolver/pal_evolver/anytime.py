@@ -439,7 +439,7 @@ class AnytimeLearning:
 
     def __init__(self, config, resolved, output=None, robots=None, on_message=None):
         from pal_evolver.evolution import model_from_resolved
-        from servobot_sim import model
+        from servobot_sim import gait_tables
         self.config = config
         self.mode = config['anytime.update']
         self.resolved = resolved
@@ -456,7 +456,7 @@ class AnytimeLearning:
                 continue
             spec = spread_spec or 'servobot'
             try:
-                spread = model.load_gait_table(spec)
+                spread = gait_tables.load_gait_table(spec)
             except (OSError, ValueError) as exc:
                 raise ValueError(f'anytime.spread_table = {spec!r}: {exc}') from None
             if not spread.has_spread:
@@ -691,11 +691,11 @@ class AnytimeLearning:
     def restore(self, state):
         """Back to a checkpoint's state; the log is read again (it may hold trials made after
         the checkpoint, which the resumed run uses instead of running them again)."""
-        from servobot_sim import model
+        from servobot_sim import gait_tables
         self.version, self.tests = int(state['version']), int(state['tests'])
         self.robot_trials = int(state['robot_trials'])
         self.rows, self.models = list(state['rows']), list(state['models'])
-        self.tables = [model.GaitTable.from_dict(t, source=f'anytime v{self.version}')
+        self.tables = [gait_tables.GaitTable.from_dict(t, source=f'anytime v{self.version}')
                        for t in state['tables']]
         self.bias.restore(state['bias'])
         self.log.load()

@@ -5,7 +5,7 @@ robot_seed + 2i + 1, never seed 1, the robot the shipped `servobot` table was me
 compares, each deployed on those lab robots:
 
   ideal        evolve on gait_table_ideal (a pulse-count model of a gait, no robot), deploy;
-  default      evolve on servobot_sim's default gait table (model.DEFAULT_GAIT_TABLE: today
+  default      evolve on servobot_sim's default gait table (gait_tables.DEFAULT_GAIT_TABLE: today
                `servobot`, measured on lab robot A, seed 1: another robot of the same build),
                then deploy (left out when the default table is `ideal`);
   calibrated   calibrate both robots in-process (servobot_bridge.calibrate: 32 gaits x 3
@@ -94,9 +94,9 @@ def check_options(args):
     if args.jobs is not None and not 1 <= args.jobs <= 256:
         raise ValueError(f'--jobs = {args.jobs} is out of range 1..256')
     if args.conditions is None:
-        from servobot_sim import model
+        from servobot_sim import gait_tables
         return [c for c in DEFAULT_CONDITIONS
-                if c != 'default' or model.DEFAULT_GAIT_TABLE != 'ideal']
+                if c != 'default' or gait_tables.DEFAULT_GAIT_TABLE != 'ideal']
     conditions = [c.strip() for c in args.conditions.split(',') if c.strip()]
     bad = [c for c in conditions if c not in CONDITIONS]
     if bad or not conditions or len(set(conditions)) != len(conditions):
@@ -148,11 +148,11 @@ def run_condition(job):
     if result_path.exists():
         with open(result_path) as f:
             return yaml.safe_load(f)
-    from servobot_sim import model
+    from servobot_sim import arena_config
     started = time.perf_counter()
     folder = pathlib.Path(job['folder'])
     folder.mkdir(parents=True, exist_ok=True)
-    arena = model.ArenaConfig(**job['arena'])
+    arena = arena_config.ArenaConfig(**job['arena'])
     seeds = {'a': job['robot_seeds'][0], 'b': job['robot_seeds'][1]}
     condition = job['condition']
     config = dict(job['config'])
@@ -216,10 +216,10 @@ def run_condition(job):
 def default_table_and_arena():
     """The names servobot_sim uses by default, the arena's option values and the table's
     sha256: what the figures were made on."""
-    from servobot_sim import model
+    from servobot_sim import arena_config, gait_tables
     resolved = resolve_model(config_mod.default_config())
-    return {'arena': model.DEFAULT_ARENA, 'arena_options': dict(resolved['arena']),
-            'gait_table': model.DEFAULT_GAIT_TABLE,
+    return {'arena': arena_config.DEFAULT_ARENA, 'arena_options': dict(resolved['arena']),
+            'gait_table': gait_tables.DEFAULT_GAIT_TABLE,
             'gait_table_sha256': resolved['gait_tables']['a']['sha256']}
 
 

@@ -202,13 +202,13 @@ def run_summary(result, config, rule=CircleRule()):
     run evaluated on; with execution noise, on the trials its fitness was re-scored on."""
     from pal_evolver import config as config_mod
     from pal_evolver.evolution import STREAM_RESCORE, model_from_resolved, resolve_model
-    from servobot_sim import model
+    from servobot_sim import execution_noise
     elite = result.get('elite')
     if elite is None:
         return TeamSummary(result['name'], 'none', ())
     resolved = result.get('resolved') or resolve_model(config_mod.upgrade(config))
     arena, tables = model_from_resolved(resolved)
-    noisy = model.noise_on(arena.execution_noise, tables)
+    noisy = execution_noise.noise_on(arena.execution_noise, tables)
     key = (config['seed'], STREAM_RESCORE, elite['generation']) if noisy else None
     trials = config['evaluator.rescore_trials'] if noisy else 1
     return TeamSummary(result['name'], elite['kind'],

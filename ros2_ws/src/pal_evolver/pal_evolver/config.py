@@ -271,8 +271,8 @@ def load(path=None, overrides=None):
     if overrides:
         config.update(flatten(nest(overrides), 'override'))
     config = absolute_paths(validate(config))
-    from servobot_sim import model
-    model.arena_options(config['evaluator.arena'], 'evaluator.arena')   # fail early
+    from servobot_sim import arena_config
+    arena_config.arena_options(config['evaluator.arena'], 'evaluator.arena')   # fail early
     return config
 
 
@@ -284,11 +284,11 @@ def absolute_paths(config):
     config never picks up a later default), names stay, files are made absolute (against the
     working directory, so that a run resumed from another directory still finds them).
     gait_table_b '' stays: the same table as robot A's. Works on a partial config too."""
-    from servobot_sim import model
-    defaults = {'evaluator.gait_table': model.DEFAULT_GAIT_TABLE,
-                'evaluator.arena': model.DEFAULT_ARENA, 'evaluator.gait_table_b': ''}
-    names = {'evaluator.gait_table': model.GAIT_TABLES, 'evaluator.gait_table_b':
-             model.GAIT_TABLES, 'evaluator.arena': model.ARENA_PRESETS}
+    from servobot_sim import arena_config, gait_tables
+    defaults = {'evaluator.gait_table': gait_tables.DEFAULT_GAIT_TABLE,
+                'evaluator.arena': arena_config.DEFAULT_ARENA, 'evaluator.gait_table_b': ''}
+    names = {'evaluator.gait_table': gait_tables.GAIT_TABLES, 'evaluator.gait_table_b':
+             gait_tables.GAIT_TABLES, 'evaluator.arena': arena_config.ARENA_PRESETS}
     for key in FILE_KEYS:
         value = config.get(key)
         if not isinstance(value, str):
@@ -298,7 +298,7 @@ def absolute_paths(config):
         elif value not in names[key]:
             config[key] = os.path.abspath(os.path.expanduser(value))
     spread = config.get('anytime.spread_table')   # '' keeps its meaning: chosen at the start
-    if isinstance(spread, str) and spread and spread not in model.GAIT_TABLES:
+    if isinstance(spread, str) and spread and spread not in gait_tables.GAIT_TABLES:
         config['anytime.spread_table'] = os.path.abspath(os.path.expanduser(spread))
     return config
 

@@ -70,9 +70,9 @@ PARALLEL_MIN_TRIALS = 1024
 
 
 def _load_table(spec, field):
-    from servobot_sim import model
+    from servobot_sim import gait_tables
     try:
-        return model.load_gait_table(model.gait_table_path(spec, field))
+        return gait_tables.load_gait_table(gait_tables.gait_table_path(spec, field))
     except OSError as exc:
         raise ValueError(f'{field} = {spec!r}: cannot read: {exc.strerror or exc}') from None
     except ValueError as exc:
@@ -85,9 +85,9 @@ def resolve_model(config):
     """The concrete model a config names, as plain data: the arena options and both robots'
     gait tables (name, file, sha256 and content). A run stores it, so that a resume or a later
     default never changes what it evaluates on."""
-    from servobot_sim import model
+    from servobot_sim import arena_config
     config = config_mod.absolute_paths(dict(config))
-    arena = model.arena_options(config['evaluator.arena'], 'evaluator.arena')
+    arena = arena_config.arena_options(config['evaluator.arena'], 'evaluator.arena')
     table_a = _load_table(config['evaluator.gait_table'], 'evaluator.gait_table')
     spec_b = config['evaluator.gait_table_b']
     table_b = _load_table(spec_b, 'evaluator.gait_table_b') if spec_b else table_a

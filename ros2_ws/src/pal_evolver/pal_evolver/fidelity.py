@@ -76,7 +76,7 @@ def load_grid(path):
 
 
 def grid_from_dict(data, source='grid'):
-    from servobot_sim import model
+    from servobot_sim import arena_config
     if not isinstance(data, dict):
         raise ValueError(f'must be a mapping with keys {", ".join(GRID_KEYS)}')
     unknown = sorted(str(k) for k in set(data) - set(GRID_KEYS))
@@ -107,7 +107,7 @@ def grid_from_dict(data, source='grid'):
         field = f'cells[{name}]'
         arena = entry.get('arena', '')
         if isinstance(arena, dict):
-            model.arena_options_from_dict(arena, f'{field}.arena')
+            arena_config.arena_options_from_dict(arena, f'{field}.arena')
         elif not isinstance(arena, str):
             raise ValueError(f'{field}.arena must be a preset name, an arena file or a mapping '
                              'of options')
@@ -417,9 +417,9 @@ def _run_ray(cells, pending, runs, output, generations, address):
 
 
 def _arena_label(options):
-    from servobot_sim import model
-    changed = {k: v for k, v in options.items() if model.OPTIONS[k].off != v}
-    preset = next((n for n, p in model.ARENA_PRESETS.items() if p == options), None)
+    from servobot_sim import arena_config
+    changed = {k: v for k, v in options.items() if arena_config.OPTIONS[k].off != v}
+    preset = next((n for n, p in arena_config.ARENA_PRESETS.items() if p == options), None)
     if preset:
         return preset
     return ', '.join(f'{k} {v:g}' if isinstance(v, float) else f'{k} {v}'

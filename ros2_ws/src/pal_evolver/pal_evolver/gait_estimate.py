@@ -43,11 +43,11 @@ import math
 import numpy as np
 
 from servobot_bridge.calibrate import cycle_motion as _measure
+from servobot_sim import gait_tables
 from servobot_sim import genes as genes_mod
-from servobot_sim import model
 from servobot_sim.team_trial import END_LEFT_ARENA
 
-GAITS = model.GAITS
+GAITS = gait_tables.GAITS
 TURN_MAX_PER_CYCLE = 90.0      # degrees: no gait of a ServoBot turns more in one cycle
 DISTANCE_MAX_PER_CYCLE = 50.0  # units: nor walks farther
 NEAR_FACTOR = 2.0              # robots closer than this many diameters may block each other
@@ -199,6 +199,6 @@ def estimate_table(prior, spread_table, observations, hyper=Hyper(), description
     calibration = {'tool': 'pal_evolver anytime learning (model update)'}
     calibration.update(provenance or {})
     calibration.update(summary)
-    table = model.GaitTable.from_dict({'description': description, 'calibration': calibration,
-                                       'gaits': rows}, source=source)
+    table = gait_tables.GaitTable.from_dict(
+        {'description': description, 'calibration': calibration, 'gaits': rows}, source=source)
     return table, summary

@@ -10,7 +10,7 @@ import pytest
 
 from pal_evolver import anytime, config, gait_estimate
 from pal_evolver.evolution import Evolution, make_evaluator, read_csv
-from servobot_sim import model, team_trial
+from servobot_sim import arena_config, gait_tables, team_trial
 
 
 def small(**over):
@@ -103,11 +103,11 @@ def _table(distance, turn, sd=(0.1, 0.5), cycles=12):
     rows = [{'gait': g, 'distance': float(d), 'turn': float(t), 'distance_sd': sd[0],
              'turn_sd': sd[1], 'cycles': cycles}
             for g, (d, t) in enumerate(zip(distance, turn), 1)]
-    return model.GaitTable.from_dict({'gaits': rows})
+    return gait_tables.GaitTable.from_dict({'gaits': rows})
 
 
 def test_the_estimate_finds_a_robot_and_shrinks_rarely_seen_gaits_to_the_corrected_prior():
-    prior = model.load_gait_table('ideal')
+    prior = gait_tables.load_gait_table('ideal')
     rng = np.random.default_rng(3)
     true_d = 2.0 * prior.distance[1:] - 0.5          # a longer stride, and an offset
     true_t = 0.6 * prior.turn[1:] + 2.0              # weaker turns, and a trim's turn
@@ -132,7 +132,7 @@ def test_the_estimate_finds_a_robot_and_shrinks_rarely_seen_gaits_to_the_correct
 
 
 def test_no_observations_leave_the_prior_and_one_cycle_barely_moves_it():
-    prior = model.load_gait_table('servobot')
+    prior = gait_tables.load_gait_table('servobot')
     table, _ = gait_estimate.estimate_table(prior, prior, [])
     assert np.allclose(table.distance, prior.distance, atol=1e-6)
     assert np.allclose(table.turn, prior.turn, atol=1e-6)
@@ -140,7 +140,7 @@ def test_no_observations_leave_the_prior_and_one_cycle_barely_moves_it():
                                                           prior.turn[16])])
     assert abs(one.distance[16] - prior.distance[16]) < 3.0
     with pytest.raises(ValueError, match='spread'):
-        gait_estimate.estimate_table(prior, model.load_gait_table('ideal'), [])
+        gait_estimate.estimate_table(prior, gait_tables.load_gait_table('ideal'), [])
 
 
 def _trial(steps, end=team_trial.END_MAX_STEPS, contact_at=(), near_at=()):
@@ -157,7 +157,7 @@ def _trial(steps, end=team_trial.END_MAX_STEPS, contact_at=(), near_at=()):
 
 
 def test_which_cycles_count_as_observations_of_a_gait():
-    arena = model.ArenaConfig()
+    arena = arena_config.ArenaConfig()
     obs = gait_estimate.cycle_observations(_trial(6), 'a', arena)
     assert len(obs) == 5 and all(o[0] == 16 and o[1] == pytest.approx(10.0) for o in obs)
     assert len(gait_estimate.cycle_observations(_trial(6, team_trial.END_LEFT_ARENA), 'a',
@@ -259,7 +259,7 @@ def test_a_model_update_run_logs_every_test_and_keeps_every_model(tmp_path):
     assert [m['version'] for m in models] == [str(v) for v in range(7)]
     for m in models:
         for robot in ('a', 'b'):
-            table = model.load_gait_table(tmp_path / m[f'file_{robot}'])
+            table = gait_tables.load_gait_table(tmp_path / m[f'file_{robot}'])
             assert table.sha256 == m[f'sha256_{robot}']
     gap = [float(r['reality_gap']) for r in rows]
     assert all(math.isnan(g) or g >= -1.0 for g in gap)
@@ -273,9 +273,9 @@ def test_the_model_update_learns_the_robots_gaits():
                    'anytime.extra_teams': 3})
     run = Evolution(cfg, make_evaluator(cfg), robots=anytime.LabRobots((3, 4)))
     run.run()
-    truth = model.GaitTable.from_dict(calibrate.calibrate_lab(
+    truth = gait_tables.GaitTable.from_dict(calibrate.calibrate_lab(
         'a', lab=lab_module.Lab(seeds={'a': 3, 'b': 4})).table())
-    table, prior = run.anytime.tables[0], model.load_gait_table('ideal')
+    table, prior = run.anytime.tables[0], gait_tables.load_gait_table('ideal')
     seen = [g for g in range(1, 32) if table.cycles[g]]
     assert len(seen) >= 3
     err = np.abs(table.distance[seen] - truth.distance[seen]).mean()

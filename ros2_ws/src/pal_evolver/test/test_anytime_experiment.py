@@ -5,7 +5,7 @@ import pathlib
 import yaml
 
 from pal_evolver import anytime_experiment
-from servobot_sim import model
+from servobot_sim import arena_config, gait_tables
 
 TINY = ['--runs', '1', '--generations', '4', '--stage1-generations', '2', '--population', '8',
         '--set', 'pal.period=2', '--set', 'anytime.every=1', '--set', 'anytime.stage1_every=2',
@@ -21,10 +21,11 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
                  'anytime_measured_fitness_anytime', 'anytime_measured_fitness_anytime_bias',
                  'anytime_reality_gap_anytime', 'anytime_robot_trials'):
         assert f'BENCH {name} ' in printed, name
-    assert f'arena {model.DEFAULT_ARENA}, default table {model.DEFAULT_GAIT_TABLE}' in printed
+    assert (f'arena {arena_config.DEFAULT_ARENA}, default table '
+            f'{gait_tables.DEFAULT_GAIT_TABLE}') in printed
     assert (out / 'anytime.png').stat().st_size > 10000
     record = yaml.safe_load((out / 'anytime.yaml').read_text())
-    assert record['model']['arena'] == model.DEFAULT_ARENA
+    assert record['model']['arena'] == arena_config.DEFAULT_ARENA
     summary = record['summary']
     assert summary['calibrated']['robot_trials_median'] == 2 * 32 * 3   # the calibration runs
     # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each

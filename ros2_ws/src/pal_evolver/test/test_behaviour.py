@@ -6,7 +6,7 @@ import pytest
 
 from pal_evolver import behaviour
 from pal_evolver.behaviour import CircleRule
-from servobot_sim import model
+from servobot_sim import arena_config, gait_tables, model
 
 HALF = 9.0
 
@@ -149,9 +149,9 @@ def test_a_real_trial_of_the_model_is_read_the_same_way():
     straight = genes.genes_from_cycles([(genes.TURN_STRAIGHT, 31)] + [(0, 0)] * 8,
                                        [(genes.TURN_STRAIGHT, 31)] + [(0, 0)] * 8)
     # classic arena, ideal table: the pair pushes jointly all the way to the corner
-    config = model.ArenaConfig(**model.preset_options('classic'),
-                               start_a=(125.0, 116.0, math.pi / 4),
-                               start_b=(116.0, 125.0, math.pi / 4))
+    config = arena_config.ArenaConfig(**arena_config.preset_options('classic'),
+                                      start_a=(125.0, 116.0, math.pi / 4),
+                                      start_b=(116.0, 125.0, math.pi / 4))
     (result,) = behaviour.team_behaviour(straight, straight, config,
-                                         model.load_gait_table('ideal'))
+                                         gait_tables.load_gait_table('ideal'))
     assert result.joint_share == 1.0 and result.moving_steps == result.joint_steps > 30

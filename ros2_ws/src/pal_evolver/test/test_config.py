@@ -125,10 +125,10 @@ if __name__ == '__main__':
 
 
 def test_tables_and_arena_are_named_when_loaded(tmp_path, monkeypatch):
-    from servobot_sim import model
+    from servobot_sim import arena_config, gait_tables
     cfg = config.load()
-    assert cfg['evaluator.gait_table'] == model.DEFAULT_GAIT_TABLE
-    assert cfg['evaluator.arena'] == model.DEFAULT_ARENA
+    assert cfg['evaluator.gait_table'] == gait_tables.DEFAULT_GAIT_TABLE
+    assert cfg['evaluator.arena'] == arena_config.DEFAULT_ARENA
     assert cfg['evaluator.gait_table_b'] == ''                  # the same table as A's
     monkeypatch.chdir(tmp_path)
     cfg = config.load(overrides={'evaluator.gait_table': 'servobot',

@@ -22,7 +22,7 @@ from pal_evolver.evolution import (
     read_csv,
     team_genes,
 )
-from servobot_sim import model, team_io
+from servobot_sim import arena_config, gait_tables, model, team_io
 from servobot_sim.genes import APPROACH
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
@@ -281,7 +281,7 @@ def test_the_cga_climbs_a_smooth_fitness(fake_evaluator, scheme):
 # ---------------------------------------------------------------- the model a run stores
 
 def _table_file(path, turn_bias=0.0, spread=None):
-    table = model.load_gait_table('ideal')
+    table = gait_tables.load_gait_table('ideal')
     rows = []
     for g in range(1, 32):
         row = {'gait': g, 'distance': float(table.distance[g]),
@@ -299,15 +299,15 @@ def test_config_yaml_stores_the_concrete_tables_and_arena(tmp_path):
     run.start()
     run.close()
     data = yaml.safe_load((tmp_path / 'out' / 'config.yaml').read_text())
-    assert data['evaluator']['gait_table'] == model.DEFAULT_GAIT_TABLE    # '' named
-    assert data['evaluator']['arena'] == model.DEFAULT_ARENA
+    assert data['evaluator']['gait_table'] == gait_tables.DEFAULT_GAIT_TABLE    # '' named
+    assert data['evaluator']['arena'] == arena_config.DEFAULT_ARENA
     resolved = data['resolved']
-    assert resolved['arena'] == model.preset_options(model.DEFAULT_ARENA)
+    assert resolved['arena'] == arena_config.preset_options(arena_config.DEFAULT_ARENA)
     a, b = resolved['gait_tables']['a'], resolved['gait_tables']['b']
-    assert a['name'] == model.DEFAULT_GAIT_TABLE
-    assert a['sha256'] == model.load_gait_table(model.DEFAULT_GAIT_TABLE).sha256
+    assert a['name'] == gait_tables.DEFAULT_GAIT_TABLE
+    assert a['sha256'] == gait_tables.load_gait_table(gait_tables.DEFAULT_GAIT_TABLE).sha256
     assert b['name'] == str(tmp_path / 'b.yaml') and b['table']['gaits'][15]['turn'] == 0.5
-    assert model.GaitTable.from_dict(b['table']).sha256 == b['sha256']
+    assert gait_tables.GaitTable.from_dict(b['table']).sha256 == b['sha256']
     # the config.yaml of a run can be given as --config (its resolved section is not config)
     assert config.load(tmp_path / 'out' / 'config.yaml')['population_size'] == 8
 
@@ -365,7 +365,7 @@ def test_an_old_run_folder_resumes_on_the_ideal_table_and_classic_arena(tmp_path
     resumed = Evolution.resume(part)
     assert resumed.config['evaluator.gait_table'] == 'ideal'
     assert resumed.config['evaluator.arena'] == 'classic'
-    assert resumed.resolved['arena'] == model.ARENA_PRESETS['classic']
+    assert resumed.resolved['arena'] == arena_config.ARENA_PRESETS['classic']
     assert resumed.run() is True
     assert _read(part / 'generations.csv') == _read(tmp_path / 'ref' / 'generations.csv')
 

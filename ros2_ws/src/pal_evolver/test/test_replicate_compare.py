@@ -8,7 +8,7 @@ import pytest
 import yaml
 
 from pal_evolver import bench, compare, fidelity, replicate
-from servobot_sim import model
+from servobot_sim import arena_config, gait_tables
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 LIB = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver'
@@ -33,7 +33,7 @@ def test_replicate_writes_table_figure_and_verdict(tmp_path, capsys):
     assert results['behaviour']['teams'] == 2 and len(results['behaviour']['runs']) == 2
     assert 'What the robots do' in (out / 'results.md').read_text()
     saved = yaml.safe_load((out / 'replicate.yaml').read_text())
-    assert saved['resolved']['arena'] == model.preset_options(model.DEFAULT_ARENA)
+    assert saved['resolved']['arena'] == arena_config.preset_options(arena_config.DEFAULT_ARENA)
     seeds = [r['seed'] for r in results['runs']]
     assert seeds == [1, 2]
     for run, seed in zip(results['runs'], seeds):
@@ -54,7 +54,7 @@ def test_compare_runs_every_scheme_on_the_same_seeds(tmp_path, capsys):
     summary = yaml.safe_load((out / 'results.yaml').read_text())['summary']
     assert list(summary) == ['pal', 'pal-sampled', 'cca', 'single', 'random']
     for scheme, s in summary.items():
-        assert s['runs'] == 2 and f'| {model.DEFAULT_ARENA} | {scheme} | 2 |' in printed
+        assert s['runs'] == 2 and f'| {arena_config.DEFAULT_ARENA} | {scheme} | 2 |' in printed
         assert s['iqr'][0] <= s['median_final'] <= s['iqr'][1]
         assert s['last_elite_iqr'][0] <= s['median_last_elite'] <= s['last_elite_iqr'][1]
     # single evaluates k trials a generation, the others 2k or more
@@ -70,12 +70,12 @@ def test_compare_runs_the_schemes_on_each_arena(tmp_path, capsys):
     heavy = tmp_path / 'heavy.yaml'
     heavy.write_text('preset: classic\nbox_load: 0.5\npusher_pace: held\n')
     assert compare.main([*TINY, '--seeds', '2', '--schemes', 'pal,single', '--arena',
-                         f'classic,default,{model.DEFAULT_ARENA},{heavy}', '--output',
+                         f'classic,default,{arena_config.DEFAULT_ARENA},{heavy}', '--output',
                          str(out)]) == 0
     printed = capsys.readouterr().out
     results = yaml.safe_load((out / 'results.yaml').read_text())
     # default is named as its preset: the default and its preset are the same arena, once
-    arenas = list(dict.fromkeys(['classic', model.DEFAULT_ARENA, 'heavy']))
+    arenas = list(dict.fromkeys(['classic', arena_config.DEFAULT_ARENA, 'heavy']))
     assert list(results['arenas']) == arenas
     for arena in arenas:
         for scheme in ('pal', 'single'):
@@ -263,10 +263,10 @@ def test_the_default_grid_is_valid_and_names_its_cells():
     assert 'classic-ideal' in names
     # the bench cell is the default arena and table (it moves with the default)
     bench = grid.cells[names.index(grid.bench_cell)]
-    options = (model.arena_options_from_dict(bench.arena) if isinstance(bench.arena, dict)
-               else model.arena_options(bench.arena))
-    assert options == model.preset_options(model.DEFAULT_ARENA)
-    assert bench.gait_table == model.DEFAULT_GAIT_TABLE and bench.gait_table_b == ''
+    options = (arena_config.arena_options_from_dict(bench.arena) if isinstance(bench.arena, dict)
+               else arena_config.arena_options(bench.arena))
+    assert options == arena_config.preset_options(arena_config.DEFAULT_ARENA)
+    assert bench.gait_table == gait_tables.DEFAULT_GAIT_TABLE and bench.gait_table_b == ''
 
 
 def test_a_replicate_from_before_the_arena_options_resumes(tmp_path, capsys):

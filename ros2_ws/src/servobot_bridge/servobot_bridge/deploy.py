@@ -21,8 +21,7 @@ import collections
 import dataclasses
 import math
 
-from servobot_sim import model as sim
-from servobot_sim import team_trial
+from servobot_sim import arena_config, kernel_helpers, team_trial
 from servobot_sim.units import to_metres, to_units
 
 from .calibrate import wrap_angle
@@ -224,8 +223,8 @@ class CycleReport:
 class TrialMonitor:
     """One trial: both bridges run from `start` (ROS s) with `period` s pulses."""
 
-    def __init__(self, settings, config, max_steps, start, period, runs, stage=sim.STAGE_TEAM,
-                 scorer=0):
+    def __init__(self, settings, config, max_steps, start, period, runs,
+                 stage=arena_config.STAGE_TEAM, scorer=0):
         self.settings = settings
         self.config = config
         self.max_steps = int(max_steps)
@@ -359,7 +358,7 @@ class TrialMonitor:
         for entity in ENTITIES:
             sample = view.latest(entity)
             if sample is not None and sample.stamp >= self.start \
-                    and sim.outside(sample.x, sample.y, size):
+                    and kernel_helpers.outside(sample.x, sample.y, size):
                 return team_trial.END_LEFT_ARENA, (
                     f'{NAMES[entity]} left the arena at ({_m(sample.x)}, {_m(sample.y)}) m '
                     f'(tracked, gait cycle {self.begun(sample.stamp)})')

@@ -43,8 +43,7 @@ from std_srvs.srv import Trigger
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle, PlanarPose
 from servobot_msgs.srv import PlaceLab, StartRun
-from servobot_sim import model as arena
-from servobot_sim import team_trial
+from servobot_sim import arena_config, gait_tables, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.team_trial import seconds_of, yaw_of
 from servobot_sim.units import to_metres, to_units
@@ -80,9 +79,9 @@ FEEDBACK_QOS = QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
 
 def load_model(gait_table, arena_spec):
     """(ArenaConfig, GaitTable) of the prediction model; ValueError naming the parameter."""
-    config = arena.ArenaConfig(**arena.arena_options(arena_spec, 'arena'))
+    config = arena_config.ArenaConfig(**arena_config.arena_options(arena_spec, 'arena'))
     try:
-        table = arena.load_gait_table(arena.gait_table_path(gait_table, 'gait_table'))
+        table = gait_tables.load_gait_table(gait_tables.gait_table_path(gait_table, 'gait_table'))
     except OSError as exc:
         raise ValueError(f'gait_table = {gait_table!r}: cannot read: '
                          f'{exc.strerror or exc}') from None
@@ -350,7 +349,7 @@ class Deploy(Node):
     def _trial(self, goal_handle):
         request = goal_handle.request
         try:
-            team, steps = team_trial.check_goal(request, stages=(arena.STAGE_TEAM,))
+            team, steps = team_trial.check_goal(request, stages=(arena_config.STAGE_TEAM,))
         except ValueError as exc:
             return team_trial.refused(str(exc))
         with self._lock:

@@ -28,8 +28,7 @@ import threading
 
 import numpy as np
 
-from servobot_sim import genes
-from servobot_sim import model as sim
+from servobot_sim import arena_config, genes, kernel_helpers
 from servobot_sim.team_trial import END_LEFT_ARENA, END_MAX_STEPS
 
 from . import commands, frames, leg_model, protocol
@@ -53,16 +52,31 @@ def _finite(value, field):
     return float(value)
 
 
+def resolve_contact(xa, ya, dxa, dya, scale_a, present_a, xb, yb, dxb, dyb, scale_b, present_b,
+                    box_x, box_y, h, min_d2, rules):
+    """The kernel's resolve_step for the lab, which moves robots by displacements and keeps
+    headings itself (once per pulse): every rule but the contact turn, which needs the
+    heading. rules: ArenaConfig.contact_rules of the lab's own arena (LabConfig).
+    Returns (box_x, box_y, xa, ya, pushed_a, moved_a, xb, yb, pushed_b, moved_b); moved: in
+    contact without pushing (put back by the box, or slid along a face).
+    """
+    rules = (rules[0], 1.0, 0.0, rules[3], rules[4], rules[5])
+    r = kernel_helpers.resolve_step(xa, ya, dxa, dya, 1.0, 0.0, scale_a, present_a,
+                                    xb, yb, dxb, dyb, 1.0, 0.0, scale_b, present_b, box_x,
+                                    box_y, h, min_d2, rules)
+    return r[0], r[1], r[2], r[3], r[6], r[7], r[8], r[9], r[12], r[13]
+
+
 @dataclasses.dataclass(frozen=True)
 class LabConfig:
     """The arena (servobot_sim's ArenaConfig: size, box, robot diameter, start poses, trial
     length) and the lab's own bumper reach (units: a lever switch closes a few mm early)."""
 
-    arena: sim.ArenaConfig = dataclasses.field(default_factory=sim.ArenaConfig)
+    arena: arena_config.ArenaConfig = dataclasses.field(default_factory=arena_config.ArenaConfig)
     bumper_reach: float = 0.5
 
     def __post_init__(self):
-        if not isinstance(self.arena, sim.ArenaConfig):
+        if not isinstance(self.arena, arena_config.ArenaConfig):
             raise ValueError(f'arena must be an ArenaConfig, got {type(self.arena).__name__}')
         reach = _finite(self.bumper_reach, 'bumper_reach')
         if not 0.0 <= reach <= 5.0:
@@ -275,7 +289,7 @@ class Lab:
                 self._clear(robot)
             self.box_x, self.box_y = bx, by
             size = self.config.arena.arena_size
-            if not any(sim.outside(x, y, size) for x, y, _ in self.poses().values()):
+            if not any(kernel_helpers.outside(x, y, size) for x, y, _ in self.poses().values()):
                 self.ended = ''
             self._update_bumpers()
 
@@ -421,7 +435,7 @@ class Lab:
         scale_a = math.ldexp(1.0, -a.endurance) if a else 1.0
         scale_b = math.ldexp(1.0, -b.endurance) if b else 1.0
         (box_x, box_y, xa1, ya1, pushed_a, moved_a, xb1, yb1, pushed_b,
-         moved_b) = sim.resolve_contact(
+         moved_b) = resolve_contact(
             xa, ya, dxa, dya, scale_a, a is not None, xb, yb, dxb, dyb, scale_b, b is not None,
             self.box_x, self.box_y, cfg.half_box, cfg.robot_diameter * cfg.robot_diameter,
             cfg.contact_rules)
@@ -456,8 +470,8 @@ class Lab:
                 robot.endurance = 0
                 robot.joint_in_cycle = True
         size = cfg.arena_size
-        if not self.ended and (sim.outside(self.box_x, self.box_y, size) or any(
-                sim.outside(*r.pose[:2], size) for r in self.robots.values())):
+        if not self.ended and (kernel_helpers.outside(self.box_x, self.box_y, size) or any(
+                kernel_helpers.outside(*r.pose[:2], size) for r in self.robots.values())):
             self.ended = END_LEFT_ARENA
         self._update_bumpers()
         for robot in self.robots.values():
@@ -651,13 +665,13 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
     cfg = lab.config.arena
     steps_max = cfg.max_steps if max_steps is None else max_steps
     if isinstance(steps_max, bool) or not isinstance(steps_max, (int, np.integer)) \
-            or not 1 <= steps_max <= sim.MAX_STEPS_LIMIT:
-        raise ValueError(f'max_steps must be an integer in 1..{sim.MAX_STEPS_LIMIT}, '
+            or not 1 <= steps_max <= arena_config.MAX_STEPS_LIMIT:
+        raise ValueError(f'max_steps must be an integer in 1..{arena_config.MAX_STEPS_LIMIT}, '
                          f'got {steps_max!r}')
     pulse_s = fast_pulse_s() if pulse_s is None else _finite(pulse_s, 'pulse_s')
-    stage = sim.STAGE_TEAM if len(names) == 2 else sim.STAGE_APPROACH
+    stage = arena_config.STAGE_TEAM if len(names) == 2 else arena_config.STAGE_APPROACH
     with lab.lock:
-        solo = lab if stage == sim.STAGE_TEAM or len(lab.robots) == 1 else _solo_lab(lab,
+        solo = lab if stage == arena_config.STAGE_TEAM or len(lab.robots) == 1 else _solo_lab(lab,
                                                                                        names[0])
         if from_start_poses:
             solo.reset()
@@ -705,8 +719,9 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
                 end = solo.ended
                 break
         scorer = 0 if names[0] == 'a' else 1
-        fitness = sim.trial_fitness(solo.box_x, solo.box_y, stage, scorer, cfg.arena_size,
-                                      cfg.box_start[0], cfg.box_start[1])
+        fitness = kernel_helpers.trial_fitness(solo.box_x, solo.box_y, stage, scorer,
+                                               cfg.arena_size, cfg.box_start[0],
+                                               cfg.box_start[1])
         if solo is not lab:
             lab.adopt(solo)
         return TeamTrial(fitness=fitness, stage=stage, steps=steps, end_reason=end,

@@ -10,7 +10,7 @@ import yaml
 
 from servobot_bridge import calibrate
 from servobot_bridge import lab as lab_core
-from servobot_sim import model as sim
+from servobot_sim import gait_tables
 
 
 def move(pose, distance, turn_deg):
@@ -207,7 +207,7 @@ def test_cli_in_process_writes_a_table_servobot_sim_loads(tmp_path):
                    '-o', str(out), cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     assert 'gait 31:' in proc.stdout and f'wrote {out}' in proc.stdout
-    table = sim.load_gait_table(out)
+    table = gait_tables.load_gait_table(out)
     doc = yaml.safe_load(out.read_text())
     assert doc['calibration']['robot'] == 'b' and doc['calibration']['deviation_seed'] == 2
     assert all(row['cycles'] == 2 for row in doc['gaits'])

@@ -6,9 +6,9 @@ import math
 import pytest
 
 from servobot_bridge import deploy
-from servobot_sim import model, team_trial
+from servobot_sim import arena_config, team_trial
 
-CONFIG = model.ArenaConfig()
+CONFIG = arena_config.ArenaConfig()
 PERIOD = 0.025
 CYCLE = 29 * PERIOD
 START = 1000.0

@@ -16,8 +16,7 @@ import pytest
 import yaml
 
 from servobot_bridge import calibrate, leg_model
-from servobot_sim import genes
-from servobot_sim import model as sim
+from servobot_sim import gait_tables, genes
 
 TABLE = (pathlib.Path(__file__).resolve().parents[2] / 'servobot_sim' / 'config'
          / 'gait_table_servobot.yaml')
@@ -36,7 +35,7 @@ def test_the_shipped_table_says_where_it_comes_from(shipped):
     assert cal['robot'] == 'a' and cal['tool'] == calibrate.TOOL
     assert cal['deviation_seed'] == leg_model.load_model_config().seeds['a']
     assert cal['model'] == leg_model.CONFIG_FILE
-    table = sim.load_gait_table(TABLE)
+    table = gait_tables.load_gait_table(TABLE)
     assert len(table.rows()) == genes.TURN_MAX
 
 

@@ -7,8 +7,7 @@ import pytest
 
 from servobot_bridge import calibrate, frames
 from servobot_bridge import lab as lab_core
-from servobot_sim import genes
-from servobot_sim import model as sim
+from servobot_sim import arena_config, genes, kernel_helpers
 
 PULSE = 0.025
 
@@ -185,10 +184,10 @@ def test_run_gaits_refuses_bad_sequences(lab, gaits, message):
 def test_run_team_is_a_paper_trial_scored_by_servobot_sim(lab):
     team = chromosome([(16, 3), (24, 2)], [(16, 5)]), chromosome([(26, 2), (16, 4)], [(20, 2)])
     trial = lab_core.run_team(lab, *team, max_steps=40)
-    assert trial.stage == sim.STAGE_TEAM and 1 <= trial.steps <= 40
+    assert trial.stage == arena_config.STAGE_TEAM and 1 <= trial.steps <= 40
     assert trial.end_reason in (lab_core.END_MAX_STEPS, lab_core.END_LEFT_ARENA)
     bx, by = trial.paths['box'][-1]
-    assert trial.fitness == sim.trial_fitness(bx, by, 2, 0, 250.0, 125.0, 125.0)
+    assert trial.fitness == kernel_helpers.trial_fitness(bx, by, 2, 0, 250.0, 125.0, 125.0)
     assert tuple(trial.paths['a'][0]) == (10.0, 5.0, 0.0)
     assert len(trial.gaits['a']) == trial.steps == len(trial.paths['a']) - 1
     assert trial.gaits['a'][:5] == (16, 16, 16, 24, 24)
@@ -200,7 +199,7 @@ def test_the_bumper_starts_the_push_cycle_at_the_next_gait_cycle(lab):
     lab.place(robot_a=(100.0, 125.0, 0.0), rest_legs=True)
     approach = chromosome([(16, 31)], [(0, 31)])   # walk at the box, then stand still
     trial = lab_core.run_team(lab, genes_a=approach, max_steps=6, from_start_poses=False)
-    assert trial.stage == sim.STAGE_APPROACH
+    assert trial.stage == arena_config.STAGE_APPROACH
     first = trial.contact['a'].index(True)
     assert trial.cycle['a'][first] == genes.APPROACH      # the cycle of the contact runs on
     assert trial.gaits['a'][:first + 1] == (16,) * (first + 1)
@@ -212,7 +211,7 @@ def test_the_bumper_starts_the_push_cycle_at_the_next_gait_cycle(lab):
 def test_a_stage_1_trial_takes_the_partner_out_of_the_arena(lab):
     before_b = lab.poses()['b']
     trial = lab_core.run_team(lab, genes_b=chromosome([(16, 31)]), max_steps=3)
-    assert trial.stage == sim.STAGE_APPROACH and set(trial.paths) == {'b', 'box'}
+    assert trial.stage == arena_config.STAGE_APPROACH and set(trial.paths) == {'b', 'box'}
     assert lab.poses()['b'] != before_b and lab.poses()['a'] == (10.0, 5.0, 0.0)
 
 
@@ -246,3 +245,20 @@ def test_the_fast_pulse_is_the_stamps_period():
     assert lab_core.fast_pulse_s() == protocol.pulse_period(protocol.DEFAULT_BAUD,
                                                             protocol.DEFAULT_STOP_BITS)
     assert lab_core.fast_pulse_s(4800, 2) > lab_core.fast_pulse_s(9600, 2)
+
+
+def test_resolve_contact_is_resolve_step_for_displacement_callers():
+    """The lab's contact: the kernel's resolve_step without the contact turn, on the lab's own
+    rules."""
+    import dataclasses
+    args = (120.0, 116.0, 2.5, 4.0, 1.0, True, 40.0, 40.0, 0.0, 0.0, 1.0, True, 125.0, 125.0,
+            9.0, 36.0)
+    classic = arena_config.ArenaConfig(**arena_config.preset_options('classic'))
+    rules = dataclasses.replace(classic, box_load=0.3, face_friction=0.2,
+                                contact_turn=20.0).contact_rules
+    full = kernel_helpers.resolve_step(*args[:4], 1.0, 0.0, args[4], args[5], *args[6:10],
+                                       1.0, 0.0, *args[10:], (rules[0], 1.0, 0.0, *rules[3:]))
+    short = lab_core.resolve_contact(*args, rules)
+    assert short == (full[0], full[1], full[2], full[3], full[6], full[7], full[8], full[9],
+                     full[12], full[13])
+    assert short[1] == pytest.approx(125.0 + 4.0 * 0.7)   # the load applies

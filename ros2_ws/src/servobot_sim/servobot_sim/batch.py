@@ -1,7 +1,7 @@
 """The batch evaluator: many trials at once, compiled with numba, on all cores.
 
 Each trial is a pair of chromosomes (or one, in stage 1) run to its end exactly as the scalar
-reference (model.ArenaModel) runs it: the geometry is model.py's own float functions compiled
+reference (model.ArenaModel) runs it: the geometry is kernel_helpers.py's float functions compiled
 by numba, and the controller is genes.CycleController re-implemented as a lookup into each
 cycle's expanded gait sequence (tests hold both equal). Trials are independent and each runs
 start to end in one thread, so results are bit-identical for any batch size or thread count.
@@ -16,7 +16,7 @@ import types
 import numba
 import numpy as np
 
-from . import genes, model
+from . import arena_config, execution_noise, gait_tables, genes, kernel_helpers
 
 SEQUENCE_MAX = genes.GENES_PER_CYCLE * genes.REPETITIONS_MAX  # gait cycles in one pass of a cycle
 STATE_FIELDS = ('box_x', 'box_y',
@@ -24,22 +24,23 @@ STATE_FIELDS = ('box_x', 'box_y',
                 'b_x', 'b_y', 'b_hx', 'b_hy', 'b_endurance', 'b_cycle', 'b_pushes',
                 'joint_pushes')
 _FIELD = {name: i for i, name in enumerate(STATE_FIELDS)}
-NOISE_BITS = model.NOISE_BITS
+NOISE_BITS = execution_noise.NOISE_BITS
 SERIAL_BELOW = 8  # smaller batches skip the thread pool: its wake-up costs more than they do
 
 # numba's cache keys a function on its own bytecode and closure values, not on the functions it
 # calls, so every compiled function closes over a digest of the code it depends on: an edit to
-# model.py's helpers or genes.py's constants then recompiles instead of loading a stale kernel.
-_SOURCES = [inspect.getsource(f) for f in model.KERNEL_HELPERS]
+# kernel_helpers.py or genes.py's constants then recompiles instead of loading a stale kernel.
+_SOURCES = [inspect.getsource(f) for f in kernel_helpers.KERNEL_HELPERS]
 _SOURCES.append(repr((genes.GENES_PER_CYCLE, genes.CYCLES, genes.TURN, genes.REPETITIONS,
-                      genes.APPROACH, genes.PUSH, genes.REPETITIONS_MAX, model.AXIS_NONE,
-                      model.STAGE_APPROACH, model.MASK32, model.NOISE_BITS)))
+                      genes.APPROACH, genes.PUSH, genes.REPETITIONS_MAX,
+                      kernel_helpers.AXIS_NONE, arena_config.STAGE_APPROACH,
+                      kernel_helpers.MASK32, execution_noise.NOISE_BITS)))
 _SALT = int(hashlib.sha256('\0'.join(_SOURCES).encode()).hexdigest()[:15], 16)
 
 
 def _compile(function, inline=False, **calls):
-    """numba.njit of a model.py helper, the helpers it calls bound to their compiled forms (a
-    jitted function cannot call model.py's plain ones). inline: numba inlines it into its
+    """numba.njit of a kernel helper, the helpers it calls bound to their compiled forms (a
+    jitted function cannot call the plain ones). inline: numba inlines it into its
     callers (resolve_step: a call with 21 arguments and 14 results per step cost ~25 %)."""
     namespace = dict(function.__globals__, **calls)
     bound = types.FunctionType(function.__code__, namespace, function.__name__,
@@ -47,18 +48,19 @@ def _compile(function, inline=False, **calls):
     return numba.njit(inline='always' if inline else 'never')(bound)
 
 
-_move = _compile(model.move)
-_outside = _compile(model.outside)
-_trial_fitness = _compile(model.trial_fitness)
+_k = kernel_helpers
+_move = _compile(_k.move)
+_outside = _compile(_k.outside)
+_trial_fitness = _compile(_k.trial_fitness)
 _resolve_step = _compile(
-    model.resolve_step, inline=True, box_entry=_compile(model.box_entry),
-    push_box=_compile(model.push_box), place_pusher=_compile(model.place_pusher),
-    contact_slide=_compile(model.contact_slide),
-    turn_to_face=_compile(model.turn_to_face), _oblique=_compile(model._oblique),
-    put_back=_compile(model.put_back), robots_collide=_compile(model.robots_collide))
-_mix32 = _compile(model.mix32, inline=True, _mul32=_compile(model._mul32, inline=True))
-_noise_stream = _compile(model.noise_stream, mix32=_mix32)
-_noise_draw = _compile(model.noise_draw, inline=True, mix32=_mix32)
+    _k.resolve_step, inline=True, box_entry=_compile(_k.box_entry),
+    push_box=_compile(_k.push_box), place_pusher=_compile(_k.place_pusher),
+    contact_slide=_compile(_k.contact_slide),
+    turn_to_face=_compile(_k.turn_to_face), _oblique=_compile(_k._oblique),
+    put_back=_compile(_k.put_back), robots_collide=_compile(_k.robots_collide))
+_mix32 = _compile(_k.mix32, inline=True, _mul32=_compile(_k._mul32, inline=True))
+_noise_stream = _compile(_k.noise_stream, mix32=_mix32)
+_noise_draw = _compile(_k.noise_draw, inline=True, mix32=_mix32)
 
 
 def _make_expand(salt):
@@ -250,7 +252,7 @@ class BatchResult:
 def reference_state(arena):
     """The final state of a reference model.ArenaModel in BatchResult.state's layout."""
     row = [arena.box_x, arena.box_y]
-    for name in model.ROBOTS:
+    for name in arena_config.ROBOTS:
         r = arena.robots[name]
         row += [r.x, r.y, r.hx, r.hy, r.endurance, r.cycle, r.pushes]
     row.append(arena.joint_pushes)
@@ -270,21 +272,21 @@ class BatchEvaluator:
     """
 
     def __init__(self, config=None, table=None):
-        self.config = model.ArenaConfig() if config is None else config
-        if not isinstance(self.config, model.ArenaConfig):
+        self.config = arena_config.ArenaConfig() if config is None else config
+        if not isinstance(self.config, arena_config.ArenaConfig):
             raise ValueError(f'config must be an ArenaConfig, got {type(config).__name__}')
-        self.tables = model.robot_tables(table)
+        self.tables = gait_tables.robot_tables(table)
         self.table = self.tables[0]
         self._distance, self._cos_half, self._sin_half, self._noise_mask = \
-            model.motion_arrays(self.tables, self.config.execution_noise)
+            gait_tables.motion_arrays(self.tables, self.config.execution_noise)
         self.noisy = self._noise_mask > 0
         self._rules = self.config.contact_rules
         cfg = self.config
         geometry = [cfg.arena_size, cfg.half_box, cfg.robot_diameter * cfg.robot_diameter,
                     cfg.box_start[0], cfg.box_start[1]]
-        for name in model.ROBOTS:
+        for name in arena_config.ROBOTS:
             x, y, angle = cfg.start(name)
-            geometry += [x, y, *model.heading_vector(angle)]
+            geometry += [x, y, *arena_config.heading_vector(angle)]
         self._geometry = np.array(geometry, dtype=np.float64)
         self._absent = (np.zeros((1, genes.CYCLES, SEQUENCE_MAX), np.uint8),
                         np.zeros((1, genes.CYCLES), np.int64))
@@ -293,19 +295,19 @@ class BatchEvaluator:
     def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None, noise_key=None,
                       trial_ids=None):
         """Stage-2 team fitness of each trial, float64 (N,)."""
-        return self.run(genes_a, genes_b, index_a, index_b, stage=model.STAGE_TEAM,
+        return self.run(genes_a, genes_b, index_a, index_b, stage=arena_config.STAGE_TEAM,
                         noise_key=noise_key, trial_ids=trial_ids).fitness
 
     def evaluate_solo(self, genes, robot='a', index=None, noise_key=None, trial_ids=None):
         """Stage-1 fitness of each chromosome run alone as robot 'a' or 'b', float64 (N,)."""
-        robot = model._robot_name(robot)
+        robot = arena_config.robot_name(robot)
         if robot == 'a':
-            return self.run(genes, None, index, None, stage=model.STAGE_APPROACH,
+            return self.run(genes, None, index, None, stage=arena_config.STAGE_APPROACH,
                             noise_key=noise_key, trial_ids=trial_ids).fitness
-        return self.run(None, genes, None, index, stage=model.STAGE_APPROACH,
+        return self.run(None, genes, None, index, stage=arena_config.STAGE_APPROACH,
                         noise_key=noise_key, trial_ids=trial_ids).fitness
 
-    def run(self, genes_a, genes_b, index_a=None, index_b=None, stage=model.STAGE_TEAM,
+    def run(self, genes_a, genes_b, index_a=None, index_b=None, stage=arena_config.STAGE_TEAM,
             noise_key=None, trial_ids=None):
         """Run the trials and return a BatchResult. Stage 1: exactly one of genes_a, genes_b
         is None (that robot is absent).
@@ -315,11 +317,11 @@ class BatchEvaluator:
         default (0, 0, 0); trial_ids default 0..N-1. Give trial_ids when a batch is split, so
         every trial keeps its noise.
         """
-        if stage not in (model.STAGE_APPROACH, model.STAGE_TEAM):
+        if stage not in (arena_config.STAGE_APPROACH, arena_config.STAGE_TEAM):
             raise ValueError(f'stage = {stage!r} is out of range: 1 (robot alone) or 2 (team)')
-        if stage == model.STAGE_TEAM and (genes_a is None or genes_b is None):
+        if stage == arena_config.STAGE_TEAM and (genes_a is None or genes_b is None):
             raise ValueError('stage 2 needs both genes_a and genes_b')
-        if stage == model.STAGE_APPROACH and (genes_a is None) == (genes_b is None):
+        if stage == arena_config.STAGE_APPROACH and (genes_a is None) == (genes_b is None):
             raise ValueError('stage 1 runs one robot alone: give exactly one of genes_a, genes_b')
         side_a = _side(genes_a, index_a, 'genes_a', 'index_a')
         side_b = _side(genes_b, index_b, 'genes_b', 'index_b')
@@ -328,7 +330,7 @@ class BatchEvaluator:
         seq_b, len_b, idx_b = self._prepare(side_b, n)
         key, ids = _NO_KEY, _NO_IDS     # without noise the kernel reads neither
         if noise_key is not None:
-            key = model.check_noise_key((*noise_key, 0))[:3]
+            key = execution_noise.check_noise_key((*noise_key, 0))[:3]
         if self.noisy or trial_ids is not None:
             ids = _trial_ids(trial_ids, n)
         fitness = np.empty(n, np.float64)
@@ -359,8 +361,8 @@ class BatchEvaluator:
         zeros = np.zeros((SERIAL_BELOW,) + genes.GENOME_SHAPE, np.uint8)
         self.run(zeros, zeros)
         self.run(zeros[:1], zeros[:1])
-        self.run(zeros, None, stage=model.STAGE_APPROACH)
-        self.run(zeros[:1], None, stage=model.STAGE_APPROACH)
+        self.run(zeros, None, stage=arena_config.STAGE_APPROACH)
+        self.run(zeros[:1], None, stage=arena_config.STAGE_APPROACH)
         self.trials = 0
 
 
@@ -375,8 +377,8 @@ def _trial_ids(trial_ids, n):
     if ids.shape != (n,) or ids.dtype.kind not in 'iu':
         raise ValueError(f'trial_ids must be {n} integers (one per trial), got '
                          f'{ids.dtype} of shape {ids.shape}')
-    if n and (ids.min() < 0 or ids.max() > model.MASK32):
-        raise ValueError(f'trial_ids must lie in 0..{model.MASK32}')
+    if n and (ids.min() < 0 or ids.max() > kernel_helpers.MASK32):
+        raise ValueError(f'trial_ids must lie in 0..{kernel_helpers.MASK32}')
     return np.ascontiguousarray(ids, dtype=np.int64)
 
 

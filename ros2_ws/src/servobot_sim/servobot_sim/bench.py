@@ -12,7 +12,7 @@ import time
 
 import numpy as np
 
-from . import genes, model
+from . import arena_config, gait_tables, genes, model
 from .batch import BatchEvaluator
 
 BATCH = 4096
@@ -32,8 +32,8 @@ def approach_genes(rng, n, robot, config=None, table=None, jitter=3.0):
     other approach genes walk mostly straight for random repetitions. Push cycles are random
     near-straight gaits. Used by tests (to exercise box contact) and by the benchmark.
     """
-    config = model.ArenaConfig() if config is None else config
-    table = model.load_gait_table() if table is None else table
+    config = arena_config.ArenaConfig() if config is None else config
+    table = gait_tables.load_gait_table() if table is None else table
     straight, turn, per_cycle = genes.TURN_STRAIGHT, genes.TURN, genes.GENES_PER_CYCLE
     x, y, heading = config.start(robot)
     bx, by = config.box_start
@@ -117,7 +117,7 @@ def spread_table(table, distance_sd=BENCH_SPREAD[0], turn_sd=BENCH_SPREAD[1]):
         return table
     rows = [{'gait': g, 'distance': float(table.distance[g]), 'turn': float(table.turn[g]),
              'distance_sd': distance_sd, 'turn_sd': turn_sd} for g in range(1, genes.TURN_MAX + 1)]
-    return model.GaitTable.from_rows(rows, source=f'{table.source} + bench spread')
+    return gait_tables.GaitTable.from_rows(rows, source=f'{table.source} + bench spread')
 
 
 def measure(evaluator, rng, reference_trials):
@@ -158,8 +158,8 @@ def main(argv=None):
 
     # The targets hold for the classic arena on the ideal table, whatever the defaults are (on
     # the measured table few box-approaching teams stay in the arena for all 200 steps).
-    classic = model.ArenaConfig(**model.preset_options('classic'))
-    table = model.load_gait_table('ideal')
+    classic = arena_config.ArenaConfig(**arena_config.preset_options('classic'))
+    table = gait_tables.load_gait_table('ideal')
     rates, reference, pushing = measure(BatchEvaluator(classic, table),
                                         np.random.default_rng(args.seed), args.reference_trials)
     print(f'# classic arena, {table.source}: {BATCH} teams, all run {classic.max_steps} '

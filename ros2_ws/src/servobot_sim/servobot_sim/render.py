@@ -59,12 +59,12 @@ def track_of(team_or_result, config=None, table=None) -> Track:
 
 
 def _track_from_result(result, config):
-    from servobot_sim import model
+    from servobot_sim import arena_config
 
     trajectory = getattr(result, 'trajectory', None)
     if trajectory is None:
         raise ValueError('the trial result has no trajectory: run it with record=True')
-    config = model.ArenaConfig() if config is None else config
+    config = arena_config.ArenaConfig() if config is None else config
     box = np.column_stack([trajectory.box_x, trajectory.box_y])
     robots = {name: np.column_stack([path.x, path.y, path.heading])
               for name, path in trajectory.robots.items() if path.present}
@@ -283,19 +283,19 @@ def _model(args):
     """(ArenaConfig, (table_a, table_b), description) to re-simulate the team on: the flags,
     else the model recorded in the evolve run folder that holds the team file, else the
     defaults."""
-    from servobot_sim import model
+    from servobot_sim import arena_config, gait_tables
     run = _run_model(args.team)
     if args.arena is not None:
-        config = model.ArenaConfig(**model.arena_options(args.arena, '--arena'))
+        config = arena_config.ArenaConfig(**arena_config.arena_options(args.arena, '--arena'))
         arena_label = f'--arena {args.arena}'
     elif run is not None:
         config = run[0]
-        preset = next((n for n, o in model.ARENA_PRESETS.items() if o == run[3]['arena']),
+        preset = next((n for n, o in arena_config.ARENA_PRESETS.items() if o == run[3]['arena']),
                       'custom options')
         arena_label = f'{preset} ({run[2]})'
     else:
-        config = model.ArenaConfig(**model.arena_options('', '--arena'))
-        arena_label = f'{model.DEFAULT_ARENA} (default)'
+        config = arena_config.ArenaConfig(**arena_config.arena_options('', '--arena'))
+        arena_label = f'{arena_config.DEFAULT_ARENA} (default)'
     tables, labels = [], []
     b_flag = '--gait-table-b' if args.gait_table_b else '--gait-table'
     for i, (flag, spec) in enumerate((('--gait-table', args.gait_table),
@@ -305,12 +305,12 @@ def _model(args):
             labels.append(f'{flag} {spec}')
         elif run is not None:
             tables.append(run[1][i])
-            name = str(run[3]['gait_tables'][model.ROBOTS[i]].get('name', ''))
+            name = str(run[3]['gait_tables'][arena_config.ROBOTS[i]].get('name', ''))
             labels.append(f'{pathlib.Path(name).name} ({run[2]})')
         else:
             tables.append(_table(None, flag))
-            labels.append(f'{model.DEFAULT_GAIT_TABLE} (default)')
-    return (config, model.robot_tables(tuple(tables)),
+            labels.append(f'{gait_tables.DEFAULT_GAIT_TABLE} (default)')
+    return (config, gait_tables.robot_tables(tuple(tables)),
             f'arena {arena_label}, gait tables A {labels[0]}, B {labels[1]}')
 
 
@@ -334,9 +334,9 @@ def _run_model(team_path):
 
 
 def _table(spec, option):
-    from servobot_sim import model
+    from servobot_sim import gait_tables
     try:
-        return model.load_gait_table(model.gait_table_path(spec, option))
+        return gait_tables.load_gait_table(gait_tables.gait_table_path(spec, option))
     except OSError as error:
         raise ValueError(f'{option} {spec}: cannot read: {error.strerror or error}') from None
 

@@ -40,8 +40,7 @@ from visualization_msgs.msg import Marker, MarkerArray
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import ArenaState, GaitCommand, RobotState, Team
 from servobot_msgs.srv import RunTrial
-from servobot_sim import gait_command, genes, team_io, team_trial
-from servobot_sim import model as arena
+from servobot_sim import arena_config, gait_command, gait_tables, genes, model, team_io, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.units import to_metres
 
@@ -71,7 +70,7 @@ FEEDBACK = QoSProfile(depth=team_trial.MAX_STEPS_PAPER + 1, history=HistoryPolic
                       reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.VOLATILE)
 
-_DEFAULT = arena.ArenaConfig()
+_DEFAULT = arena_config.ArenaConfig()
 DEFAULTS = {
     'rate': 1.0,
     'command_timeout': 25.0,
@@ -132,8 +131,8 @@ def _descriptors():
                                        'counter-clockwise from +x)'),
         'robot_b_start': d(description='Robot B start pose [x, y, heading_deg]'),
         'max_steps': d(description='Steps (gait cycles) after which a trial ends',
-                       integer_range=[IntegerRange(from_value=1, to_value=arena.MAX_STEPS_LIMIT,
-                                                   step=1)]),
+                       integer_range=[IntegerRange(
+                           from_value=1, to_value=arena_config.MAX_STEPS_LIMIT, step=1)]),
         'team_topic': d(description='Topic of servobot_msgs/Team to run (transient local), '
                                     "e.g. the evolver's best_team", read_only=True),
     }
@@ -147,10 +146,10 @@ class Settings:
     command_timeout: float
     stage: int
     solo_robot: str
-    config: arena.ArenaConfig
-    table: arena.GaitTable
+    config: arena_config.ArenaConfig
+    table: gait_tables.GaitTable
     gait_table: str
-    table_b: arena.GaitTable = None
+    table_b: gait_tables.GaitTable = None
     gait_table_b: str = ''
 
     @property
@@ -182,7 +181,7 @@ def build_settings(values: dict, table_cache=None) -> Settings:
     if not (math.isfinite(timeout) and 0.0 <= timeout <= 3600.0):
         raise ValueError(f'command_timeout = {timeout} is out of range 0..3600 seconds')
     stage = int(values['stage'])
-    if stage not in (arena.STAGE_APPROACH, arena.STAGE_TEAM):
+    if stage not in (arena_config.STAGE_APPROACH, arena_config.STAGE_TEAM):
         raise ValueError(f'stage = {stage} is out of range 1..2')
     solo = str(values['solo_robot'])
     if solo not in ROBOT_IDS:
@@ -193,12 +192,12 @@ def build_settings(values: dict, table_cache=None) -> Settings:
         starts[field] = (x, y, math.radians(heading))
     box_start = _finite_list(values['box_start'], 'box_start', ('x', 'y'))
     try:
-        starts.update(arena.arena_options(str(values['arena']), 'arena'))
-        config = arena.ArenaConfig(arena_size=float(values['arena_size']),
-                               box_size=float(values['box_size']),
-                               box_start=tuple(box_start),
-                               robot_diameter=float(values['robot_diameter']),
-                               max_steps=int(values['max_steps']), **starts)
+        starts.update(arena_config.arena_options(str(values['arena']), 'arena'))
+        config = arena_config.ArenaConfig(arena_size=float(values['arena_size']),
+                                          box_size=float(values['box_size']),
+                                          box_start=tuple(box_start),
+                                          robot_diameter=float(values['robot_diameter']),
+                                          max_steps=int(values['max_steps']), **starts)
     except ValueError as error:
         message = str(error)
         for field, name in _CONFIG_FIELDS:
@@ -215,7 +214,8 @@ def build_settings(values: dict, table_cache=None) -> Settings:
             tables.append((path, cache[1]))
             continue
         try:
-            tables.append((path, arena.load_gait_table(arena.gait_table_path(path, name))))
+            tables.append((path, gait_tables.load_gait_table(
+                gait_tables.gait_table_path(path, name))))
         except OSError as error:
             raise ValueError(f'{name} = {path!r}: cannot read: '
                              f'{error.strerror or error}') from None
@@ -274,11 +274,11 @@ class SimNode(Node):
         self._warned = set()
         self._bad_commands = gait_command.ResendLog()
         self._pub_pose = {name: self.create_publisher(PoseStamped, f'robot_{name}/pose', LATCHED)
-                          for name in arena.ROBOTS}
+                          for name in arena_config.ROBOTS}
         self._pub_box = self.create_publisher(PoseStamped, 'box/pose', LATCHED)
         self._pub_state = self.create_publisher(ArenaState, 'arena_state', STATES)
         self._pub_markers = self.create_publisher(MarkerArray, 'arena_markers', LATCHED)
-        for name in arena.ROBOTS:
+        for name in arena_config.ROBOTS:
             self.create_subscription(GaitCommand, f'robot_{name}/gait_command',
                                      lambda msg, name=name: self._on_gait_command(name, msg),
                                      COMMANDS, callback_group=self._live)
@@ -350,11 +350,12 @@ class SimNode(Node):
         self._commands = {'a': None, 'b': None}
         self._warned = set()  # warn again about ignored commands in each new trial
         if team is not None:
-            self._model = arena.ArenaModel(s.config, s.tables, team.genes_a, team.genes_b,
+            self._model = model.ArenaModel(s.config, s.tables, team.genes_a, team.genes_b,
                                        team.stage)
         else:
-            present = arena.ROBOTS if s.stage == arena.STAGE_TEAM else (s.solo_robot,)
-            self._model = arena.ArenaModel(s.config, s.tables, stage=s.stage, present=present)
+            team = s.stage == arena_config.STAGE_TEAM
+            present = arena_config.ROBOTS if team else (s.solo_robot,)
+            self._model = model.ArenaModel(s.config, s.tables, stage=s.stage, present=present)
         self._box_path = [(self._model.box_x, self._model.box_y)]
         self._finish_logged = False
         self._clock_start(0)
@@ -494,12 +495,12 @@ class SimNode(Node):
         s = self._settings
         if team.fitness is None or not math.isfinite(team.fitness) or s.config.execution_noise:
             return   # with noise one trial is not the recorded mean over re-scoring trials
-        fitness = arena.run_trial(team.genes_a, team.genes_b, stage=team.stage,
+        fitness = model.run_trial(team.genes_a, team.genes_b, stage=team.stage,
                                   config=s.config, table=s.tables).fitness
         if not math.isclose(fitness, team.fitness, rel_tol=1e-6, abs_tol=5e-4):
-            model = self.get_parameter('arena').value or arena.DEFAULT_ARENA
+            name = self.get_parameter('arena').value or arena_config.DEFAULT_ARENA
             self.get_logger().warning(
-                f"this team scores {fitness:.1f} on this node's model (arena {model!r}, "
+                f"this team scores {fitness:.1f} on this node's model (arena {name!r}, "
                 f'gait_table {s.gait_table!r}) but records {team.fitness:.1f}: it was evolved '
                 "on another model; set the arena and gait_table parameters to the run's")
 
@@ -530,7 +531,7 @@ class SimNode(Node):
             team = team_io.team_from_msg(request.team)
             with self._lock:
                 s = self._settings
-            result = arena.run_trial(team.genes_a, team.genes_b, stage=team.stage,
+            result = model.run_trial(team.genes_a, team.genes_b, stage=team.stage,
                                  config=s.config, table=s.tables)
         except ValueError as error:
             response.success = False

@@ -1,15 +1,15 @@
 """The RunTeam action's rules, shared by its three servers (sim node, virtual_lab, deploy).
 
 One implementation of each: the goal's validation, the predicted fitness (the simulator on the
-server's model), the measured fitness of a box position (model.trial_fitness), the reality gap
-(measured - predicted) / predicted, and the trial's record as RunTeam result and feedback
-messages (poses in metres, REP 103). No rclpy: messages are read by attribute and built from the
-classes the caller passes, as team_io does.
+server's model), the measured fitness of a box position (kernel_helpers.trial_fitness), the
+reality gap (measured - predicted) / predicted, and the trial's record as RunTeam result and
+feedback messages (poses in metres, REP 103). No rclpy: messages are read by attribute and
+built from the classes the caller passes, as team_io does.
 """
 import dataclasses
 import math
 
-from servobot_sim import genes, model, team_io
+from servobot_sim import arena_config, genes, kernel_helpers, model, team_io
 from servobot_sim.units import to_metres
 
 # servobot_msgs/action/RunTeam's END_* constants (test_team_trial holds them equal)
@@ -24,7 +24,7 @@ END_REJECTED = 'rejected'
 SUCCEEDED = (END_MAX_STEPS, END_LEFT_ARENA)
 
 MAX_STEPS_PAPER = 200            # goal.max_steps 0: the paper's 200 steps
-MAX_STEPS_LIMIT = model.MAX_STEPS_LIMIT
+MAX_STEPS_LIMIT = arena_config.MAX_STEPS_LIMIT
 FRAME = 'arena'
 ENTITIES = ('a', 'b', 'box')
 
@@ -59,7 +59,7 @@ def scorer_of(team) -> int:
 
 def trial_config(config, max_steps):
     """The ArenaConfig of a trial of `max_steps` gait cycles."""
-    config = model.ArenaConfig() if config is None else config
+    config = arena_config.ArenaConfig() if config is None else config
     return dataclasses.replace(config, max_steps=int(max_steps))
 
 
@@ -74,10 +74,10 @@ def predicted_fitness(team, max_steps, config=None, tables=None) -> float:
 
 def box_fitness(box_x, box_y, stage, scorer, config=None) -> float:
     """servobot_sim's fitness rule for a box centre at (box_x, box_y), arena units."""
-    config = model.ArenaConfig() if config is None else config
-    return float(model.trial_fitness(float(box_x), float(box_y), int(stage), int(scorer),
-                                     config.arena_size, config.box_start[0],
-                                     config.box_start[1]))
+    config = arena_config.ArenaConfig() if config is None else config
+    return float(kernel_helpers.trial_fitness(float(box_x), float(box_y), int(stage), int(scorer),
+                                              config.arena_size, config.box_start[0],
+                                              config.box_start[1]))
 
 
 def reality_gap(measured, predicted) -> float:
@@ -266,7 +266,7 @@ def run_model_trial(team, max_steps, config=None, tables=None, start=None, t0=0.
             on_cycle(snapshot.step, poses, contact, t)
     size = config.arena_size
     if record.end_reason == END_MAX_STEPS and any(
-            model.outside(p[0], p[1], size) for p in record.rows[-1].values()):
+            kernel_helpers.outside(p[0], p[1], size) for p in record.rows[-1].values()):
         record.end_reason = END_LEFT_ARENA
     record.steps = arena_model.steps
     record.fitness = float(arena_model.fitness())

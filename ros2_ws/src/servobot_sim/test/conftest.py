@@ -6,17 +6,17 @@ model tests' numbers (5 units per straight gait cycle, F / 2^E, 15625 in the cor
 import numpy as np
 import pytest
 
-from servobot_sim import batch, genes, model
+from servobot_sim import arena_config, batch, gait_tables, genes
 
 
 @pytest.fixture(scope='session')
 def table():
-    return model.load_gait_table('ideal')
+    return gait_tables.load_gait_table('ideal')
 
 
 @pytest.fixture(scope='session')
 def config():
-    return model.ArenaConfig(**model.preset_options('classic'))
+    return arena_config.ArenaConfig(**arena_config.preset_options('classic'))
 
 
 def table_with_spread(table, distance_sd, turn_sd, turn_bias=0.0):
@@ -25,8 +25,8 @@ def table_with_spread(table, distance_sd, turn_sd, turn_bias=0.0):
     rows = [{'gait': g, 'distance': float(table.distance[g]),
              'turn': float(table.turn[g]) + turn_bias, 'distance_sd': distance_sd,
              'turn_sd': turn_sd, 'cycles': 5} for g in range(1, genes.TURN_MAX + 1)]
-    return model.GaitTable.from_rows(rows, source='test spread',
-                                     calibration={'robot': 'test', 'repetitions': 5})
+    return gait_tables.GaitTable.from_rows(rows, source='test spread',
+                                           calibration={'robot': 'test', 'repetitions': 5})
 
 
 @pytest.fixture(scope='session')

@@ -12,15 +12,15 @@ import numba
 import numpy as np
 import pytest
 
-from servobot_sim import batch, bench, genes, model
+from servobot_sim import arena_config, batch, bench, gait_tables, genes, kernel_helpers, model
 from servobot_sim.batch import BatchEvaluator, reference_state
 
 DATA = pathlib.Path(__file__).resolve().parent / 'data'
-CLASSIC = model.ArenaConfig(**model.preset_options('classic'))
+CLASSIC = arena_config.ArenaConfig(**arena_config.preset_options('classic'))
 # Each option at a setting where its rule acts often (and all of them at once): the bench's.
 OPTION_SETTINGS = bench.BENCH_OPTIONS
 # ... and the presets other than classic (the 'paper' preset is the default arena today).
-PRESET_SETTINGS = {name: options for name, options in model.ARENA_PRESETS.items()
+PRESET_SETTINGS = {name: options for name, options in arena_config.ARENA_PRESETS.items()
                    if name != 'classic'}
 NOISE_KEY = (11, 2, 37)
 
@@ -88,10 +88,10 @@ def test_kernel_equals_reference_on_10000_random_teams(evaluator, rng):
 
 
 def test_the_kernel_cache_is_keyed_on_every_helper_it_compiles():
-    """batch._SALT hashes model.KERNEL_HELPERS' source: every model function they call must be
-    among them, or an edit to it would load a stale compiled kernel."""
-    helpers = {f.__name__ for f in model.KERNEL_HELPERS}
-    for function in model.KERNEL_HELPERS:
+    """batch._SALT hashes kernel_helpers.KERNEL_HELPERS' source: every function they call must
+    be among them, or an edit to it would load a stale compiled kernel."""
+    helpers = {f.__name__ for f in kernel_helpers.KERNEL_HELPERS}
+    for function in kernel_helpers.KERNEL_HELPERS:
         called = {name for name in function.__code__.co_names
                   if inspect.isfunction(getattr(model, name, None))}
         assert called <= helpers, (function.__name__, called - helpers)
@@ -100,12 +100,12 @@ def test_the_kernel_cache_is_keyed_on_every_helper_it_compiles():
 
 
 def test_every_model_option_has_an_equality_test():
-    assert set(OPTION_SETTINGS) == set(model.OPTIONS) | {'all'}
+    assert set(OPTION_SETTINGS) == set(arena_config.OPTIONS) | {'all'}
 
 
 def test_every_preset_has_an_equality_test():
     assert 'paper' in PRESET_SETTINGS
-    assert set(PRESET_SETTINGS) | {'classic'} == set(model.ARENA_PRESETS)
+    assert set(PRESET_SETTINGS) | {'classic'} == set(arena_config.ARENA_PRESETS)
 
 
 @pytest.mark.parametrize('name', [*OPTION_SETTINGS, *PRESET_SETTINGS])
@@ -138,8 +138,8 @@ def test_classic_arena_reproduces_the_results_from_before_the_options(table):
     """Teams and kernel results recorded at commit 913e7ff (before the options existed), on
     the ideal table: the classic preset gives them bit for bit."""
     data = np.load(DATA / 'classic_results.npz')
-    assert table == model.load_gait_table('ideal')
-    evaluator = BatchEvaluator(CLASSIC, model.load_gait_table('ideal'))
+    assert table == gait_tables.load_gait_table('ideal')
+    evaluator = BatchEvaluator(CLASSIC, gait_tables.load_gait_table('ideal'))
     genes_a, genes_b = data['genes_a'], data['genes_b']
     runs = {'team': evaluator.run(genes_a, genes_b),
             'solo_a': evaluator.run(genes_a[:200], None, stage=1),
@@ -185,10 +185,10 @@ def test_noise_is_the_same_however_a_batch_is_split_or_threaded(spread_tables, r
 
 
 def test_kernel_equals_reference_with_another_arena_and_table(rng):
-    config = model.ArenaConfig(arena_size=180.0, box_size=24.0, box_start=(90.0, 80.0),
-                               robot_diameter=8.0, start_a=(20.0, 10.0, 0.4),
-                               start_b=(8.0, 30.0, 1.2), max_steps=90)
-    table = model.GaitTable.from_rows(
+    config = arena_config.ArenaConfig(arena_size=180.0, box_size=24.0, box_start=(90.0, 80.0),
+                                      robot_diameter=8.0, start_a=(20.0, 10.0, 0.4),
+                                      start_b=(8.0, 30.0, 1.2), max_steps=90)
+    table = gait_tables.GaitTable.from_rows(
         [(2.0 + 0.1 * g, 50.0 - 3.3 * g) for g in range(31)], source='test')
     evaluator = BatchEvaluator(config, table)
     genes_a = bench.approach_genes(rng, 300, 'a', config, table)

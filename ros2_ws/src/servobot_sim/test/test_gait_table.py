@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 import yaml
 
-from servobot_sim import gait_model, genes, model
+from servobot_sim import arena_config, execution_noise, gait_model, gait_tables, genes
 from servobot_sim.resources import config_file
 
 SOURCE_TABLE = config_file('servobot_sim', 'gait_table_ideal.yaml')
@@ -17,16 +17,16 @@ def test_shipped_yaml_is_the_generators_output():
 
 
 def test_tables_are_chosen_by_name_or_path(tmp_path):
-    ideal = model.load_gait_table('ideal')
-    assert model.DEFAULT_GAIT_TABLE in model.GAIT_TABLES
-    assert model.load_gait_table() == model.load_gait_table('') == \
-        model.load_gait_table('default') == model.load_gait_table(model.DEFAULT_GAIT_TABLE)
-    assert model.gait_table_path('ideal').name == 'gait_table_ideal.yaml'
+    ideal = gait_tables.load_gait_table('ideal')
+    assert gait_tables.DEFAULT_GAIT_TABLE in gait_tables.GAIT_TABLES
+    load = gait_tables.load_gait_table
+    assert load() == load('') == load('default') == load(gait_tables.DEFAULT_GAIT_TABLE)
+    assert gait_tables.gait_table_path('ideal').name == 'gait_table_ideal.yaml'
     copy = tmp_path / 'mine.yaml'
     copy.write_text(SOURCE_TABLE.read_text())
-    assert model.load_gait_table(str(copy)) == ideal and model.load_gait_table(copy) == ideal
+    assert load(str(copy)) == ideal and load(copy) == ideal
     with pytest.raises(OSError):
-        model.load_gait_table(str(tmp_path / 'missing.yaml'))
+        gait_tables.load_gait_table(str(tmp_path / 'missing.yaml'))
 
 
 def test_the_servobot_table_loads_once_the_lab_has_written_it(monkeypatch):
@@ -36,13 +36,13 @@ def test_the_servobot_table_loads_once_the_lab_has_written_it(monkeypatch):
     except FileNotFoundError:
         with pytest.raises(ValueError, match=r"gait_table = 'servobot': servobot_sim/config/"
                                              r'gait_table_servobot\.yaml does not exist yet'):
-            model.load_gait_table('servobot')
+            gait_tables.load_gait_table('servobot')
     else:
-        assert model.load_gait_table('servobot').source == str(path)
-    monkeypatch.setitem(model.GAIT_TABLES, 'servobot', 'gait_table_not_here.yaml')
+        assert gait_tables.load_gait_table('servobot').source == str(path)
+    monkeypatch.setitem(gait_tables.GAIT_TABLES, 'servobot', 'gait_table_not_here.yaml')
     with pytest.raises(ValueError, match=r'evaluator\.gait_table = .servobot.: .*'
                                          r'gait_table_not_here\.yaml does not exist yet'):
-        model.gait_table_path('servobot', field='evaluator.gait_table')
+        gait_tables.gait_table_path('servobot', field='evaluator.gait_table')
 
 
 def test_a_calibrated_table_keeps_its_spread_cycles_and_provenance(tmp_path):
@@ -51,15 +51,15 @@ def test_a_calibrated_table_keeps_its_spread_cycles_and_provenance(tmp_path):
     path = write_table(tmp_path, rows, extra='description: lab robot A\ncalibration:\n'
                        '  robot: lab robot A\n  date: 2024-06-11\n  repetitions: 5\n'
                        '  pulse_s: 0.025\n')
-    table = model.load_gait_table(path)
+    table = gait_tables.load_gait_table(path)
     assert table.has_spread and table.distance_sd[3] == 0.3 and table.turn_sd[31] == 1.5
     assert table.cycles[1:] == [4] * 31 and table.cycles[0] is None
     assert table.calibration == {'robot': 'lab robot A', 'date': '2024-06-11',
                                  'repetitions': 5, 'pulse_s': 0.025}
-    again = model.GaitTable.from_dict(yaml.safe_load(yaml.safe_dump(table.to_dict())))
+    again = gait_tables.GaitTable.from_dict(yaml.safe_load(yaml.safe_dump(table.to_dict())))
     assert again == table and again.sha256 == table.sha256 and again.cycles == table.cycles
-    assert not model.load_gait_table('ideal').has_spread
-    assert model.load_gait_table('ideal').sha256 != table.sha256
+    assert not gait_tables.load_gait_table('ideal').has_spread
+    assert gait_tables.load_gait_table('ideal').sha256 != table.sha256
 
 
 @pytest.mark.parametrize('override, message', [
@@ -71,7 +71,7 @@ def test_a_calibrated_table_keeps_its_spread_cycles_and_provenance(tmp_path):
 ])
 def test_bad_spread_or_cycles_are_refused_naming_the_field(tmp_path, override, message):
     with pytest.raises(ValueError, match=message):
-        model.load_gait_table(write_table(tmp_path, rows_of(override=override)))
+        gait_tables.load_gait_table(write_table(tmp_path, rows_of(override=override)))
 
 
 @pytest.mark.parametrize('calibration, message', [
@@ -81,7 +81,7 @@ def test_bad_spread_or_cycles_are_refused_naming_the_field(tmp_path, override, m
 ])
 def test_bad_calibration_is_refused_naming_the_key(tmp_path, calibration, message):
     with pytest.raises(ValueError, match=message):
-        model.load_gait_table(write_table(tmp_path, rows_of(), extra=calibration))
+        gait_tables.load_gait_table(write_table(tmp_path, rows_of(), extra=calibration))
 
 
 def test_motion_levels_are_the_table_without_noise(table):
@@ -90,8 +90,9 @@ def test_motion_levels_are_the_table_without_noise(table):
     assert np.array_equal(distance[:, 0], table.distance)
     assert np.array_equal(cos_half[:, 0], table.cos_half)
     assert np.array_equal(sin_half[:, 0], table.sin_half)
-    z = model.normal_levels()
-    assert z.shape == (model.NOISE_LEVELS,) and np.mean(z * z) == pytest.approx(1.0, abs=1e-12)
+    z = execution_noise.normal_levels()
+    assert z.shape == (execution_noise.NOISE_LEVELS,)
+    assert np.mean(z * z) == pytest.approx(1.0, abs=1e-12)
     assert np.array_equal(z, -z[::-1]) and 2.8 < z.max() < 3.0
 
 
@@ -118,7 +119,7 @@ def test_ideal_table_is_physically_plausible(table):
 def test_cli_writes_the_table_and_refuses_bad_parameters(tmp_path, capsys):
     out = tmp_path / 'table.yaml'
     assert gait_model.main(['--stride', '4', '-o', str(out)]) == 0
-    table = model.load_gait_table(out)
+    table = gait_tables.load_gait_table(out)
     assert table.distance[genes.TURN_STRAIGHT] == 4.0
     assert gait_model.main(['--drag', '5']) == 2
     err = capsys.readouterr().err.strip().splitlines()
@@ -143,9 +144,9 @@ def rows_of(n=31, override=None):
 
 def test_a_table_with_30_rows_is_refused_naming_the_field_and_count(tmp_path):
     with pytest.raises(ValueError, match=r'gaits must list exactly 31 gaits .*got 30'):
-        model.load_gait_table(write_table(tmp_path, rows_of(30)))
+        gait_tables.load_gait_table(write_table(tmp_path, rows_of(30)))
     with pytest.raises(ValueError, match=r'gaits must list exactly 31 gaits .*got 30'):
-        model.GaitTable.from_rows([(1.0, 0.0)] * 30)
+        gait_tables.GaitTable.from_rows([(1.0, 0.0)] * 30)
 
 
 @pytest.mark.parametrize('override, message', [
@@ -159,23 +160,23 @@ def test_a_table_with_30_rows_is_refused_naming_the_field_and_count(tmp_path):
 ])
 def test_bad_rows_are_refused_naming_the_field(tmp_path, override, message):
     with pytest.raises(ValueError, match=message):
-        model.load_gait_table(write_table(tmp_path, rows_of(override=override)))
+        gait_tables.load_gait_table(write_table(tmp_path, rows_of(override=override)))
 
 
 def test_unknown_top_level_keys_and_bad_yaml_are_refused(tmp_path):
     with pytest.raises(ValueError, match=r'units is not a known key'):
-        model.load_gait_table(write_table(tmp_path, rows_of(), extra='units: cm\n'))
+        gait_tables.load_gait_table(write_table(tmp_path, rows_of(), extra='units: cm\n'))
     path = tmp_path / 'broken.yaml'
     path.write_text('gaits: [\n')
     with pytest.raises(ValueError, match='not valid YAML'):
-        model.load_gait_table(path)
+        gait_tables.load_gait_table(path)
     path.write_text('- 1\n- 2\n')
     with pytest.raises(ValueError, match='must be a mapping'):
-        model.load_gait_table(path)
+        gait_tables.load_gait_table(path)
 
 
 def test_from_rows_accepts_pairs_and_precomputes_half_turns():
-    table = model.GaitTable.from_rows([(3.0, 60.0)] * 31, source='test')
+    table = gait_tables.GaitTable.from_rows([(3.0, 60.0)] * 31, source='test')
     assert table.distance[5] == 3.0
     assert table.cos_half[5] == math.cos(math.radians(60.0) / 2)
     assert (table.cos_half[0], table.sin_half[0]) == (1.0, 0.0)
@@ -185,9 +186,9 @@ def test_a_file_that_is_not_utf8_is_refused_naming_it(tmp_path):
     from servobot_sim import team_io
     bad = tmp_path / 'garbled.yaml'
     bad.write_bytes(b'\x00\x01\xff\xfe')
-    for load, words in ((model.load_gait_table, f'gait table {bad}: not valid YAML'),
-                        (lambda p: model.arena_options(str(p)), f"arena = '{bad}': not valid "
-                                                                'YAML'),
+    for load, words in ((gait_tables.load_gait_table, f'gait table {bad}: not valid YAML'),
+                        (lambda p: arena_config.arena_options(str(p)),
+                         f"arena = '{bad}': not valid YAML"),
                         (team_io.load_team_yaml, f'{bad}: not valid YAML')):
         with pytest.raises(ValueError) as info:
             load(bad)

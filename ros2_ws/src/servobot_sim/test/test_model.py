@@ -5,17 +5,19 @@ import math
 import numpy as np
 import pytest
 
-from servobot_sim import genes, model
-from servobot_sim.model import ArenaConfig, ArenaModel, run_trial, trial_fitness
+from servobot_sim import arena_config, gait_tables, genes
+from servobot_sim.arena_config import ArenaConfig
+from servobot_sim.kernel_helpers import trial_fitness
+from servobot_sim.model import ArenaModel, run_trial
 
 STRAIGHT = genes.TURN_STRAIGHT
 UP, RIGHT, LEFT = math.pi / 2, 0.0, math.pi
-IDEAL = model.load_gait_table('ideal')
+IDEAL = gait_tables.load_gait_table('ideal')
 
 
 def classic(**fields):
     """The classic arena (every option off) with these fields."""
-    return ArenaConfig(**model.preset_options('classic'), **fields)
+    return ArenaConfig(**arena_config.preset_options('classic'), **fields)
 
 
 def commanded(stage=2, present=None, config=None, table=None):
@@ -76,7 +78,7 @@ def test_a_users_gait_table_file_is_used(tmp_path):
                      for g in range(1, 32))
     path = tmp_path / 'measured.yaml'
     path.write_text(f'description: measured on my robot\ngaits:\n{rows}\n')
-    table = model.load_gait_table(path)
+    table = gait_tables.load_gait_table(path)
     assert table.distance[STRAIGHT] == 2.5 and table.turn[1] == 30.0
     m = commanded(stage=1, present=('a',), table=table)
     for _ in range(4):

@@ -5,13 +5,14 @@ import math
 import numpy as np
 import pytest
 
-from servobot_sim import genes, model
-from servobot_sim.model import ArenaConfig, ArenaModel
+from servobot_sim import arena_config, execution_noise, gait_tables, genes
+from servobot_sim.arena_config import ArenaConfig
+from servobot_sim.model import ArenaModel
 
 STRAIGHT = genes.TURN_STRAIGHT
 UP, RIGHT = math.pi / 2, 0.0
-CLASSIC = ArenaConfig(**model.preset_options('classic'))
-IDEAL = model.load_gait_table('ideal')
+CLASSIC = ArenaConfig(**arena_config.preset_options('classic'))
+IDEAL = gait_tables.load_gait_table('ideal')
 
 
 def arena(stage=1, present=('a',), table=None, **options):
@@ -29,14 +30,15 @@ def both(**options):
 # ---------------------------------------------------------------- presets and validation
 
 def test_classic_is_every_option_off_and_the_default_is_the_default_preset():
-    assert model.ARENA_PRESETS['classic'] == {n: o.off for n, o in model.OPTIONS.items()}
+    assert arena_config.ARENA_PRESETS['classic'] == {
+        n: o.off for n, o in arena_config.OPTIONS.items()}
     assert CLASSIC.preset == 'classic' and CLASSIC.contact_rules == (0.0, 1.0, 0.0, 0.0, 0.0,
                                                                      0.0)
-    assert model.DEFAULT_ARENA in model.ARENA_PRESETS
-    assert ArenaConfig().options() == model.preset_options(model.DEFAULT_ARENA)
-    assert ArenaConfig().preset == model.DEFAULT_ARENA
-    assert model.preset_options('') == model.preset_options('default') == \
-        model.preset_options(model.DEFAULT_ARENA)
+    assert arena_config.DEFAULT_ARENA in arena_config.ARENA_PRESETS
+    assert ArenaConfig().options() == arena_config.preset_options(arena_config.DEFAULT_ARENA)
+    assert ArenaConfig().preset == arena_config.DEFAULT_ARENA
+    assert arena_config.preset_options('') == arena_config.preset_options('default') == \
+        arena_config.preset_options(arena_config.DEFAULT_ARENA)
     assert dataclasses.replace(CLASSIC, box_load=0.3).preset == 'custom'
 
 
@@ -56,23 +58,23 @@ def test_a_bad_option_is_refused_naming_it_and_its_range(options, message):
 
 
 def test_arena_specs_by_preset_file_or_mapping(tmp_path):
-    assert model.arena_options('classic') == model.ARENA_PRESETS['classic']
+    assert arena_config.arena_options('classic') == arena_config.ARENA_PRESETS['classic']
     path = tmp_path / 'arena.yaml'
     path.write_text('description: steep pushes slide\npreset: classic\n'
                     'oblique_threshold: 45\nbox_load: 0.25\n')
-    options = model.arena_options(str(path))
-    assert options == {**model.ARENA_PRESETS['classic'], 'oblique_threshold': 45.0,
+    options = arena_config.arena_options(str(path))
+    assert options == {**arena_config.ARENA_PRESETS['classic'], 'oblique_threshold': 45.0,
                        'box_load': 0.25}
     config = ArenaConfig.from_dict({'preset': 'classic', 'face_friction': 0.5, 'max_steps': 50})
     assert config.face_friction == 0.5 and config.max_steps == 50
     path.write_text('preset: classic\nbox_laod: 0.3\n')
     with pytest.raises(ValueError, match=r'arena \(.*arena\.yaml\)\.box_laod is not a known key'):
-        model.arena_options(str(path))
+        arena_config.arena_options(str(path))
     path.write_text('box_load: 2\n')
     with pytest.raises(ValueError, match=r'box_load = 2 is out of range'):
-        model.arena_options(str(path), field='evaluator.arena')
+        arena_config.arena_options(str(path), field='evaluator.arena')
     with pytest.raises(ValueError, match=r"evaluator\.arena = 'paperish' is neither a preset"):
-        model.arena_options('paperish', field='evaluator.arena')
+        arena_config.arena_options('paperish', field='evaluator.arena')
     with pytest.raises(ValueError, match=r"arena\.preset = 'nope' is not a preset"):
         ArenaConfig.from_dict({'preset': 'nope'})
     with pytest.raises(ValueError, match=r'arena\.box_load = 3 is out of range'):
@@ -238,22 +240,6 @@ def test_a_slow_partner_shares_a_loaded_boxs_friction():
     assert pushes[0.6] == pytest.approx((2 - 0.6) * 5 * 3 / 8, abs=1e-12)   # > 5 * 0.4
 
 
-def test_resolve_contact_is_resolve_step_for_displacement_callers():
-    """The virtual lab's entry point: the default arena's rules (no contact turn), old API."""
-    args = (120.0, 116.0, 2.5, 4.0, 1.0, True, 40.0, 40.0, 0.0, 0.0, 1.0, True, 125.0, 125.0,
-            9.0, 36.0)
-    rules = dataclasses.replace(CLASSIC, box_load=0.3, face_friction=0.2,
-                                contact_turn=20.0).contact_rules
-    full = model.resolve_step(*args[:4], 1.0, 0.0, args[4], args[5], *args[6:10], 1.0, 0.0,
-                              *args[10:], (rules[0], 1.0, 0.0, *rules[3:]))
-    short = model.resolve_contact(*args, rules=rules)
-    assert short == (full[0], full[1], full[2], full[3], full[6], full[7], full[8], full[9],
-                     full[12], full[13])
-    assert model.resolve_contact(*args) == model.resolve_contact(
-        *args, rules=ArenaConfig().contact_rules)
-    assert short[1] == pytest.approx(125.0 + 4.0 * 0.7)   # the load applies
-
-
 # ---------------------------------------------------------------- execution noise
 
 def straight_steps(table, noise, n, key=(3, 2, 9, 1)):
@@ -282,7 +268,7 @@ def test_noise_spreads_each_gait_cycle_by_the_tables_measured_spread(spread_tabl
     assert double[:, 1].std() == pytest.approx(3.0, rel=0.08)       # the scale multiplies it
     # the quantised levels have exactly the documented spread
     levels, _, _ = table.motion_levels(1.0)
-    assert levels.shape == (32, model.NOISE_LEVELS)
+    assert levels.shape == (32, execution_noise.NOISE_LEVELS)
     assert levels[STRAIGHT].std() == pytest.approx(0.25, rel=1e-9)
     assert set(levels[0]) == {0.0}                                   # standing still is exact
 
@@ -328,8 +314,8 @@ def test_arena_description_must_be_a_string(tmp_path):
     path.write_text('description: 5\npreset: classic\n')
     with pytest.raises(ValueError, match=r'arena \(.*arena\.yaml\)\.description must be a '
                                          r'string, got 5'):
-        model.arena_options(str(path))
+        arena_config.arena_options(str(path))
     with pytest.raises(ValueError, match=r'evaluator\.arena\.description must be a string'):
-        model.arena_options_from_dict({'description': ['x']}, 'evaluator.arena')
+        arena_config.arena_options_from_dict({'description': ['x']}, 'evaluator.arena')
     path.write_text('description:\npreset: classic\n')
-    assert model.arena_options(str(path)) == model.ARENA_PRESETS['classic']
+    assert arena_config.arena_options(str(path)) == arena_config.ARENA_PRESETS['classic']

@@ -11,8 +11,7 @@ from PIL import Image
 import pytest
 
 from servobot_msgs.msg import Gene
-from servobot_sim import model as arena
-from servobot_sim import render, team_io
+from servobot_sim import arena_config, gait_tables, model, render, team_io
 from servobot_sim.genes import GENOME_SHAPE
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
@@ -39,13 +38,13 @@ TEAM = team_io.TeamSpec(
     genes_a=chromosome([(16, 24), (1, 2), (9, 1), (16, 31)], [(17, 31)]),
     genes_b=chromosome([(16, 24), (31, 2), (23, 1), (16, 31)], [(15, 31)]),
     stage=2)
-CLASSIC = arena.ArenaConfig(**arena.preset_options('classic'))
-IDEAL = arena.load_gait_table('ideal')
+CLASSIC = arena_config.ArenaConfig(**arena_config.preset_options('classic'))
+IDEAL = gait_tables.load_gait_table('ideal')
 
 
 @pytest.fixture(scope='module')
 def result():
-    return arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL, record=True)
+    return model.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL, record=True)
 
 
 # ------------------------------------------------------------------------------------------
@@ -171,7 +170,7 @@ def test_a_team_renders_like_its_recorded_trial(tmp_path, result):
 def test_gif_has_one_frame_per_step(tmp_path):
     # a short trial: robot A walks straight out of the arena in 49 steps (ideal table)
     genes_a = chromosome([(16, 31)], [(16, 31)])
-    short = arena.run_trial(genes_a, None, stage=1, config=CLASSIC, table=IDEAL, record=True)
+    short = model.run_trial(genes_a, None, stage=1, config=CLASSIC, table=IDEAL, record=True)
     assert short.steps < 60
     path = tmp_path / 'trial.gif'
     track = render.render_trial(short, path_gif=path, fps=25)
@@ -201,7 +200,7 @@ def test_bad_render_arguments():
     with pytest.raises(ValueError, match='fps'):
         render.render_trial(TEAM, path_gif='x.gif', fps=0)
     with pytest.raises(ValueError, match='record=True'):
-        render.render_trial(arena.run_trial(TEAM.genes_a, TEAM.genes_b), path_png='x.png')
+        render.render_trial(model.run_trial(TEAM.genes_a, TEAM.genes_b), path_png='x.png')
 
 
 # ------------------------------------------------------------------------------------------
@@ -219,7 +218,7 @@ def test_cli_writes_png_and_gif(tmp_path):
     assert Image.open(tmp_path / 'out.png').format == 'PNG'
     with Image.open(tmp_path / 'out.gif') as image:
         assert image.n_frames > 5 and image.info['duration'] == 200
-    fitness = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL).fitness
+    fitness = model.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL).fitness
     assert f'fitness {fitness:.3f}' in proc.stdout
 
 
@@ -232,7 +231,7 @@ def test_cli_default_png_beside_the_run(tmp_path):
     assert proc.returncode == 0, proc.stderr
     assert (tmp_path / 'best_team.png').is_file()
     # without --arena and --gait-table: the model's default arena and table
-    default = arena.run_trial(TEAM.genes_a, TEAM.genes_b)
+    default = model.run_trial(TEAM.genes_a, TEAM.genes_b)
     assert f'fitness {default.fitness:.3f} steps {default.steps}' in proc.stdout
 
 
@@ -283,8 +282,8 @@ def test_cli_draws_a_team_with_named_tables_and_an_arena(tmp_path):
                           capture_output=True, text=True, timeout=300, cwd=tmp_path)
     assert proc.returncode == 0, proc.stderr
     config = dataclasses.replace(CLASSIC, box_load=0.5)      # the file's preset and option
-    tables = (arena.load_gait_table('ideal'), arena.load_gait_table('servobot'))
-    fitness = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=config, table=tables).fitness
+    tables = (gait_tables.load_gait_table('ideal'), gait_tables.load_gait_table('servobot'))
+    fitness = model.run_trial(TEAM.genes_a, TEAM.genes_b, config=config, table=tables).fitness
     assert f'fitness {fitness:.3f}' in proc.stdout
 
 
@@ -298,7 +297,7 @@ def write_run_folder(folder, team, config, tables):
     the model it ran on (as pal_evolver writes it)."""
     import yaml
     folder.mkdir(parents=True, exist_ok=True)
-    resolved = {'arena': {name: getattr(config, name) for name in arena.OPTIONS},
+    resolved = {'arena': {name: getattr(config, name) for name in arena_config.OPTIONS},
                 'gait_tables': {r: {'name': 'ideal', 'source': t.source, 'sha256': t.sha256,
                                     'table': t.to_dict()} for r, t in zip('ab', tables)}}
     (folder / 'config.yaml').write_text(yaml.safe_dump({'seed': 1, 'resolved': resolved}))
@@ -307,8 +306,8 @@ def write_run_folder(folder, team, config, tables):
 
 
 def test_cli_renders_a_run_folders_team_on_the_model_it_evolved_on(tmp_path, capsys):
-    fitness = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL).fitness
-    default = arena.run_trial(TEAM.genes_a, TEAM.genes_b).fitness
+    fitness = model.run_trial(TEAM.genes_a, TEAM.genes_b, config=CLASSIC, table=IDEAL).fitness
+    default = model.run_trial(TEAM.genes_a, TEAM.genes_b).fitness
     assert abs(fitness - default) > 1.0          # the defaults would score it otherwise
     team = write_run_folder(tmp_path / 'run', dataclasses.replace(TEAM, fitness=fitness),
                             CLASSIC, (IDEAL, IDEAL))
@@ -319,8 +318,8 @@ def test_cli_renders_a_run_folders_team_on_the_model_it_evolved_on(tmp_path, cap
     # an explicit flag wins, and a fitness other than the file's is said, with the model
     assert render.main([str(team), '--png', str(tmp_path / 'o.png'), '--arena', 'paper']) == 0
     out, err = capsys.readouterr()
-    rescored = arena.run_trial(TEAM.genes_a, TEAM.genes_b, config=arena.ArenaConfig(
-        **arena.preset_options('paper')), table=IDEAL).fitness
+    rescored = model.run_trial(TEAM.genes_a, TEAM.genes_b, config=arena_config.ArenaConfig(
+        **arena_config.preset_options('paper')), table=IDEAL).fitness
     assert f'fitness {rescored:.3f}' in out
     assert (f'render: warning: re-simulated fitness {rescored:.3f} differs from the '
             f"file's {fitness:.3f}") in err and 'arena --arena paper' in err
@@ -332,7 +331,7 @@ def test_cli_warns_when_a_loose_team_file_scores_otherwise(tmp_path, capsys):
     assert render.main([str(team), '--png', str(tmp_path / 'o.png')]) == 0
     err = capsys.readouterr().err
     assert "differs from the file's 15385.000" in err
-    assert f'arena {arena.DEFAULT_ARENA} (default)' in err
+    assert f'arena {arena_config.DEFAULT_ARENA} (default)' in err
 
 
 def test_cli_refuses_a_run_folders_edited_model(tmp_path, capsys):

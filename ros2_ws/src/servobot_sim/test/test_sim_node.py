@@ -26,9 +26,8 @@ import yaml
 
 from servobot_msgs.msg import ArenaState, GaitCommand, Gene, Team
 from servobot_msgs.srv import RunTrial
+from servobot_sim import arena_config, gait_tables, model, sim_node, team_io
 from servobot_sim import genes as genes_mod
-from servobot_sim import model as arena
-from servobot_sim import sim_node, team_io
 from servobot_sim.resources import config_file
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
@@ -56,7 +55,7 @@ def _evolved(seed, stage, robot):
     evaluator = BatchEvaluator()
 
     def fitness(pop):
-        if stage == arena.STAGE_TEAM:
+        if stage == arena_config.STAGE_TEAM:
             return evaluator.evaluate_team(pop[:, 0], pop[:, 1])
         return evaluator.evaluate_solo(pop[:, 0], robot)
 
@@ -75,7 +74,7 @@ def _evolved(seed, stage, robot):
     return pop[order[f[order] > 0]]
 
 
-def good_teams(count, seed, stage=arena.STAGE_TEAM, robot='a'):
+def good_teams(count, seed, stage=arena_config.STAGE_TEAM, robot='a'):
     found = []
     for attempt in range(10):
         found.extend(_evolved(seed + 1000 * attempt, stage, robot))
@@ -184,7 +183,7 @@ def on_table(peer, name):
     assert all(r.successful for r in peer.set(gait_table=name))
     try:
         peer.restart()
-        yield arena.load_gait_table(name)
+        yield gait_tables.load_gait_table(name)
     finally:
         assert all(r.successful for r in peer.set(gait_table=''))
 
@@ -265,8 +264,8 @@ def test_config_file_holds_the_declared_defaults():
 
 def test_defaults_are_the_paper_arena():
     settings = sim_node.build_settings(sim_node.DEFAULTS)
-    assert settings.config == arena.ArenaConfig()
-    assert settings.table == arena.load_gait_table()
+    assert settings.config == arena_config.ArenaConfig()
+    assert settings.table == gait_tables.load_gait_table()
     assert sim_node.CYCLE_SECONDS == pytest.approx(0.725)
 
 
@@ -357,7 +356,7 @@ def test_publishes_poses_state_and_markers_at_the_start(sim):
     sim.restart()
     sim.spin_until(lambda: all(t in sim.last for t in (
         'robot_a/pose', 'robot_b/pose', 'box/pose', 'arena_markers')), what='poses and markers')
-    config = arena.ArenaConfig()
+    config = arena_config.ArenaConfig()
     for topic, (x, y, heading) in (('robot_a/pose', config.start_a),
                                    ('robot_b/pose', config.start_b)):
         pose = sim.last[topic]
@@ -418,7 +417,7 @@ def test_gait_command_runs_exactly_its_repetitions(sim):
             assert all(r.successful for r in sim.set(rate=200.0))
     state = sim.states[-1]
     assert state.step == 3
-    expected = arena.ArenaModel(stage=2, table=table)     # the node's arena, the ideal table
+    expected = model.ArenaModel(stage=2, table=table)     # the node's arena, the ideal table
     for gaits in ({'a': 16, 'b': 1}, {'a': 16, 'b': 1}, {'a': 16, 'b': 0}):
         snap = expected.step(gaits)
     assert (state.robot_a.x, state.robot_a.y) == (snap.a.x, snap.a.y)

@@ -9,7 +9,7 @@ import pytest
 
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import Chromosome, Gene, Team
-from servobot_sim import genes, model, team_io, team_trial
+from servobot_sim import arena_config, genes, model, team_io, team_trial
 
 
 def chromosome(robot, approach, push=()):
@@ -29,7 +29,7 @@ def goal(a=((16, 31),), b=((16, 31),), robot_a=Chromosome.ROBOT_A, robot_b=Chrom
 
 # an evolved team that pushes the box into the corner on the ideal table and classic arena
 TEAM = team_io.load_team_yaml(pathlib.Path(__file__).parent / 'data' / 'team_ideal_seed3.yaml')
-CLASSIC = model.ArenaConfig(**model.preset_options('classic'))
+CLASSIC = arena_config.ArenaConfig(**arena_config.preset_options('classic'))
 
 
 def pushers():

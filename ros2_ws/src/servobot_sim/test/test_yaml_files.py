@@ -2,7 +2,7 @@
 import pytest
 import yaml
 
-from servobot_sim import model, team_io, yaml_files
+from servobot_sim import gait_tables, team_io, yaml_files
 
 
 @pytest.mark.parametrize('text, key, first, line', [
@@ -38,4 +38,4 @@ def test_the_team_and_gait_table_loaders_refuse_a_repeated_key(tmp_path):
     table = tmp_path / 'table.yaml'
     table.write_text('name: t\nname: u\n')
     with pytest.raises(ValueError, match=r"not valid YAML: .*key 'name' is given twice"):
-        model.load_gait_table(table)
+        gait_tables.load_gait_table(table)
