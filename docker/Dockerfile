@@ -25,6 +25,7 @@ COPY ros2_ws/src/servobot_msgs/package.xml src/servobot_msgs/
 COPY ros2_ws/src/servobot_sim/package.xml src/servobot_sim/
 COPY ros2_ws/src/pal_evolver/package.xml src/pal_evolver/
 COPY ros2_ws/src/servobot_bridge/package.xml src/servobot_bridge/
+COPY ros2_ws/src/servobot_lab/package.xml src/servobot_lab/
 COPY ros2_ws/src/servobot_inspect/package.xml src/servobot_inspect/
 COPY requirements.txt /tmp/requirements.txt
 # Skipped keys: python3-numba has no apt package on noble (ros2_ws/rosdep_keys.yaml), so numba

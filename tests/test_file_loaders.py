@@ -8,7 +8,8 @@ import threading
 import pytest
 
 from pal_evolver import config, fidelity, replicate
-from servobot_bridge import frames, leg_model, servo_config
+from servobot_bridge import frames, servo_config
+from servobot_lab import lab, leg_model
 from servobot_sim import arena_config, gait_tables, team_io
 
 LOADERS = {
@@ -17,6 +18,7 @@ LOADERS = {
     'sim gait table': gait_tables.load_gait_table,
     'team file': team_io.load_team_yaml,
     'lab --model': leg_model.load_model_config,
+    "the lab's world": lab.load_lab_config,
     'tripod gait table': frames.load_gait_table,
     'servo config': servo_config.load_servo_config,
     'fidelity --grid': fidelity.load_grid,
@@ -53,3 +55,16 @@ def test_a_device_is_refused_not_read_forever():
         team_io.load_team_yaml('/dev/zero')
     with pytest.raises(ValueError, match='/dev/zero: not a regular file'):
         gait_tables.load_gait_table('/dev/zero')
+
+
+@pytest.mark.parametrize('content', [b'\x00\x01\xff\xfe', b'invert: [\n', b'a: 1\na: 2\n'])
+def test_a_garbled_yaml_file_is_one_line_naming_the_file(tmp_path, content):
+    bad = tmp_path / 'garbled.yaml'
+    bad.write_bytes(content)
+    for load in (servo_config.load_servo_config, leg_model.load_model_config,
+                 frames.load_gait_table, lab.load_lab_config):
+        with pytest.raises(ValueError) as info:
+            load(bad)
+        message = str(info.value)
+        assert type(info.value) is ValueError, load   # not UnicodeDecodeError's own text
+        assert message.startswith('garbled.yaml: not valid YAML: ') and '\n' not in message

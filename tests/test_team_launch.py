@@ -14,6 +14,7 @@ from servobot_bridge import deploy_node
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 LAUNCH = ROOT / 'ros2_ws' / 'src' / 'servobot_bridge' / 'launch'
+LAB_LAUNCH = ROOT / 'ros2_ws' / 'src' / 'servobot_lab' / 'launch'
 sys.path.insert(0, str(ROOT / 'tools'))
 import launchfile  # noqa: E402
 
@@ -69,7 +70,7 @@ def test_deploy_reads_the_tracker_where_the_real_robot_files_say():
 
 
 def test_the_lab_graph_wires_bridges_to_the_labs_ptys_and_deploy_to_its_tracker():
-    launch = launchfile.load(LAUNCH / 'lab_team.launch.xml',
+    launch = launchfile.load(LAB_LAUNCH / 'lab_team.launch.xml',
                              {'link_a': '/tmp/x-a', 'link_b': '/tmp/x-b'}, lenient=True)
     by_exec = {}
     for spec in launch.nodes:
@@ -83,5 +84,5 @@ def test_the_lab_graph_wires_bridges_to_the_labs_ptys_and_deploy_to_its_tracker(
                                    'tracker/robot_b/pose': 'lab/robot_b/pose',
                                    'tracker/box/pose': 'lab/box/pose'}
     assert deploy.params[-1][1]['placement'] == 'lab'
-    default = launchfile.load(LAUNCH / 'lab_team.launch.xml', lenient=True)
+    default = launchfile.load(LAB_LAUNCH / 'lab_team.launch.xml', lenient=True)
     assert default.args['link_a'][0].startswith('/tmp/servobot-lab-')   # one pair per domain

@@ -10,7 +10,8 @@ import pytest
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 SRC = ROOT / 'ros2_ws' / 'src'
 INSTALL = ROOT / 'ros2_ws' / 'install'
-PACKAGES = ('servobot_msgs', 'servobot_sim', 'pal_evolver', 'servobot_bridge', 'servobot_inspect')
+PACKAGES = ('servobot_msgs', 'servobot_sim', 'pal_evolver', 'servobot_bridge', 'servobot_lab',
+            'servobot_inspect')
 
 
 def declared_executables():

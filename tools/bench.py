@@ -8,7 +8,7 @@ import sys
 import traceback
 
 MODULES = ('servobot_sim.bench', 'pal_evolver.bench', 'servobot_bridge.bench',
-           'servobot_bridge.lab_bench')
+           'servobot_lab.lab_bench')
 
 
 def main(argv):

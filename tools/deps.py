@@ -45,6 +45,10 @@ class DepsError(Exception):
     pass
 
 
+# the suite's shared test helpers (testing/servobot_testing, on pytest's pythonpath), not a package
+TEST_HELPERS = 'servobot_testing'
+
+
 def load_keys(path=KEYS):
     try:
         data = yaml.safe_load(pathlib.Path(path).read_text())
@@ -125,7 +129,7 @@ def check_package(pkg_dir, keys, workspace_packages):
         for module, line, top_level in imports_of(path):
             if module in stdlib or module == name or module == '__future__':
                 continue
-            if kind == 'test' and module in local:
+            if kind == 'test' and (module in local or module == TEST_HELPERS):
                 continue
             if module in optional:
                 if top_level and kind == 'exec':

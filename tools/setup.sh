@@ -102,6 +102,17 @@ if [ "$(cat "$stamps/build" 2>/dev/null)" != "$src_hash" ] || [ ! -f "$ws/instal
     export AMENT_PREFIX_PATH="$venv" CMAKE_PREFIX_PATH="$venv" PATH="$venv/bin:$PATH"
     export COLCON_HOME="$ws/.colcon"
     unset VIRTUAL_ENV_PROMPT
+    # a file moved or deleted in src/ leaves dangling symlinks in build/ and install/
+    # (--symlink-install): setuptools refuses to copy them, and they would still be found
+    for dir in build install; do
+      [ -d "$dir" ] && find "$dir" -xtype l -delete
+    done
+    # a package removed from src/ leaves its build and install space behind
+    for dir in build/* install/*; do
+      [ -d "$dir" ] || continue
+      name=${dir#*/}
+      [ -d "src/$name" ] || rm -rf "$dir"
+    done
     log=$(mktemp)
     if ! colcon --log-base log build --symlink-install --event-handlers console_direct- \
         --cmake-args -DPython3_EXECUTABLE="$venv/bin/python" -DBUILD_TESTING=OFF >"$log" 2>&1; then

@@ -13,7 +13,8 @@
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>servobot_msgs</exec_depend>
   <exec_depend>servobot_sim</exec_depend>
-  <exec_depend>servobot_bridge</exec_depend>
+  <!-- the anytime experiment runs the lab's robots in-process -->
+  <exec_depend>servobot_lab</exec_depend>
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-matplotlib</exec_depend>

@@ -17,10 +17,9 @@
   <exec_depend>python3-numpy</exec_depend>
   <exec_depend>python3-yaml</exec_depend>
   <exec_depend>python3-serial</exec_depend>
-  <exec_depend>python3-numba</exec_depend>
   <exec_depend>rcl_interfaces</exec_depend>
   <exec_depend>builtin_interfaces</exec_depend>
-  <!-- virtual_lab and calibrate -->
+  <!-- deploy's tracker poses, the stop services -->
   <exec_depend>geometry_msgs</exec_depend>
   <exec_depend>std_srvs</exec_depend>
   <!-- the XML launch files in launch/ -->

@@ -29,8 +29,6 @@ setup(
             'stamp_bridge = servobot_bridge.bridge_node:main',
             'stamp_emulator = servobot_bridge.emulator:main',
             'stamp_firmware = servobot_bridge.servo_config:main',
-            'virtual_lab = servobot_bridge.lab_node:main',
-            'calibrate = servobot_bridge.calibrate:main',
             'deploy = servobot_bridge.deploy_node:main',
         ],
     },

@@ -43,8 +43,6 @@ in-process lab).
 """
 import copy
 import csv
-import dataclasses
-import hashlib
 import io
 import json
 import math
@@ -55,7 +53,7 @@ import numpy as np
 
 from pal_evolver import cga, gait_estimate
 from pal_evolver import config as config_mod
-from servobot_sim.team_trial import SUCCEEDED
+from servobot_sim import team_trial
 
 LOG = 'robot_tests.jsonl'
 ROWS_CSV = 'anytime.csv'
@@ -88,166 +86,6 @@ def test_due(config, stage, generation):
         return config['anytime.update'] == 'model' and every > 0 and generation % every == 0
     period = config['pal.period'] * config['anytime.every']
     return generation > 0 and generation % period == 0
-
-
-def reality_gap(measured, predicted):
-    """(measured - predicted) / predicted; NaN when predicted is 0 (the issue's sign)."""
-    if not (math.isfinite(measured) and math.isfinite(predicted)) or predicted == 0.0:
-        return math.nan
-    return (measured - predicted) / predicted
-
-
-# --------------------------------------------------------------------------------------------
-# A robot trial, as any RunTeam server (or the in-process lab) reports it
-
-@dataclasses.dataclass(frozen=True)
-class RobotTrial:
-    """One team trial on the robots. paths: 'a', 'b' (steps + 1, 3) x, y, heading and 'box'
-    (steps + 1, 2), arena units and radians, row 0 the start; gaits / contact: 'a', 'b' per
-    gait cycle (cycle k runs from row k to row k + 1)."""
-
-    fitness: float
-    steps: int
-    end_reason: str
-    paths: dict
-    gaits: dict
-    contact: dict
-    message: str = ''
-    server_predicted: float = math.nan
-    worst_offset_pulses: int = -1
-
-    @property
-    def success(self):
-        return self.end_reason in SUCCEEDED
-
-    def to_dict(self):
-        return {'fitness': float(self.fitness), 'steps': int(self.steps),
-                'end_reason': self.end_reason,
-                'paths': {k: np.asarray(v, dtype=float).tolist() for k, v in self.paths.items()},
-                'gaits': {k: [int(g) for g in v] for k, v in self.gaits.items()},
-                'contact': {k: [bool(c) for c in v] for k, v in self.contact.items()},
-                'message': self.message, 'server_predicted': float(self.server_predicted),
-                'worst_offset_pulses': int(self.worst_offset_pulses)}
-
-    @classmethod
-    def from_dict(cls, data):
-        return cls(fitness=float(data['fitness']), steps=int(data['steps']),
-                   end_reason=str(data['end_reason']),
-                   paths={k: np.asarray(v, dtype=float) for k, v in data['paths'].items()},
-                   gaits={k: tuple(int(g) for g in v) for k, v in data['gaits'].items()},
-                   contact={k: tuple(bool(c) for c in v) for k, v in data['contact'].items()},
-                   message=str(data.get('message', '')),
-                   server_predicted=float(data.get('server_predicted', math.nan)),
-                   worst_offset_pulses=int(data.get('worst_offset_pulses', -1)))
-
-
-def trial_from_lab(trial, message=''):
-    """A RobotTrial of servobot_bridge.lab.run_team's TeamTrial (the lab/run_team server's
-    own record of the trial)."""
-    return RobotTrial(fitness=float(trial.fitness), steps=int(trial.steps),
-                      end_reason=trial.end_reason,
-                      paths={k: np.asarray(v, dtype=float) for k, v in trial.paths.items()},
-                      gaits={k: tuple(v) for k, v in trial.gaits.items()},
-                      contact={k: tuple(v) for k, v in trial.contact.items()},
-                      message=message, worst_offset_pulses=0)
-
-
-def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
-    """A RobotTrial of a servobot_msgs/action/RunTeam result (read by attribute: no rclpy).
-    Poses come back to arena units and radians. The gaits are the result's; a server that
-    reports none has them replayed from the chromosomes and the per-cycle contact (the
-    result's, else feedback_contact: {'a': [...], 'b': [...]} from the feedback). ValueError
-    naming the field for a gait outside 0..31 or a fitness that is not a number."""
-    from servobot_sim.genes import check_turn
-    from servobot_sim.team_trial import yaw_of
-    from servobot_sim.units import to_units
-    steps = int(result.steps)
-
-    def poses(path, heading=True):
-        rows = [(to_units(p.pose.position.x), to_units(p.pose.position.y),
-                 yaw_of(p.pose.orientation)) for p in path]
-        return np.asarray([r if heading else r[:2] for r in rows], dtype=float)
-    paths = {'a': poses(result.robot_a_path), 'b': poses(result.robot_b_path),
-             'box': poses(result.box_path, heading=False)}
-    gaits, contact = {}, {}
-    for robot, genes in (('a', genes_a), ('b', genes_b)):
-        reported = [bool(c) for c in getattr(result, f'robot_{robot}_contact', ())]
-        if len(reported) != steps and feedback_contact is not None:
-            reported = list(feedback_contact.get(robot, ()))[:steps]
-        contact[robot] = tuple(reported) if len(reported) == steps else ()
-        # a gait outside 0..31 would index past the gait table in the model update, and be
-        # read back from the log on every resume
-        ran = [check_turn(g, f'result.robot_{robot}_gaits[{k}]')
-               for k, g in enumerate(getattr(result, f'robot_{robot}_gaits', ()))]
-        if len(ran) == steps:
-            gaits[robot] = tuple(ran)
-        elif contact[robot]:
-            gaits[robot] = replay_gaits(genes, contact[robot])
-        else:
-            gaits[robot] = ()    # nothing to attribute the cycles to: no observations
-    fitness = float(result.fitness)
-    if not math.isfinite(fitness):   # fitness biasing would take it for the worst measurement
-        raise ValueError(f'result.fitness = {fitness!r}: a trial that ended '
-                         f'{result.end_reason!r} must carry its measured fitness')
-    return RobotTrial(fitness=fitness, steps=steps,
-                      end_reason=str(result.end_reason), paths=paths, gaits=gaits,
-                      contact=contact, message=str(result.message),
-                      server_predicted=float(result.predicted_fitness),
-                      worst_offset_pulses=int(result.worst_offset_pulses))
-
-
-def replay_gaits(genes, contact):
-    """The gait of each cycle a CGA controller ran, from its chromosome and the per-cycle bumper
-    contact (a server that reports contact but not gaits): the controller is deterministic."""
-    from servobot_sim.genes import CycleController
-    controller = CycleController(genes)
-    out = []
-    for touched in contact:
-        out.append(controller.next_gait())
-        if touched:
-            controller.touch_box()
-    return tuple(out)
-
-
-def noise_seed(*parts):
-    """A seed in 0..2^63-1 from integers (robot seed, stream, trial key...)."""
-    digest = hashlib.sha256(repr(tuple(int(p) for p in parts)).encode()).digest()
-    return int.from_bytes(digest[:8], 'little') >> 1
-
-
-class LabRobots:
-    """Two virtual-lab robots run in-process through servobot_bridge.lab.run_team, the code the
-    lab/run_team server runs (no action, no serial link). seeds: the robots' deviation seeds
-    (not 1, the robot the shipped table was measured on, for robots that differ from it as any
-    two robots do). Each trial builds the lab afresh, its foot-slip noise seeded by (robot seed,
-    stream, trial key): a trial repeats exactly on a resumed run, and two trials differ as two
-    runs on a robot do. arena: the ArenaConfig (its contact rules; default: the default arena).
-    """
-
-    def __init__(self, seeds=(3, 4), arena=None, stream=0):
-        from servobot_bridge import frames, leg_model
-        from servobot_bridge import lab as lab_module
-        self.lab_module = lab_module
-        self.seeds = {'a': int(seeds[0]), 'b': int(seeds[1])}
-        for name, seed in self.seeds.items():
-            leg_model.check_seed(seed, f'seeds.{name}')
-        self.config = lab_module.LabConfig() if arena is None else \
-            lab_module.LabConfig(arena=arena)
-        self.model_config = leg_model.load_model_config()
-        self.frames = frames.load_gait_table()
-        self.stream = int(stream)
-        self.trials = 0
-
-    def lab(self, key):
-        noise = {name: noise_seed(seed, self.stream, *key) for name, seed in self.seeds.items()}
-        return self.lab_module.Lab(self.config, model_config=self.model_config,
-                                   gait_table=self.frames, seeds=self.seeds, noise_seeds=noise)
-
-    def run_team(self, genes_a, genes_b, max_steps, key):
-        trial = self.lab_module.run_team(self.lab(key), genes_a, genes_b, max_steps=max_steps)
-        self.trials += 1
-        return trial_from_lab(trial, message=f'in-process lab, robots seeds {self.seeds["a"]} '
-                                             f'and {self.seeds["b"]}: {trial.end_reason}')
 
 
 # --------------------------------------------------------------------------------------------
@@ -430,9 +268,9 @@ class AnytimeLearning:
     """The robot tests of one run and what they changed (module docstring).
 
     config: the run's flat config; resolved: its first model (evolution.resolve_model's record);
-    output: the run folder or None; robots: an object with run_team(genes_a, genes_b,
-    max_steps, key) -> RobotTrial that raises RobotsUnavailableError or TrialInterruptedError
-    (None: a test pauses the run); on_message(text): one line per robot test (progress output).
+    output: the run folder or None; robots: a robots.Robots (run_team(genes_a, genes_b,
+    max_steps, key) -> TeamTrial, raising RobotsUnavailableError or TrialInterruptedError;
+    None: a test pauses the run); on_message(text): one line per robot test (progress output).
     """
 
     stream_best = STREAM_BEST
@@ -618,7 +456,7 @@ class AnytimeLearning:
                     'robots': self.config['anytime.robots'],
                     'action': config_mod.anytime_action(self.config),
                     'trial': trial.to_dict()})
-            trials.append(RobotTrial.from_dict(entry['trial']))
+            trials.append(team_trial.TeamTrial.from_dict(entry['trial']))
         # everything is logged: apply it
         self.tests += 1
         before = self.version
@@ -640,8 +478,9 @@ class AnytimeLearning:
                 'test': self.tests, 'stage': stage, 'generation': generation, 'team': i,
                 'robot_trial': self.robot_trials, 'model_version': before,
                 'predicted_fitness': p, 'measured_fitness': trial.fitness,
-                'reality_gap': reality_gap(trial.fitness, p), 'predicted_after': q,
-                'reality_gap_after': reality_gap(trial.fitness, q), 'steps': trial.steps,
+                'reality_gap': team_trial.reality_gap(trial.fitness, p), 'predicted_after': q,
+                'reality_gap_after': team_trial.reality_gap(trial.fitness, q),
+                'steps': trial.steps,
                 'end_reason': trial.end_reason, 'cycles_a': obs[0], 'cycles_b': obs[1]})
         if counts is not None:
             self.models.append(self._model_row(stage, generation, self.robot_trials, counts))
@@ -664,7 +503,7 @@ class AnytimeLearning:
         """Re-estimate both tables from every robot trial up to this test; a new version."""
         observations = {'a': [], 'b': []}
         for entry in self.log.upto(TestLog.key(stage, generation, 1 << 30)):
-            trial = RobotTrial.from_dict(entry['trial'])
+            trial = team_trial.TeamTrial.from_dict(entry['trial'])
             for robot in ('a', 'b'):
                 observations[robot] += gait_estimate.cycle_observations(trial, robot, self.arena)
         self.version += 1

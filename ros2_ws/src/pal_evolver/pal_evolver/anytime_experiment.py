@@ -8,7 +8,7 @@ compares, each deployed on those lab robots:
   default      evolve on servobot_sim's default gait table (gait_tables.DEFAULT_GAIT_TABLE: today
                `servobot`, measured on lab robot A, seed 1: another robot of the same build),
                then deploy (left out when the default table is `ideal`);
-  calibrated   calibrate both robots in-process (servobot_bridge.calibrate: 32 gaits x 3
+  calibrated   calibrate both robots in-process (servobot_lab.calibrate: 32 gaits x 3
                repetitions per robot, each a robot trial), evolve on their tables, then deploy;
   anytime      anytime learning (anytime.py), model update, from the default table;
   anytime-bias the same with fitness biasing (--conditions ... anytime-bias).
@@ -19,7 +19,7 @@ output. Deploying a run's final elite team is `--deploy-trials` robot trials; it
 fitness is their mean and its reality gap (measured - predicted) / predicted, predicted being
 the team's fitness on the model it was evolved on (the last model version for anytime).
 
-The robot trials run in-process through servobot_bridge.lab.run_team, the code the virtual
+The robot trials run in-process through servobot_lab.lab.run_team, the code the virtual
 lab's lab/run_team server runs, without the action (`evolve --anytime lab` goes through it).
 Each trial builds the lab afresh with its foot-slip noise seeded by the trial, so the whole
 experiment is reproducible and an interrupted one continues where it stopped: every (run,
@@ -41,6 +41,8 @@ from pal_evolver import anytime, cli, runner
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import Evolution, RunError, make_evaluator, resolve_model
 from pal_evolver.fidelity import _label, _spec_difference
+from servobot_lab import lab_robots
+from servobot_sim import team_trial
 
 CONDITIONS = ('ideal', 'default', 'calibrated', 'anytime', 'anytime-bias')
 DEFAULT_CONDITIONS = ('ideal', 'default', 'calibrated', 'anytime')
@@ -125,12 +127,12 @@ def _finite(x):
 def calibrate_robots(seeds, arena, folder):
     """Both robots calibrated in-process (the calibration's noise seeded per robot); returns
     the tables' files and the robot trials (runs) and gait cycles the calibration spent."""
-    from servobot_bridge import calibrate
-    from servobot_bridge import lab as lab_module
+    from servobot_lab import calibrate
+    from servobot_lab import lab as lab_module
     files, runs, cycles = {}, 0, 0
     for robot in ('a', 'b'):
-        noise = {robot: anytime.noise_seed(seeds[robot], STREAM_CALIBRATE)}
-        lab = lab_module.Lab(lab_module.LabConfig(arena=arena), seeds=seeds, noise_seeds=noise)
+        noise = {robot: lab_robots.noise_seed(seeds[robot], STREAM_CALIBRATE)}
+        lab = lab_module.Lab(lab_module.LabConfig(), seeds=seeds, noise_seeds=noise)
         result = calibrate.calibrate_lab(robot, lab=lab)
         path = folder / f'gait_table_{robot}.yaml'
         calibrate.write_table(result, path, [f'in-process lab robot {robot}, deviation seed '
@@ -165,7 +167,7 @@ def run_condition(job):
     elif condition.startswith('anytime'):
         config['anytime.robots'] = 'lab'
         config['anytime.update'] = 'bias' if condition == 'anytime-bias' else 'model'
-        robots = anytime.LabRobots((seeds['a'], seeds['b']), arena, stream=STREAM_LEARN)
+        robots = lab_robots.LabRobots((seeds['a'], seeds['b']), stream=STREAM_LEARN)
     output = folder / 'evolve'
 
     def report(evolution, record, changed):
@@ -194,7 +196,7 @@ def run_condition(job):
         learn_cycles = sum(int(r['steps']) for r in rows)
         curve = [[int(r['robot_trial']), float(r['measured_fitness'])] for r in rows
                  if int(r['team']) == 0]
-    deploy = anytime.LabRobots((seeds['a'], seeds['b']), arena, stream=STREAM_DEPLOY)
+    deploy = lab_robots.LabRobots((seeds['a'], seeds['b']), stream=STREAM_DEPLOY)
     measured = [deploy.run_team(team.genes_a, team.genes_b, arena.max_steps, (0, 0, j)).fitness
                 for j in range(job['deploy_trials'])]
     mean = float(np.mean(measured))
@@ -203,7 +205,7 @@ def run_condition(job):
               'robot_seeds': list(job['robot_seeds']),
               'predicted_fitness': predicted, 'measured_fitness': mean,
               'deploy_fitness': [float(m) for m in measured],
-              'reality_gap': _finite(anytime.reality_gap(mean, predicted)),
+              'reality_gap': _finite(team_trial.reality_gap(mean, predicted)),
               'robot_trials': int(learn_trials), 'robot_cycles': int(learn_cycles),
               'curve': curve, 'wall_s': round(time.perf_counter() - started, 3)}
     _atomic_yaml(result_path, result)

@@ -19,6 +19,7 @@ import time
 from pal_evolver import anytime, cli
 from pal_evolver import config as config_mod
 from pal_evolver.evolution import Evolution, RunError, make_evaluator, team_genes
+from servobot_sim import team_trial
 
 STATS_TOPIC = 'generation_stats'
 BEST_TEAM_TOPIC = 'best_team'
@@ -132,7 +133,7 @@ class ActionRobots:
                 f'{what} on {self.action} ended {result.end_reason or "without a result"}'
                 f'{": " + result.message if result.message else ""}')
         try:
-            return anytime.trial_from_result(result, genes_a, genes_b, contact)
+            return team_trial.trial_from_result(result, genes_a, genes_b, contact)
         except ValueError as exc:   # the server's fault: pause, use nothing of it
             raise anytime.RobotsUnavailableError(
                 f'{what} on {self.action} returned a bad result: {exc}') from None

@@ -3,7 +3,7 @@
 The paper's "co-evolution of model parameters [3]": the model's parameters are the gait table's
 31 rows (distance and turn of one gait cycle of each gait, per robot). Every gait cycle a robot
 ran in a robot trial is an observation of its gait, from the tracked poses at the cycle's two
-ends (servobot_bridge.calibrate.cycle_motion, the calibration's own measure). This module turns
+ends (servobot_sim.poses.cycle_motion, the calibration's own measure). This module turns
 them into a new table for that robot, in closed form. No rclpy here.
 
 Which cycles count (`cycle_observations`): every cycle of a successful trial except
@@ -42,8 +42,7 @@ import math
 
 import numpy as np
 
-from servobot_bridge.calibrate import cycle_motion as _measure
-from servobot_sim import gait_tables
+from servobot_sim import gait_tables, poses
 from servobot_sim import genes as genes_mod
 from servobot_sim.team_trial import END_LEFT_ARENA
 
@@ -66,15 +65,15 @@ class Hyper:
 
 def cycle_motion(start, end):
     """(distance, turn_deg) of one gait cycle between two poses (x, y, heading): the
-    calibration's measure (servobot_bridge.calibrate.cycle_motion)."""
-    distance, turn, _ = _measure(tuple(start), tuple(end))
+    calibration's measure (servobot_sim.poses.cycle_motion)."""
+    distance, turn, _ = poses.cycle_motion(tuple(start), tuple(end))
     return distance, turn
 
 
 def cycle_observations(trial, robot, arena):
     """[(gait, distance, turn)] of the cycles of `robot` ('a' or 'b') in a robot trial that
-    measure its gait (rules in the module docstring). trial: anytime.RobotTrial; arena: the
-    ArenaConfig (its size and robot diameter)."""
+    measure its gait (rules in the module docstring). trial: a team_trial.TeamTrial; arena:
+    the ArenaConfig (its size and robot diameter)."""
     path = np.asarray(trial.paths.get(robot, ()), dtype=float)
     gaits = list(trial.gaits.get(robot, ()))
     steps = len(gaits)

@@ -1,5 +1,6 @@
 """Anytime learning's pure parts, no ROS: the schedule, the bias rule, the gait-table estimator,
 the robot test log, and whole runs with the in-process lab robots (resume, pause, replay)."""
+import dataclasses
 import json
 import math
 import shutil
@@ -10,6 +11,7 @@ import pytest
 
 from pal_evolver import anytime, config, gait_estimate
 from pal_evolver.evolution import Evolution, make_evaluator, read_csv
+from servobot_lab import lab_robots
 from servobot_sim import arena_config, gait_tables, team_trial
 
 
@@ -26,7 +28,7 @@ class Counting:
     """LabRobots that count the trials they really ran, and can fail from a given call on."""
 
     def __init__(self, fail_from=None, error=anytime.RobotsUnavailableError):
-        self.inner = anytime.LabRobots((3, 4))
+        self.inner = lab_robots.LabRobots((3, 4))
         self.calls = 0
         self.fail_from, self.error = fail_from, error
 
@@ -150,10 +152,10 @@ def _trial(steps, end=team_trial.END_MAX_STEPS, contact_at=(), near_at=()):
     for k in near_at:
         b[k] = a[k] + [3.0, 0.0, 0.0]
     contact = tuple(k in contact_at for k in range(steps))
-    return anytime.RobotTrial(0.0, steps, end, {'a': a, 'b': b, 'box': np.zeros((steps + 1,
-                                                                                  2))},
-                              {'a': (16,) * steps, 'b': (20,) * steps},
-                              {'a': contact, 'b': (False,) * steps})
+    rows = [{'a': tuple(a[k]), 'b': tuple(b[k]), 'box': (0.0, 0.0)} for k in range(steps + 1)]
+    return team_trial.TeamTrial(end, fitness=0.0, steps=steps, rows=rows,
+                                gaits={'a': [16] * steps, 'b': [20] * steps},
+                                contact={'a': list(contact), 'b': [False] * steps})
 
 
 def test_which_cycles_count_as_observations_of_a_gait():
@@ -167,7 +169,7 @@ def test_which_cycles_count_as_observations_of_a_gait():
     assert len(gait_estimate.cycle_observations(_trial(6, near_at=(3,)), 'a',
                                                 arena)) == 3     # rows 3: cycles 2 and 3
     no_gaits = _trial(6)
-    no_gaits = anytime.RobotTrial(**{**no_gaits.__dict__, 'gaits': {'a': (), 'b': ()}})
+    no_gaits = dataclasses.replace(no_gaits, gaits={'a': [], 'b': []})
     assert gait_estimate.cycle_observations(no_gaits, 'a', arena) == []
 
 
@@ -198,7 +200,7 @@ def _pose(x, y, heading):
 
 
 def test_a_runteam_result_becomes_a_trial_and_missing_gaits_are_replayed():
-    from servobot_bridge import lab as lab_module
+    from servobot_lab import lab as lab_module
     rng = np.random.default_rng(5)
     ga, gb = _genes(rng, 2)
     lab_trial = lab_module.run_team(lab_module.Lab(seeds={'a': 3, 'b': 4}), ga, gb)
@@ -210,18 +212,18 @@ def test_a_runteam_result_becomes_a_trial_and_missing_gaits_are_replayed():
         box_path=[_pose(x, y, 0.0) for x, y in lab_trial.paths['box']],
         robot_a_gaits=[], robot_b_gaits=[],            # a server that reports no gaits
         robot_a_contact=list(lab_trial.contact['a']), robot_b_contact=list(lab_trial.contact['b']))
-    trial = anytime.trial_from_result(result, ga, gb)
-    assert trial.gaits == {k: tuple(v) for k, v in lab_trial.gaits.items()}
+    trial = team_trial.trial_from_result(result, ga, gb)
+    assert trial.gaits == lab_trial.gaits
     assert np.allclose(trial.paths['a'], lab_trial.paths['a'], atol=1e-9)
     assert trial.fitness == lab_trial.fitness
     # a server reporting a gait outside 0..31 is refused, naming the field, before it is used
     result.robot_a_gaits = list(lab_trial.gaits['a'])
     result.robot_a_gaits[0] = 200
     with pytest.raises(ValueError, match=r'result.robot_a_gaits\[0\] = 200 is out of range 0..31'):
-        anytime.trial_from_result(result, ga, gb)
+        team_trial.trial_from_result(result, ga, gb)
     result.robot_a_gaits, result.fitness = list(lab_trial.gaits['a']), math.nan
     with pytest.raises(ValueError, match='result.fitness = nan: a trial that ended .* must carry'):
-        anytime.trial_from_result(result, ga, gb)
+        team_trial.trial_from_result(result, ga, gb)
 
 
 # --- whole runs with the in-process lab robots
@@ -267,11 +269,11 @@ def test_a_model_update_run_logs_every_test_and_keeps_every_model(tmp_path):
 
 
 def test_the_model_update_learns_the_robots_gaits():
-    from servobot_bridge import calibrate
-    from servobot_bridge import lab as lab_module
+    from servobot_lab import calibrate
+    from servobot_lab import lab as lab_module
     cfg = small(**{'stage2.generations': 8, 'evaluator.gait_table': 'ideal',
                    'anytime.extra_teams': 3})
-    run = Evolution(cfg, make_evaluator(cfg), robots=anytime.LabRobots((3, 4)))
+    run = Evolution(cfg, make_evaluator(cfg), robots=lab_robots.LabRobots((3, 4)))
     run.run()
     truth = gait_tables.GaitTable.from_dict(calibrate.calibrate_lab(
         'a', lab=lab_module.Lab(seeds={'a': 3, 'b': 4})).table())
@@ -291,7 +293,7 @@ def test_fitness_biasing_tests_stage_2_only_and_biases_the_run(tmp_path):
 
         def run_team(self, genes_a, genes_b, max_steps, key):
             trial = super().run_team(genes_a, genes_b, max_steps, key)
-            return anytime.RobotTrial(**{**trial.__dict__, 'fitness': 5000.0})
+            return dataclasses.replace(trial, fitness=5000.0)
     robots = Measured()
     run = Evolution(cfg, make_evaluator(cfg), tmp_path, robots=robots)
     run.start()
@@ -418,7 +420,7 @@ def test_a_copied_folder_keeps_its_log(tmp_path):
 
 
 def test_lab_robots_are_chosen_by_seed_and_their_trials_repeat_by_key():
-    from servobot_bridge import lab as lab_module
+    from servobot_lab import lab as lab_module
     lab = lab_module.Lab(seeds={'a': 7})
     assert lab.robots['a'].legs.params.deviations.seed == 7
     assert lab.robots['b'].legs.params.deviations.seed == 2       # the YAML's
@@ -427,10 +429,10 @@ def test_lab_robots_are_chosen_by_seed_and_their_trials_repeat_by_key():
             lab_module.Lab(seeds=bad)
     rng = np.random.default_rng(11)
     ga, gb = _genes(rng, 2)
-    robots = anytime.LabRobots((3, 4))
+    robots = lab_robots.LabRobots((3, 4))
     paths = [robots.run_team(ga, gb, 30, key).paths['a'] for key in ((2, 0, 0), (2, 0, 0),
                                                                       (2, 0, 1))]
     assert np.array_equal(paths[0], paths[1])
     assert not np.array_equal(paths[0], paths[2])                  # other foot-slip draws
-    other = anytime.LabRobots((5, 6)).run_team(ga, gb, 30, (2, 0, 0)).paths['a']
+    other = lab_robots.LabRobots((5, 6)).run_team(ga, gb, 30, (2, 0, 0)).paths['a']
     assert not np.array_equal(paths[0], other)

@@ -14,11 +14,13 @@ from rclpy.executors import SingleThreadedExecutor
 import yaml
 
 from pal_evolver import anytime, config
+from servobot_lab import lab_robots
+from servobot_sim import team_trial
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 INSTALL = ROOT / 'ros2_ws' / 'install'
 EVOLVE = INSTALL / 'pal_evolver' / 'lib' / 'pal_evolver' / 'evolve'
-VIRTUAL_LAB = INSTALL / 'servobot_bridge' / 'lib' / 'servobot_bridge' / 'virtual_lab'
+VIRTUAL_LAB = INSTALL / 'servobot_lab' / 'lib' / 'servobot_lab' / 'virtual_lab'
 TINY = {'population_size': 8, 'stage1.generations': 4, 'stage2.generations': 8,
         'pal.period': 2, 'anytime.every': 2, 'anytime.stage1_every': 2,
         'anytime.extra_teams': 0, 'anytime.server_timeout': 30.0}
@@ -79,7 +81,7 @@ def test_anytime_lab_runs_its_robot_tests_through_lab_run_team(tmp_path, lab):
     for entry in entries.values():
         trial = entry['trial']
         assert entry['action'] == 'lab/run_team'
-        assert trial['end_reason'] in anytime.SUCCEEDED
+        assert trial['end_reason'] in team_trial.SUCCEEDED
         assert len(trial['gaits']['a']) == trial['steps'] == len(trial['paths']['a']) - 1
         assert math.isfinite(trial['server_predicted'])   # lab/run_team's own prediction
     assert 'robot test 5' in done.stderr
@@ -107,28 +109,22 @@ class FlakyServer:
 
     def __init__(self, fail_from):
         from servobot_msgs.action import RunTeam
-        from servobot_sim import team_io, team_trial
+        from servobot_sim import team_io
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node('flaky_lab', context=self.context)
-        self.robots = anytime.LabRobots((1, 2))
+        self.robots = lab_robots.LabRobots((1, 2))
         self.goals, self.fail_from = 0, fail_from
 
         def execute(handle):
             self.goals += 1
             team = team_io.team_from_msg(handle.request.team)
             if self.goals > self.fail_from:
-                record = team_trial.TrialRecord(team_trial.END_LINK_LOST,
-                                                'robot_b: serial link lost')
+                record = team_trial.TeamTrial(team_trial.END_LINK_LOST,
+                                              'robot_b: serial link lost')
                 return team_trial.finish_goal(handle, record, RunTeam.Result)
             trial = self.robots.run_team(team.genes_a, team.genes_b, 200, (0, self.goals, 0))
-            record = team_trial.TrialRecord(trial.end_reason, fitness=trial.fitness,
-                                            steps=trial.steps, worst_offset_pulses=0,
-                                            gaits=dict(trial.gaits),
-                                            contacts=dict(trial.contact))
-            for k in range(trial.steps + 1):
-                record.add_row({n: tuple(p[k]) for n, p in trial.paths.items()}, 0.0)
-            return team_trial.finish_goal(handle, record, RunTeam.Result)
+            return team_trial.finish_goal(handle, trial, RunTeam.Result)
         self.server = ActionServer(self.node, RunTeam, 'lab/run_team', execute)
         self.executor = SingleThreadedExecutor(context=self.context)
         self.executor.add_node(self.node)

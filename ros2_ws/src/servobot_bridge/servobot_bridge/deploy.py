@@ -22,9 +22,9 @@ import dataclasses
 import math
 
 from servobot_sim import arena_config, kernel_helpers, team_trial
+from servobot_sim.poses import wrap_angle
 from servobot_sim.units import to_metres, to_units
 
-from .calibrate import wrap_angle
 from .frames import PULSES_PER_CYCLE
 
 ROBOTS = ('a', 'b')
@@ -397,12 +397,12 @@ class TrialMonitor:
         return fitness, poses, stamp
 
     def record(self, end_reason, t_end, measured, predicted, message):
-        """The TrialRecord: rows at every boundary before t_end, then the measured poses."""
+        """The TeamTrial: rows at every boundary before t_end, then the measured poses."""
         steps = self.max_steps if end_reason == team_trial.END_MAX_STEPS else self.begun(t_end)
-        record = team_trial.TrialRecord(end_reason, predicted_fitness=predicted, steps=steps,
+        record = team_trial.TeamTrial(end_reason, predicted_fitness=predicted, steps=steps,
                                         worst_offset_pulses=self.worst_offset())
         record.gaits = {r: self.gaits(r, steps) for r in ROBOTS}
-        record.contacts = {r: [self.contact(r, k + 1) for k in range(steps)] for r in ROBOTS}
+        record.contact = {r: [self.contact(r, k + 1) for k in range(steps)] for r in ROBOTS}
         for poses, t in zip(self.rows, self.times):
             if t < t_end or (end_reason == team_trial.END_MAX_STEPS and t < self.end_time):
                 record.add_row(poses, t)

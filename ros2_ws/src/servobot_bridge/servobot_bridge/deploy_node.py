@@ -44,8 +44,9 @@ from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle, PlanarPose
 from servobot_msgs.srv import PlaceLab, StartRun
 from servobot_sim import arena_config, gait_tables, team_trial
+from servobot_sim.poses import yaw_of
 from servobot_sim.ros_params import unknown_parameter_error
-from servobot_sim.team_trial import seconds_of, yaw_of
+from servobot_sim.team_trial import seconds_of
 from servobot_sim.units import to_metres, to_units
 
 from . import deploy
@@ -278,7 +279,7 @@ class Deploy(Node):
             self.get_logger().error(f'run_team: internal error {type(exc).__name__}: {exc}; '
                                     'standing both robots')
             self.stand_all()
-            record = team_trial.TrialRecord(team_trial.END_STOPPED,
+            record = team_trial.TeamTrial(team_trial.END_STOPPED,
                                             f'internal error: {type(exc).__name__}: {exc}')
         finally:
             with self._lock:
@@ -360,7 +361,7 @@ class Deploy(Node):
         problem = self._bridges_problem(goal_handle)
         if isinstance(problem, tuple):   # cancelled or stopped while it waited
             reason, message = problem
-            return team_trial.TrialRecord(reason, f'{message}, before the trial started')
+            return team_trial.TeamTrial(reason, f'{message}, before the trial started')
         if problem:
             return team_trial.refused(problem)
         predicted = team_trial.predicted_fitness(team, steps, self.config, self.table)
@@ -388,10 +389,10 @@ class Deploy(Node):
     def _not_started(self, outcome, predicted, timeout_text, timeout_reason=None):
         if outcome == 'timeout':
             reason = timeout_reason or team_trial.END_TRACKER_SILENT
-            return team_trial.TrialRecord(reason, timeout_text, predicted_fitness=predicted)
+            return team_trial.TeamTrial(reason, timeout_text, predicted_fitness=predicted)
         reason, message = outcome
         self.stand_all()
-        return team_trial.TrialRecord(reason, f'{message}, before the trial started',
+        return team_trial.TeamTrial(reason, f'{message}, before the trial started',
                                       predicted_fitness=predicted)
 
     def _place(self, goal_handle, predicted):

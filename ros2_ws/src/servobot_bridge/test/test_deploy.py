@@ -190,7 +190,7 @@ def test_the_measurement_and_the_record():
     assert record.steps == 2 and len(record.rows) == 3 and record.times[-1] == stamp
     assert record.worst_offset_pulses == 1 and record.reality_gap == pytest.approx(-0.5)
     assert record.gaits == {'a': [16, 16], 'b': [16, 16]}
-    assert record.contacts == {'a': [False, False], 'b': [False, False]}
+    assert record.contact == {'a': [False, False], 'b': [False, False]}
     early = m.record(team_trial.END_CANCELLED, START + 0.9, (0.0, poses, START + 1.2), 900.0,
                      'cancelled')
     assert early.steps == 2 and len(early.rows) == 3 and not early.success

@@ -5,7 +5,6 @@ arena, a silent tracker, an unplugged Stamp and a killed bridge. In each, both r
 every frame their Stamps execute after the result is the stand-still activation."""
 import math
 import os
-import pathlib
 import re
 import signal
 import subprocess
@@ -18,9 +17,7 @@ import pytest
 from servobot_bridge.emulator import StampEmulator
 from servobot_bridge.frames import load_gait_table
 from servobot_msgs.msg import Chromosome
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from team_graph import START_POSES, TeamGraph, goal  # noqa: E402
+from servobot_testing.team_graph import START_POSES, TeamGraph, goal
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of real-time gait cycles
 

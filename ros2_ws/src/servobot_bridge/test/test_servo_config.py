@@ -134,16 +134,3 @@ def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_b
     assert set(pulses) >= {s ^ LEFT_HORIZONTAL for s in walk[:40]}
     assert pulses[-1] == mirrored_stand_still, 'stand-still, mirrored too'
     assert emu.pulse_period == protocol.pulse_period()
-
-
-@pytest.mark.parametrize('content', [b'\x00\x01\xff\xfe', b'invert: [\n', b'a: 1\na: 2\n'])
-def test_a_garbled_yaml_file_is_one_line_naming_the_file(tmp_path, content):
-    from servobot_bridge import leg_model
-    bad = tmp_path / 'garbled.yaml'
-    bad.write_bytes(content)
-    for load in (load_servo_config, leg_model.load_model_config, load_gait_table):
-        with pytest.raises(ValueError) as info:
-            load(bad)
-        message = str(info.value)
-        assert type(info.value) is ValueError, load   # not UnicodeDecodeError's own text
-        assert message.startswith('garbled.yaml: not valid YAML: ') and '\n' not in message

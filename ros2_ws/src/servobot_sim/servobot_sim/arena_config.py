@@ -265,22 +265,6 @@ def arena_options_from_dict(data, field='arena'):
     return options
 
 
-def heading_vector(angle):
-    """Unit heading vector of `angle` radians; exact along the axes, so +y is (0.0, 1.0)."""
-    c, s = math.cos(angle), math.sin(angle)
-    if abs(c) < 1e-12:
-        return 0.0, math.copysign(1.0, s)
-    if abs(s) < 1e-12:
-        return math.copysign(1.0, c), 0.0
-    return c, s
-
-
-def heading_angle(hx, hy):
-    """Heading in (-pi, pi] of a heading vector (for display only; the model keeps vectors)."""
-    angle = math.atan2(hy, hx)
-    return math.pi if angle == -math.pi else angle
-
-
 def robot_name(robot):
     if robot in (0, 'a', 'A'):
         return 'a'

@@ -16,7 +16,7 @@ import types
 import numba
 import numpy as np
 
-from . import arena_config, execution_noise, gait_tables, genes, kernel_helpers
+from . import arena_config, execution_noise, gait_tables, genes, kernel_helpers, poses
 
 SEQUENCE_MAX = genes.GENES_PER_CYCLE * genes.REPETITIONS_MAX  # gait cycles in one pass of a cycle
 STATE_FIELDS = ('box_x', 'box_y',
@@ -286,7 +286,7 @@ class BatchEvaluator:
                     cfg.box_start[0], cfg.box_start[1]]
         for name in arena_config.ROBOTS:
             x, y, angle = cfg.start(name)
-            geometry += [x, y, *arena_config.heading_vector(angle)]
+            geometry += [x, y, *poses.heading_vector(angle)]
         self._geometry = np.array(geometry, dtype=np.float64)
         self._absent = (np.zeros((1, genes.CYCLES, SEQUENCE_MAX), np.uint8),
                         np.zeros((1, genes.CYCLES), np.int64))

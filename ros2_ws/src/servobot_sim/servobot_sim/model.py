@@ -20,13 +20,12 @@ from .arena_config import (
     ArenaConfig,
     arena_options_from_dict,
     check_sequence,
-    heading_angle,
-    heading_vector,
     robot_name,
 )
 from .execution_noise import NOISE_BITS, NOISE_MASK, check_noise_key
 from .gait_tables import GaitTable, motion_arrays, robot_tables
 from .kernel_helpers import move, noise_draw, noise_stream, outside, resolve_step, trial_fitness
+from .poses import heading_angle, heading_vector
 
 
 def model_from_record(resolved, source='resolved'):

@@ -40,7 +40,16 @@ from visualization_msgs.msg import Marker, MarkerArray
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import ArenaState, GaitCommand, RobotState, Team
 from servobot_msgs.srv import RunTrial
-from servobot_sim import arena_config, gait_command, gait_tables, genes, model, team_io, team_trial
+from servobot_sim import (
+    arena_config,
+    gait_command,
+    gait_tables,
+    genes,
+    model,
+    poses,
+    team_io,
+    team_trial,
+)
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.units import to_metres
 
@@ -642,7 +651,7 @@ class SimNode(Node):
         msg.header.stamp = stamp
         msg.pose.position.x, msg.pose.position.y = float(to_metres(x)), float(to_metres(y))
         q = msg.pose.orientation
-        q.x, q.y, q.z, q.w = team_trial.yaw_quaternion(heading)
+        q.x, q.y, q.z, q.w = poses.yaw_quaternion(heading)
         return msg
 
     def _markers(self, snapshot, stamp):

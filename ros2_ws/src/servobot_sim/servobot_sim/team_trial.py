@@ -9,8 +9,11 @@ built from the classes the caller passes, as team_io does.
 import dataclasses
 import math
 
+import numpy as np
+
 from servobot_sim import arena_config, genes, kernel_helpers, model, team_io
-from servobot_sim.units import to_metres
+from servobot_sim.poses import yaw_of, yaw_quaternion
+from servobot_sim.units import to_metres, to_units
 
 # servobot_msgs/action/RunTeam's END_* constants (test_team_trial holds them equal)
 END_MAX_STEPS = 'max_steps'
@@ -118,23 +121,19 @@ def pose_msg(pose, stamp):
     return msg
 
 
-def yaw_quaternion(heading):
-    """(x, y, z, w) of a rotation by `heading` radians about z."""
-    return 0.0, 0.0, math.sin(heading / 2.0), math.cos(heading / 2.0)
-
-
-def yaw_of(orientation):
-    """Heading (rad) of a quaternion rotating about z (other components tolerated)."""
-    q = orientation
-    return math.atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z))
-
-
 @dataclasses.dataclass
-class TrialRecord:
-    """What a server measured; rows[k] = poses after gait cycle k (row 0 = the start), each
-    {'a': (x, y, heading), 'b': ..., 'box': (x, y)} in arena units (an absent robot: missing),
-    stamped with times[k] (ROS seconds). gaits[robot][k] / contacts[robot][k]: the gait robot
-    'a' or 'b' ran in gait cycle k (from row k to row k + 1) and whether its bumper closed."""
+class TeamTrial:
+    """One team trial (or one robot's stage-1 trial), however it ran: in the simulator, in the
+    lab in-process, on robots through deploy, or read back from a RunTeam result or a robot-test
+    log. The one record every server fills and every learner reads.
+
+    rows[k]: the poses after gait cycle k (row 0 = the start), {'a': (x, y, heading), 'b': ...,
+    'box': (x, y)} in arena units and radians (an absent robot: missing), stamped times[k] (ROS
+    seconds; empty where a trial has no clock). gaits[robot][k] / contact[robot][k]: the gait
+    robot 'a' or 'b' ran in gait cycle k (from row k to row k + 1) and whether its bumper
+    closed. endurance, cycle (per gait cycle), joint_pushes and pulse_s: where the server knows
+    them (the lab). predicted_fitness: the server's own prediction.
+    """
 
     end_reason: str
     message: str = ''
@@ -145,7 +144,12 @@ class TrialRecord:
     rows: list = dataclasses.field(default_factory=list)
     times: list = dataclasses.field(default_factory=list)
     gaits: dict = dataclasses.field(default_factory=dict)
-    contacts: dict = dataclasses.field(default_factory=dict)
+    contact: dict = dataclasses.field(default_factory=dict)
+    endurance: dict = dataclasses.field(default_factory=dict)
+    cycle: dict = dataclasses.field(default_factory=dict)
+    joint_pushes: int = -1
+    stage: int = team_io.STAGE_TEAM
+    pulse_s: float = math.nan
 
     @property
     def success(self):
@@ -155,13 +159,48 @@ class TrialRecord:
     def reality_gap(self):
         return reality_gap(self.fitness, self.predicted_fitness)
 
-    def add_row(self, poses, t):
+    @property
+    def paths(self):
+        """{'a': (steps + 1, 3) x, y, heading, 'b': ..., 'box': (steps + 1, 2)} as arrays, of
+        the entities every row holds."""
+        names = [n for n in ENTITIES if self.rows and all(n in row for row in self.rows)]
+        return {n: np.asarray([row[n] for row in self.rows], dtype=float) for n in names}
+
+    def add_row(self, poses, t=None):
         self.rows.append(dict(poses))
-        self.times.append(float(t))
+        if t is not None:
+            self.times.append(float(t))
+
+    def to_dict(self):
+        """The trial as one line of a robot-test log (robot_tests.jsonl): JSON-safe."""
+        return {'fitness': float(self.fitness), 'steps': int(self.steps),
+                'end_reason': self.end_reason,
+                'paths': {k: v.tolist() for k, v in self.paths.items()},
+                'gaits': {k: [int(g) for g in v] for k, v in self.gaits.items()},
+                'contact': {k: [bool(c) for c in v] for k, v in self.contact.items()},
+                'message': self.message, 'server_predicted': float(self.predicted_fitness),
+                'worst_offset_pulses': int(self.worst_offset_pulses)}
+
+    @classmethod
+    def from_dict(cls, data):
+        """A trial of to_dict's mapping (KeyError or ValueError for a malformed one)."""
+        paths = {k: [tuple(float(x) for x in row) for row in v]
+                 for k, v in data['paths'].items()}
+        length = {len(v) for v in paths.values()}
+        if len(length) > 1:
+            raise ValueError(f'paths: entities of {sorted(length)} rows')
+        rows = [{k: v[i] for k, v in paths.items()} for i in range(length.pop() if length else 0)]
+        return cls(end_reason=str(data['end_reason']), fitness=float(data['fitness']),
+                   steps=int(data['steps']), rows=rows,
+                   gaits={k: [int(g) for g in v] for k, v in data['gaits'].items()},
+                   contact={k: [bool(c) for c in v] for k, v in data['contact'].items()},
+                   message=str(data.get('message', '')),
+                   predicted_fitness=float(data.get('server_predicted', math.nan)),
+                   worst_offset_pulses=int(data.get('worst_offset_pulses', -1)))
 
 
 def result_msg(result_cls, record):
-    """A RunTeam.Result of a TrialRecord."""
+    """A RunTeam.Result of a TeamTrial."""
     result = result_cls()
     result.success = bool(record.success)
     result.end_reason = record.end_reason
@@ -171,13 +210,14 @@ def result_msg(result_cls, record):
     result.reality_gap = float(record.reality_gap)
     result.steps = int(record.steps)
     result.worst_offset_pulses = int(record.worst_offset_pulses)
+    times = record.times if len(record.times) == len(record.rows) else [0.0] * len(record.rows)
     for name, field in (('a', 'robot_a_path'), ('b', 'robot_b_path'), ('box', 'box_path')):
         setattr(result, field, [pose_msg(row[name], t) for row, t in
-                                zip(record.rows, record.times) if name in row])
+                                zip(record.rows, times) if name in row])
     for name in ('a', 'b'):
         setattr(result, f'robot_{name}_gaits', [int(g) for g in record.gaits.get(name, ())])
         setattr(result, f'robot_{name}_contact',
-                [bool(c) for c in record.contacts.get(name, ())])
+                [bool(c) for c in record.contact.get(name, ())])
     return result
 
 
@@ -196,7 +236,64 @@ def feedback_msg(feedback_cls, step, poses, t, contact):
 
 def refused(message, predicted=math.nan):
     """The record of a goal refused before it started (end_reason 'rejected')."""
-    return TrialRecord(END_REJECTED, message, predicted_fitness=predicted)
+    return TeamTrial(END_REJECTED, message, predicted_fitness=predicted)
+
+
+def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
+    """The TeamTrial of a servobot_msgs/action/RunTeam result (read by attribute: no rclpy), as
+    an action client reads it back. Poses come back to arena units and radians. The gaits are
+    the result's; a server that reports none has them replayed from the chromosomes and the
+    per-cycle contact (the result's, else feedback_contact: {'a': [...], 'b': [...]} from the
+    feedback). ValueError naming the field for a gait outside 0..31, paths of different
+    lengths, or a fitness that is not a number."""
+    steps = int(result.steps)
+    paths = {}
+    for name, field in (('a', 'robot_a_path'), ('b', 'robot_b_path'), ('box', 'box_path')):
+        paths[name] = [(to_units(p.pose.position.x), to_units(p.pose.position.y),
+                        yaw_of(p.pose.orientation)) for p in getattr(result, field)]
+        if name == 'box':
+            paths[name] = [row[:2] for row in paths[name]]
+    lengths = {len(v) for v in paths.values()}
+    if len(lengths) > 1:
+        raise ValueError('result.robot_a_path, robot_b_path and box_path must hold one pose per '
+                         f'row each, got {", ".join(f"{k} {len(v)}" for k, v in paths.items())}')
+    rows = [{k: v[i] for k, v in paths.items()} for i in range(lengths.pop())]
+    gaits, contact = {}, {}
+    for robot, chromosome in (('a', genes_a), ('b', genes_b)):
+        reported = [bool(c) for c in getattr(result, f'robot_{robot}_contact', ())]
+        if len(reported) != steps and feedback_contact is not None:
+            reported = list(feedback_contact.get(robot, ()))[:steps]
+        contact[robot] = reported if len(reported) == steps else []
+        # a gait outside 0..31 would index past the gait table in the model update, and be
+        # read back from the log on every resume
+        ran = [genes.check_turn(g, f'result.robot_{robot}_gaits[{k}]')
+               for k, g in enumerate(getattr(result, f'robot_{robot}_gaits', ()))]
+        if len(ran) == steps:
+            gaits[robot] = ran
+        elif contact[robot]:
+            gaits[robot] = replay_gaits(chromosome, contact[robot])
+        else:
+            gaits[robot] = []    # nothing to attribute the cycles to: no observations
+    fitness = float(result.fitness)
+    if not math.isfinite(fitness):   # fitness biasing would take it for the worst measurement
+        raise ValueError(f'result.fitness = {fitness!r}: a trial that ended '
+                         f'{result.end_reason!r} must carry its measured fitness')
+    return TeamTrial(end_reason=str(result.end_reason), message=str(result.message),
+                     fitness=fitness, predicted_fitness=float(result.predicted_fitness),
+                     steps=steps, worst_offset_pulses=int(result.worst_offset_pulses),
+                     rows=rows, gaits=gaits, contact=contact)
+
+
+def replay_gaits(chromosome, contact):
+    """The gait of each cycle a CGA controller ran, from its chromosome and the per-cycle bumper
+    contact (a server that reports contact but not gaits): the controller is deterministic."""
+    controller = genes.CycleController(chromosome)
+    out = []
+    for touched in contact:
+        out.append(controller.next_gait())
+        if touched:
+            controller.touch_box()
+    return out
 
 
 # rclpy's ActionClient drops feedback that arrives after the result: a server whose trial runs
@@ -230,7 +327,7 @@ def model_poses(arena_model):
 
 def run_model_trial(team, max_steps, config=None, tables=None, start=None, t0=0.0,
                     on_cycle=None, should_stop=None, predicted=None):
-    """One trial of `team` in the simulator, gait cycle by gait cycle, as a TrialRecord.
+    """One trial of `team` in the simulator, gait cycle by gait cycle, as a TeamTrial.
 
     start: None (the paper's start poses) or {'a': (x, y, heading), 'b': ..., 'box': (x, y)}
     to start from (a robot not given starts at its start pose). Row k is stamped t0 + k * CYCLE_S
@@ -247,7 +344,8 @@ def run_model_trial(team, max_steps, config=None, tables=None, start=None, t0=0.
                 arena_model.place_robot(name, *start[name])
     if predicted is None:
         predicted = predicted_fitness(team, max_steps, config, tables)
-    record = TrialRecord(END_MAX_STEPS, predicted_fitness=predicted, worst_offset_pulses=-1)
+    record = TeamTrial(END_MAX_STEPS, predicted_fitness=predicted, worst_offset_pulses=-1,
+                       stage=team.stage)
     record.add_row(model_poses(arena_model), t0)
     while not arena_model.finished:
         if should_stop is not None and should_stop():
@@ -261,7 +359,7 @@ def run_model_trial(team, max_steps, config=None, tables=None, start=None, t0=0.
         for name, r in snapshot.robots.items():
             if r.present:
                 record.gaits.setdefault(name, []).append(r.gait)
-                record.contacts.setdefault(name, []).append(r.box_contact)
+                record.contact.setdefault(name, []).append(r.box_contact)
         if on_cycle is not None:
             on_cycle(snapshot.step, poses, contact, t)
     size = config.arena_size

@@ -9,7 +9,7 @@ import pytest
 
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import Chromosome, Gene, Team
-from servobot_sim import arena_config, genes, model, team_io, team_trial
+from servobot_sim import arena_config, genes, model, poses, team_io, team_trial
 
 
 def chromosome(robot, approach, push=()):
@@ -72,7 +72,7 @@ def test_the_reality_gap_is_measured_minus_predicted_over_predicted():
     assert team_trial.reality_gap(12000.0, 10000.0) == pytest.approx(0.2)
     for measured, predicted in ((5.0, 0.0), (math.nan, 5.0), (5.0, math.nan)):
         assert math.isnan(team_trial.reality_gap(measured, predicted))
-    record = team_trial.TrialRecord('max_steps', fitness=90.0, predicted_fitness=100.0)
+    record = team_trial.TeamTrial('max_steps', fitness=90.0, predicted_fitness=100.0)
     assert record.reality_gap == pytest.approx(-0.1) and record.success
 
 
@@ -134,7 +134,7 @@ def test_the_result_is_in_metres_and_radians():
     first = result.robot_b_path[0]
     assert first.header.frame_id == 'arena'
     assert (first.pose.position.x, first.pose.position.y) == (0.05, 0.1)
-    assert math.isclose(team_trial.yaw_of(first.pose.orientation), math.pi / 2)
+    assert math.isclose(poses.yaw_of(first.pose.orientation), math.pi / 2)
     assert (first.header.stamp.sec, first.header.stamp.nanosec) == (10, 250_000_000)
     assert result.worst_offset_pulses == -1 and result.success
     feedback = team_trial.feedback_msg(RunTeam.Feedback, 3, record.rows[3], 11.0,

@@ -3,8 +3,8 @@
      ServoBots behind emulated Stamps on ptys, a tracker), a stamp_bridge per robot on its pty
      (namespaces robot_a and robot_b), and deploy serving the RunTeam action /run_team on them
      over the serial path, with the lab's tracker topics and lab/place for the start poses.
-       ros2 launch servobot_bridge lab_team.launch.xml                  (full install)
-       ./launch servobot_bridge lab_team.launch.xml                     (pip path)
+       ros2 launch servobot_lab lab_team.launch.xml                     (full install)
+       ./launch servobot_lab lab_team.launch.xml                        (pip path)
      The pty links default to one pair per ROS_DOMAIN_ID, so two labs on one machine do not
      clash. In-process, faster than real time and without serial links: /lab/run_team. -->
 <launch>
@@ -20,7 +20,7 @@
   <arg name="tracker_timeout" default="1.0"
        description="s a tracker pose may age before a trial ends (a loaded host delays the lab's)"/>
 
-  <node pkg="servobot_bridge" exec="virtual_lab" name="virtual_lab" output="screen"
+  <node pkg="servobot_lab" exec="virtual_lab" name="virtual_lab" output="screen"
         args="--link-a $(var link_a) --link-b $(var link_b) --baud $(var baud)"/>
   <group>
     <push-ros-namespace namespace="robot_a"/>

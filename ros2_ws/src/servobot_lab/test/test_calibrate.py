@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import yaml
 
-from servobot_bridge import calibrate
-from servobot_bridge import lab as lab_core
-from servobot_sim import gait_tables
+from servobot_lab import calibrate
+from servobot_lab import lab as lab_core
+from servobot_sim import gait_tables, poses
 
 
 def move(pose, distance, turn_deg):
@@ -24,10 +24,10 @@ def move(pose, distance, turn_deg):
 def test_cycle_motion_inverts_servobot_sims_motion():
     for start in ((0.0, 0.0, 0.0), (50.0, -20.0, 2.9), (3.0, 4.0, -3.1)):
         for distance, turn in ((10.0, 0.0), (5.0, 21.5), (7.5, -160.0)):
-            d, t, lateral = calibrate.cycle_motion(start, move(start, distance, turn))
+            d, t, lateral = poses.cycle_motion(start, move(start, distance, turn))
             assert d == pytest.approx(distance) and t == pytest.approx(turn)
             assert lateral == pytest.approx(0.0, abs=1e-9)
-    d, t, lateral = calibrate.cycle_motion((0, 0, 0), (3.0, 1.0, 0.0))
+    d, t, lateral = poses.cycle_motion((0, 0, 0), (3.0, 1.0, 0.0))
     assert (d, t, lateral) == (3.0, 0.0, 1.0)
 
 
@@ -109,7 +109,8 @@ def quick():
 
 def test_in_process_calibration_recovers_the_labs_own_motion(quick):
     # the lab's motion measured directly, leg model only, steady cycles from a settled start
-    from servobot_bridge import frames, leg_model
+    from servobot_bridge import frames
+    from servobot_lab import leg_model
     table = frames.load_gait_table()
     lab = lab_core.Lab()
     params = lab.robot('b').legs.params
@@ -167,7 +168,7 @@ def test_an_interrupted_calibration_resumes_without_measuring_again(tmp_path):
 
 
 def run_cli(*args, cwd=None):
-    return subprocess.run([sys.executable, '-m', 'servobot_bridge.calibrate', *args],
+    return subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', *args],
                           capture_output=True, text=True, timeout=120, cwd=cwd)
 
 
@@ -233,11 +234,11 @@ def test_calibrate_over_ros_refuses_what_cannot_work(tmp_path):
 
 
 def test_tracker_poses_are_interpolated_at_the_boundaries():
-    from servobot_bridge.calibrate_node import interpolate
+    from servobot_lab.calibrate_node import interpolate
     samples = [(0.0, 0.0, 0.0, 3.1), (0.1, 1.0, 2.0, -3.1)]   # heading across +-pi
     x, y, h = interpolate(samples, 0.05)
     assert (x, y) == pytest.approx((0.5, 1.0))
-    assert calibrate.wrap_angle(h) == pytest.approx(math.pi, abs=1e-3)
+    assert poses.wrap_angle(h) == pytest.approx(math.pi, abs=1e-3)
     with pytest.raises(RuntimeError, match='no tracker pose around'):
         interpolate(samples, 0.2)
     with pytest.raises(RuntimeError, match='the tracker was silent for 1.00 s'):
@@ -263,7 +264,7 @@ class TypedNode:
 
 
 def test_tape_measure_prompts_give_one_steady_sample_per_repetition():
-    from servobot_bridge.calibrate_node import ManualSource
+    from servobot_lab.calibrate_node import ManualSource
     rest = (100.0, 50.0, 0.0)
     first = move(rest, 3.0, 2.0)
     after = first

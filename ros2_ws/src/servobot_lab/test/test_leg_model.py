@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 import yaml
 
-from servobot_bridge import frames, leg_model
+from servobot_bridge import frames
+from servobot_lab import leg_model
 from servobot_sim import genes
 
 CONFIG = pathlib.Path(__file__).resolve().parent.parent / 'config' / leg_model.CONFIG_FILE

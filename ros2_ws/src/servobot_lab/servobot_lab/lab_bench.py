@@ -26,9 +26,10 @@ import time
 
 import numpy as np
 
+from servobot_bridge import frames
 from servobot_sim import genes
 
-from . import calibrate, frames, lab, leg_model
+from . import calibrate, lab, leg_model
 
 PULSES = 200_000
 
@@ -77,7 +78,7 @@ def serial_calibration(tmp):
     link = os.path.join(tmp, 'stamp-a')
     logs = [open(os.path.join(tmp, name), 'w') for name in ('lab.log', 'bridge.log')]
     env = dict(os.environ, PYTHONUNBUFFERED='1')
-    lab_proc = subprocess.Popen([sys.executable, '-m', 'servobot_bridge.lab_node', '--link-a',
+    lab_proc = subprocess.Popen([sys.executable, '-m', 'servobot_lab.lab_node', '--link-a',
                                  link], stdout=logs[0], stderr=logs[0], env=env)
     bridge = None
     try:
@@ -88,7 +89,7 @@ def serial_calibration(tmp):
                                    '--port', link, '--robot', 'a'], stdout=logs[1],
                                   stderr=logs[1], env=env)
         t0 = time.monotonic()
-        proc = subprocess.run([sys.executable, '-m', 'servobot_bridge.calibrate', '--lab',
+        proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', '--lab',
                                '-o', os.path.join(tmp, 'table.yaml'), '--timeout', '60'],
                               capture_output=True, text=True, timeout=3600, cwd=tmp)
         wall = time.monotonic() - t0
@@ -109,7 +110,7 @@ def serial_calibration(tmp):
 
 
 def main(argv=None):
-    parser = argparse.ArgumentParser(prog='servobot_bridge.lab_bench', description=__doc__,
+    parser = argparse.ArgumentParser(prog='servobot_lab.lab_bench', description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument('--skip-serial-calibration', action='store_true',
                         help='leave out calibrate_wall_s (about 6 minutes of real time)')

@@ -5,8 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from servobot_bridge import calibrate, frames
-from servobot_bridge import lab as lab_core
+from servobot_bridge import frames
+from servobot_lab import calibrate
+from servobot_lab import lab as lab_core
 from servobot_sim import arena_config, genes, kernel_helpers
 
 PULSE = 0.025
@@ -190,7 +191,7 @@ def test_run_team_is_a_paper_trial_scored_by_servobot_sim(lab):
     assert trial.fitness == kernel_helpers.trial_fitness(bx, by, 2, 0, 250.0, 125.0, 125.0)
     assert tuple(trial.paths['a'][0]) == (10.0, 5.0, 0.0)
     assert len(trial.gaits['a']) == trial.steps == len(trial.paths['a']) - 1
-    assert trial.gaits['a'][:5] == (16, 16, 16, 24, 24)
+    assert trial.gaits['a'][:5] == [16, 16, 16, 24, 24]
     again = lab_core.run_team(lab_core.Lab(), *team, max_steps=40)
     assert np.array_equal(again.paths['a'], trial.paths['a'])   # seeded: trials repeat
 
@@ -202,7 +203,7 @@ def test_the_bumper_starts_the_push_cycle_at_the_next_gait_cycle(lab):
     assert trial.stage == arena_config.STAGE_APPROACH
     first = trial.contact['a'].index(True)
     assert trial.cycle['a'][first] == genes.APPROACH      # the cycle of the contact runs on
-    assert trial.gaits['a'][:first + 1] == (16,) * (first + 1)
+    assert trial.gaits['a'][:first + 1] == [16] * (first + 1)
     assert set(trial.gaits['a'][first + 1:]) == {0}       # then the push cycle: stand still
     assert trial.cycle['a'][first + 1] == genes.PUSH
     assert trial.paths['box'][-1][0] > 125.0

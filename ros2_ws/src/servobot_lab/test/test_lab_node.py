@@ -13,13 +13,14 @@ from rclpy.executors import SingleThreadedExecutor
 from std_srvs.srv import Trigger
 import yaml
 
-from servobot_bridge.lab_node import TRACKER_QOS, yaw_of
+from servobot_lab.lab_node import TRACKER_QOS
 from servobot_msgs.msg import GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
+from servobot_sim.poses import yaw_of
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of pulses
 
-LAB = [sys.executable, '-m', 'servobot_bridge.lab_node']
+LAB = [sys.executable, '-m', 'servobot_lab.lab_node']
 
 
 class Harness:
@@ -158,12 +159,12 @@ def test_a_stamp_bridge_walks_the_lab_robot_through_its_pty(rig):
 
 def test_calibrate_fast_measures_through_the_labs_service(rig):
     harness, tmp = rig
-    from servobot_bridge import calibrate
+    from servobot_lab import calibrate
     # calibrate walks robot b from calibrate.LAB_START: the earlier tests left robot a in its
     # path (where the bridge's real-time walk ended); put it back at its start pose
     assert harness.call(harness.place, place_request(robot_a=(0.10, 0.05, 0.0),
                                                      rest_legs=True)).success
-    proc = subprocess.run([sys.executable, '-m', 'servobot_bridge.calibrate', '--fast',
+    proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', '--fast',
                            '--robot', 'b', '--gaits', '16,31', '--repetitions', '2',
                            '--cycles', '4', '-o', str(tmp / 'fast.yaml')],
                           capture_output=True, text=True, timeout=120, cwd=tmp)
@@ -183,7 +184,7 @@ def test_calibrate_fast_refuses_a_walk_into_the_other_robot(rig):
     assert harness.call(harness.place, place_request(robot_a=(0.85, 0.60, 0.0),
                                                      rest_legs=True)).success
     try:
-        proc = subprocess.run([sys.executable, '-m', 'servobot_bridge.calibrate', '--fast',
+        proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', '--fast',
                                '--robot', 'b', '--gaits', '31,16', '--repetitions', '1',
                                '--cycles', '4', '-o', str(tmp / 'blocked.yaml')],
                               capture_output=True, text=True, timeout=120, cwd=tmp)

@@ -25,9 +25,7 @@ from servobot_msgs.msg import Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
 from servobot_sim import team_trial
 from servobot_sim.units import to_units
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from team_graph import START_POSES, TRACKER_QOS, TeamGraph, goal  # noqa: E402
+from servobot_testing.team_graph import START_POSES, TRACKER_QOS, TeamGraph, goal
 
 pytestmark = pytest.mark.slow   # four processes and real-time gait cycles
 
@@ -43,7 +41,7 @@ def lab(tmp_path_factory):
     folder = tmp_path_factory.mktemp('lab_team')
     log = open(folder / 'launch.log', 'w')
     proc = subprocess.Popen(
-        LAUNCH + ['servobot_bridge', 'lab_team.launch.xml', f'link_a:={folder}/stamp_a',
+        LAUNCH + ['servobot_lab', 'lab_team.launch.xml', f'link_a:={folder}/stamp_a',
                   f'link_b:={folder}/stamp_b'],
         stdout=log, stderr=subprocess.STDOUT, start_new_session=True,
         env=dict(os.environ, PYTHONUNBUFFERED='1'))

@@ -25,9 +25,9 @@ import numpy as np
 import pytest
 
 from servobot_bridge import commands, frames
-from servobot_bridge import lab as lab_core
 from servobot_bridge.emulator import Executed
-from servobot_bridge.lab_node import RobotLink, VirtualLab
+from servobot_lab import lab as lab_core
+from servobot_lab.lab_node import RobotLink, VirtualLab
 from servobot_msgs.msg import GaitCycle
 from servobot_sim import genes
 

@@ -29,6 +29,7 @@ import numpy as np
 import yaml
 
 from servobot_sim import genes
+from servobot_sim.poses import cycle_motion, wrap_angle
 
 from . import lab as lab_module
 
@@ -42,29 +43,6 @@ DECIMALS = 3
 REGENERATE_TOLERANCE = 0.002   # units and degrees: twice the rounding of a written table
 TOOL = 'servobot_bridge calibrate'
 LAB_START = (60.0, 60.0, 0.0)   # units, radians: room for 5 cycles of any gait, clear of the box
-
-
-def wrap_angle(angle):
-    """An angle in radians wrapped to (-pi, pi]."""
-    wrapped = math.atan2(math.sin(angle), math.cos(angle))
-    return math.pi if wrapped == -math.pi else wrapped
-
-
-def cycle_motion(start, end):
-    """(distance, turn_deg, lateral) of one gait cycle from pose `start` to pose `end`.
-
-    As servobot_sim moves a robot (half the turn, the distance, the other half): turn is the
-    heading change; distance the displacement along the cycle's mean heading (its least-squares
-    fit); lateral what that model cannot hold (to the left, units).
-    """
-    x0, y0, h0 = start
-    x1, y1, h1 = end
-    turn = wrap_angle(h1 - h0)
-    mid = h0 + turn / 2
-    dx, dy = x1 - x0, y1 - y0
-    distance = dx * math.cos(mid) + dy * math.sin(mid)
-    lateral = -dx * math.sin(mid) + dy * math.cos(mid)
-    return distance, math.degrees(turn), lateral
 
 
 def steady_cycles(boundaries, drop=1):

@@ -37,17 +37,18 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from rclpy.utilities import remove_ros_args
 from std_srvs.srv import Trigger
 
+from servobot_bridge import frames, protocol
+from servobot_bridge.emulator import StampEmulator
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle
 from servobot_msgs.srv import PlaceLab, RunGaits
 from servobot_sim import team_trial
 from servobot_sim.ros_params import unknown_parameter_error
-from servobot_sim.team_trial import pose_msg, seconds_of, yaw_of  # noqa: F401 (yaw_of: calibrate)
+from servobot_sim.team_trial import pose_msg, seconds_of
 from servobot_sim.units import to_metres, to_units
 
-from . import frames, leg_model, protocol
 from . import lab as lab_core
-from .emulator import StampEmulator
+from . import leg_model
 
 FRAME = 'arena'
 MAX_HOLD_S = lab_core.HOLD_MAX_S   # s: a longer gap between two on_pulse calls is a stall
@@ -365,19 +366,13 @@ class VirtualLab(Node):
                                   from_start_poses=request.from_start_poses,
                                   pulse_s=self.pulse_s, on_cycle=feedback,
                                   should_stop=lambda: goal_handle.is_cancel_requested)
-        record = team_trial.TrialRecord(trial.end_reason, fitness=trial.fitness,
-                                        predicted_fitness=predicted, steps=trial.steps,
-                                        worst_offset_pulses=0)   # lockstep, pulse by pulse
-        for k in range(trial.steps + 1):
-            record.add_row({name: tuple(path[k]) for name, path in trial.paths.items()},
-                           t0 + k * cycle_s)
-        record.gaits = {name: list(gaits) for name, gaits in trial.gaits.items()}
-        record.contacts = {name: list(contact) for name, contact in trial.contact.items()}
+        trial.predicted_fitness = predicted
+        trial.times = [t0 + k * cycle_s for k in range(trial.steps + 1)]
         where = 'from the start poses' if request.from_start_poses else 'from where they stood'
-        record.message = (f'{trial.steps} gait cycles in-process {where}: {trial.end_reason}; '
-                          f'fitness {trial.fitness:.1f}, predicted {predicted:.1f}, '
-                          f'{trial.joint_pushes} joint pushes')
-        return record
+        trial.message = (f'{trial.steps} gait cycles in-process {where}: {trial.end_reason}; '
+                         f'fitness {trial.fitness:.1f}, predicted {predicted:.1f}, '
+                         f'{trial.joint_pushes} joint pushes')
+        return trial
 
     def destroy_node(self):
         for link in getattr(self, 'links', {}).values():

@@ -9,7 +9,7 @@ pytestmark = pytest.mark.slow   # a few seconds of compiled pulses and a calibra
 
 
 def test_lab_bench_prints_its_figures():
-    proc = subprocess.run([sys.executable, '-m', 'servobot_bridge.lab_bench',
+    proc = subprocess.run([sys.executable, '-m', 'servobot_lab.lab_bench',
                            '--skip-serial-calibration', '--some-other-package-option'],
                           capture_output=True, text=True, timeout=300)
     assert proc.returncode == 0, proc.stderr

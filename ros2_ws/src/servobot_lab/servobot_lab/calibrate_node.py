@@ -25,10 +25,11 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from servobot_msgs.msg import ActivationFrame, GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
+from servobot_sim.poses import wrap_angle, yaw_of
 from servobot_sim.units import to_metres, to_units
 
 from . import calibrate
-from .lab_node import TRACKER_QOS, yaw_of
+from .lab_node import TRACKER_QOS
 
 SETTLE_S = 0.5         # rest before each run: every servo has arrived (0.32 s for 90 deg)
 TRACKER_GAP_S = 0.25   # two tracker samples further apart than this cannot place a boundary
@@ -57,7 +58,7 @@ def interpolate(samples, t, gap=TRACKER_GAP_S):
         raise RuntimeError(f'the tracker was silent for {t1 - t0:.2f} s around a gait cycle '
                            f'boundary (t = {t:.3f}); more than {gap} s cannot be bridged')
     f = (t - t0) / (t1 - t0)
-    dh = calibrate.wrap_angle(h1 - h0)
+    dh = wrap_angle(h1 - h0)
     return x0 + f * (x1 - x0), y0 + f * (y1 - y0), h0 + f * dh
 
 

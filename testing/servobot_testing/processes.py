@@ -1,4 +1,5 @@
-"""Fixtures shared by the tests that run the lab and the bridge as processes."""
+"""Processes of a test: the lab and the bridge as their own programs, each logging to its own
+file, all stopped at the end (fixtures `processes` and `module_processes`)."""
 import os
 import signal
 import subprocess
@@ -7,7 +8,7 @@ import time
 
 import pytest
 
-LAB = [sys.executable, '-m', 'servobot_bridge.lab_node']
+LAB = [sys.executable, '-m', 'servobot_lab.lab_node']
 BRIDGE = [sys.executable, '-m', 'servobot_bridge.bridge_node']
 
 

@@ -21,9 +21,8 @@ import numba
 import numpy as np
 import yaml
 
+from servobot_bridge import frames
 from servobot_sim import yaml_files
-
-from . import frames
 
 GRAVITY = 9.81
 CONFIG_FILE = 'servobot_robot.yaml'
@@ -149,7 +148,7 @@ def load_model_config(path=None) -> ModelConfig:
     """Load and validate config/servobot_robot.yaml (or `path`); ValueError names the key."""
     if path is None:
         from servobot_sim.resources import config_file
-        path = config_file('servobot_bridge', CONFIG_FILE)
+        path = config_file('servobot_lab', CONFIG_FILE)
     path = pathlib.Path(path)
     try:
         data = yaml_files.load(yaml_files.read_bytes(path))

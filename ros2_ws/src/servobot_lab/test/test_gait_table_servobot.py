@@ -15,7 +15,7 @@ import pathlib
 import pytest
 import yaml
 
-from servobot_bridge import calibrate, leg_model
+from servobot_lab import calibrate, leg_model
 from servobot_sim import gait_tables, genes
 
 TABLE = (pathlib.Path(__file__).resolve().parents[2] / 'servobot_sim' / 'config'

@@ -18,13 +18,13 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Bool
 
-from servobot_bridge import calibrate
+from servobot_lab import calibrate
 from servobot_msgs.msg import Chromosome, GaitCycle, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, StartRun
 
 pytestmark = pytest.mark.slow   # processes and tens of seconds of real-time pulses
 
-CALIBRATE = [sys.executable, '-m', 'servobot_bridge.calibrate']
+CALIBRATE = [sys.executable, '-m', 'servobot_lab.calibrate']
 GAITS = (0, 1, 16, 31)
 # The serial path differs from the in-process one only by the pulses' real timing (the emulated
 # Stamp's loop, missed windows that hold a frame longer) and so by which foot-slip draw lands on

@@ -1,9 +1,10 @@
 """The virtual lab: the paper's colony space with its box and one or two leg-model ServoBots.
 
-The arena follows servobot_sim's rules: 250 x 250 units, no walls, a centre that leaves
-[0, 250]^2 ends the trial, the 18 x 18 box at (125, 125), robots that are points for the box and
-6-unit circles for each other. Contact is servobot_sim.model.resolve_contact itself, called once
-per pulse on the pulse's displacement (a pulse is one activation the robot's Stamp pulsed, held
+The lab's world is its own, pinned in config/lab_arena.yaml (LabConfig): 250 x 250 units, no
+walls, a centre that leaves [0, 250]^2 ends the trial, the 18 x 18 box at (125, 125), robots
+that are points for the box and 6-unit circles for each other. Contact is the kernel's
+resolve_step on the lab's own rules (resolve_contact below), called once per pulse on the
+pulse's displacement (a pulse is one activation the robot's Stamp pulsed, held
 through a missed window or not). Endurance counts gait cycles (in-process the trial's 29
 frames; on the serial path the bridge's run schedule, `set_schedule`; else 29 executed frames of
 that robot): through a cycle a lone pusher's pulses push with 2^-E of their force, so the cycle's
@@ -23,15 +24,20 @@ Three ways to drive it:
   in lockstep with the Stamp's pulse period (`fast_pulse_s`), faster than real time.
 """
 import dataclasses
+import functools
 import math
+import pathlib
 import threading
 
 import numpy as np
+import yaml
 
-from servobot_sim import arena_config, genes, kernel_helpers
+from servobot_bridge import commands, frames, protocol
+from servobot_sim import arena_config, genes, kernel_helpers, team_trial, yaml_files
+from servobot_sim.resources import config_file
 from servobot_sim.team_trial import END_LEFT_ARENA, END_MAX_STEPS
 
-from . import commands, frames, leg_model, protocol
+from . import leg_model
 
 ROBOTS = ('a', 'b')
 PAIR_WINDOW = 0.5  # pulse periods: two robots' holds that end this close are one lockstep pulse
@@ -67,13 +73,64 @@ def resolve_contact(xa, ya, dxa, dya, scale_a, present_a, xb, yb, dxb, dyb, scal
     return r[0], r[1], r[2], r[3], r[6], r[7], r[8], r[9], r[12], r[13]
 
 
+CONFIG_FILE = 'lab_arena.yaml'
+_ARENA_KEYS = ('arena_size', 'box_size', 'box_start', 'robot_diameter', 'start_a', 'start_b',
+               'max_steps', 'oblique_threshold', 'face_friction', 'pusher_pace', 'box_load')
+
+
+def load_lab_config(path=None):
+    """The lab's world from config/lab_arena.yaml (or `path`): its arena, contact rules and
+    bumper reach, every key required; ValueError naming the key."""
+    if path is None:
+        path = config_file('servobot_lab', CONFIG_FILE)
+    path = pathlib.Path(path)
+    try:
+        data = yaml_files.load(yaml_files.read_bytes(path))
+    except yaml.YAMLError as exc:
+        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
+    except OSError as exc:
+        raise ValueError(f'{path}: cannot read: {exc.strerror}') from None
+    if not isinstance(data, dict) or set(data) != {'arena', 'bumper_reach'}:
+        raise ValueError(f'{path.name}: must hold exactly arena and bumper_reach')
+    arena = data['arena']
+    if not isinstance(arena, dict) or set(arena) != set(_ARENA_KEYS):
+        missing = sorted(set(_ARENA_KEYS) - set(arena or ())) if isinstance(arena, dict) else []
+        extra = sorted(set(arena) - set(_ARENA_KEYS)) if isinstance(arena, dict) else []
+        raise ValueError(f'{path.name}: arena must hold exactly {", ".join(_ARENA_KEYS)}'
+                         + (f' (missing {", ".join(missing)})' if missing else '')
+                         + (f' (unknown {", ".join(map(str, extra))})' if extra else ''))
+    values = dict(arena, contact_turn=0.0, execution_noise=0.0)
+    for name in ('start_a', 'start_b'):
+        pose = arena_config.check_sequence(values[name], f'arena.{name}', ('x', 'y', 'heading'))
+        values[name] = (pose[0], pose[1], math.radians(pose[2]))
+    try:
+        config = arena_config.ArenaConfig.from_dict(values, 'arena')
+        return LabConfig(arena=config, bumper_reach=data['bumper_reach'])
+    except ValueError as exc:
+        raise ValueError(f'{path.name}: {exc}') from None
+
+
+@functools.lru_cache(maxsize=1)
+def _shipped():
+    return load_lab_config()
+
+
+def _shipped_arena():
+    return _shipped().arena
+
+
+def _shipped_reach():
+    return _shipped().bumper_reach
+
+
 @dataclasses.dataclass(frozen=True)
 class LabConfig:
-    """The arena (servobot_sim's ArenaConfig: size, box, robot diameter, start poses, trial
-    length) and the lab's own bumper reach (units: a lever switch closes a few mm early)."""
+    """The lab's world: its arena (an ArenaConfig: size, box, robot diameter, start poses,
+    trial length, contact rules) and its bumper reach (units: a lever switch closes a few mm
+    early). By default config/lab_arena.yaml's, never the simulator's default arena."""
 
-    arena: arena_config.ArenaConfig = dataclasses.field(default_factory=arena_config.ArenaConfig)
-    bumper_reach: float = 0.5
+    arena: arena_config.ArenaConfig = dataclasses.field(default_factory=_shipped_arena)
+    bumper_reach: float = dataclasses.field(default_factory=_shipped_reach)
 
     def __post_init__(self):
         if not isinstance(self.arena, arena_config.ArenaConfig):
@@ -616,23 +673,6 @@ def run_gaits(lab, robot, gaits, rest_legs=False, pulse_s=None):
                        robot_contact=tuple(robot_contact))
 
 
-@dataclasses.dataclass(frozen=True)
-class TeamTrial:
-    """A team trial in the lab; paths have one row per gait cycle, row 0 = the start."""
-
-    fitness: float
-    stage: int
-    steps: int
-    end_reason: str        # END_MAX_STEPS or END_LEFT_ARENA
-    paths: dict            # 'a', 'b': (steps + 1, 3) x, y, heading; 'box': (steps + 1, 2)
-    gaits: dict            # 'a', 'b': gait of each cycle
-    contact: dict          # 'a', 'b': touched the box (bumper) during cycle k
-    endurance: dict        # 'a', 'b': E after cycle k
-    cycle: dict            # 'a', 'b': controller cycle (0 approach, 1 push) after cycle k
-    joint_pushes: int      # pulses in which both robots pushed
-    pulse_s: float
-
-
 def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=True,
              pulse_s=None, on_cycle=None, should_stop=None, bumper_debounce=2):
     """One trial of a team (or of one robot alone) in the lab, in-process.
@@ -647,7 +687,8 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
     (legs at rest, box at its start); else start from the lab as it stands.
     on_cycle(step, lab, contact): called after every gait cycle (contact: {name: its
     debounced bumper closed during the cycle}); should_stop(): polled at every cycle,
-    True ends the trial early ('cancelled'). Fitness: servobot_sim.model.trial_fitness.
+    True ends the trial early ('cancelled'). Fitness: the kernel's trial_fitness. Returns a
+    servobot_sim.team_trial.TeamTrial (rows without times: the caller's clock stamps them).
     """
     given = {'a': genes_a, 'b': genes_b}
     names = [n for n in ROBOTS if given[n] is not None]
@@ -724,13 +765,14 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
                                                cfg.box_start[1])
         if solo is not lab:
             lab.adopt(solo)
-        return TeamTrial(fitness=fitness, stage=stage, steps=steps, end_reason=end,
-                         paths={k: np.array(v) for k, v in record.items()},
-                         gaits={n: tuple(v) for n, v in gaits.items()},
-                         contact={n: tuple(v) for n, v in contact.items()},
-                         endurance={n: tuple(v) for n, v in endurance.items()},
-                         cycle={n: tuple(v) for n, v in cycle.items()},
-                         joint_pushes=solo.joint_pushes, pulse_s=pulse_s)
+        rows = [{k: tuple(float(x) for x in v[i]) for k, v in record.items()}
+                for i in range(steps + 1)]
+        return team_trial.TeamTrial(end_reason=end, fitness=float(fitness), steps=steps,
+                                    worst_offset_pulses=0,   # lockstep, pulse by pulse
+                                    rows=rows, gaits=gaits, contact=contact,
+                                    endurance=endurance, cycle=cycle,
+                                    joint_pushes=solo.joint_pushes, stage=stage,
+                                    pulse_s=pulse_s)
 
 
 def _solo_lab(lab, name):
