@@ -1,0 +1,243 @@
+"""The ROS layer every node shares: names and QoS profiles that several nodes must agree on,
+parameter ranges, the node main (start-up, spin, Ctrl-C, shutdown, exit codes) and the RunTeam
+action server that the sim, the lab and deploy all run. No node imports another node; each
+imports this. The rules behind a trial live in team_trial.py, not here.
+"""
+import signal
+import sys
+import threading
+import time
+
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange
+import rclpy
+from rclpy.action import ActionServer, CancelResponse
+from rclpy.callback_groups import ReentrantCallbackGroup
+from rclpy.exceptions import (
+    InvalidParameterTypeException,
+    InvalidParameterValueException,
+    ParameterException,
+)
+from rclpy.executors import (
+    ExternalShutdownException,
+    MultiThreadedExecutor,
+    SingleThreadedExecutor,
+)
+from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
+from rclpy.utilities import remove_ros_args
+
+from servobot_msgs.action import RunTeam
+from servobot_sim import team_trial
+
+try:   # rclpy's name check raises this; older rclpy has no such class
+    from rclpy.exceptions import NameValidationException
+except ImportError:   # pragma: no cover - Jazzy and Kilted both have it
+    NameValidationException = ValueError
+
+# ---------------------------------------------------------------------------- names
+FRAME = team_trial.FRAME                 # every pose and marker: the arena's frame, metres
+ESTOP_TOPIC = '/estop'                   # std_msgs/Bool: true engages every bridge's e-stop
+DIAGNOSTICS_TOPIC = '/diagnostics'
+RUN_TEAM_ACTIONS = {'sim': 'sim/run_team', 'lab': 'lab/run_team', 'robots': 'run_team'}
+GENERATION_STATS_TOPIC = 'generation_stats'
+BEST_TEAM_TOPIC = 'best_team'
+
+
+def bridge_name(robot, name):
+    """A name in robot `robot`'s bridge namespace, e.g. bridge_name('a', 'gait_cycle')."""
+    return f'robot_{robot}/{name}'
+
+
+# a bridge's own names (relative: a bridge runs in its robot's namespace)
+BRIDGE_GAIT_COMMAND = 'gait_command'
+BRIDGE_GAIT_CYCLE = 'gait_cycle'
+BRIDGE_BUMPER = 'bumper'
+BRIDGE_START = 'start'
+BRIDGE_STOP = 'stop'
+# the lab's names
+LAB_POSE_TOPICS = {'a': 'lab/robot_a/pose', 'b': 'lab/robot_b/pose', 'box': 'lab/box/pose'}
+LAB_RESET = 'lab/reset'
+LAB_PLACE = 'lab/place'
+LAB_RUN_GAITS = 'lab/run_gaits'
+# where deploy (and calibrate on hardware) read a camera tracker, remapped to the lab's
+TRACKER_POSE_TOPICS = {'a': 'tracker/robot_a/pose', 'b': 'tracker/robot_b/pose',
+                       'box': 'tracker/box/pose'}
+
+# ---------------------------------------------------------------------------- QoS
+# A last value (the best team, a chromosome, a run's config): every late joiner gets it.
+LATCHED = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
+                     reliability=ReliabilityPolicy.RELIABLE,
+                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
+# Commands (gait commands, e-stop): none may be lost, none replayed to a late joiner.
+COMMANDS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
+                      reliability=ReliabilityPolicy.RELIABLE,
+                      durability=DurabilityPolicy.VOLATILE)
+# Cameras publish best-effort and volatile: a late or slow subscriber gets the next frame.
+TRACKER = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
+                     reliability=ReliabilityPolicy.BEST_EFFORT,
+                     durability=DurabilityPolicy.VOLATILE)
+# A bridge's per-cycle reports and frames: a burst of a few seconds, none lost.
+STREAM = QoSProfile(depth=100, history=HistoryPolicy.KEEP_LAST,
+                    reliability=ReliabilityPolicy.RELIABLE,
+                    durability=DurabilityPolicy.VOLATILE)
+# RunTeam feedback comes once per gait cycle, as fast as a faster-than-real-time server runs:
+# room for a whole paper trial's burst.
+RUN_TEAM_FEEDBACK = QoSProfile(depth=team_trial.MAX_STEPS_PAPER + 1,
+                               history=HistoryPolicy.KEEP_LAST,
+                               reliability=ReliabilityPolicy.RELIABLE,
+                               durability=DurabilityPolicy.VOLATILE)
+
+
+# ---------------------------------------------------------------------------- parameters
+def float_range(low, high):
+    """A ParameterDescriptor's floating_point_range of low..high (any step)."""
+    return [FloatingPointRange(from_value=float(low), to_value=float(high), step=0.0)]
+
+
+def integer_range(low, high):
+    """A ParameterDescriptor's integer_range of low..high (step 1)."""
+    return [IntegerRange(from_value=int(low), to_value=int(high), step=1)]
+
+
+# ---------------------------------------------------------------------------- the node main
+# What a node's constructor raises for a bad parameter or argument: one line, exit 2.
+START_ERRORS = (ValueError, ParameterException, InvalidParameterValueException,
+                InvalidParameterTypeException, NameValidationException)
+EXIT_OK, EXIT_USAGE = 0, 2
+
+
+def ros_argv(args=None):
+    """(the full argv for rclpy.init, the argv without ROS arguments, program name dropped)."""
+    argv = list(sys.argv if args is None else args)
+    return argv, remove_ros_args(args=argv)[1:]
+
+
+def run_node(prog, make_node, argv, threads=1, own_signals=False, cleanup=None):
+    """Run one node to its end: the shared main of every node here. Returns the exit status.
+
+    make_node(): builds the node after rclpy.init; a START_ERRORS exception is printed as one
+    line `prog: message` and returns 2, a Ctrl-C before the node is up returns 0 quietly.
+    threads: 1 spins a SingleThreadedExecutor, more a MultiThreadedExecutor (a node whose
+    callbacks block, such as an action server with feedback and cancels flowing meanwhile).
+    own_signals: Ctrl-C and SIGTERM only set a flag, and the node's shut_down(executor) runs
+    while the executor still spins its services (deploy stands the robots that way); otherwise
+    rclpy's handler ends the spin. node.exit_code, if set, is the status. cleanup(node): after
+    the node is destroyed (an emulator to stop). Works on Jazzy and Kilted alike (no `with
+    rclpy.init()`).
+    """
+    options = {'signal_handler_options': SignalHandlerOptions.NO} if own_signals else {}
+    rclpy.init(args=argv, **options)
+    try:
+        node = make_node()
+    except START_ERRORS as exc:
+        print(f'{prog}: {" ".join(str(exc).split())}', file=sys.stderr)
+        rclpy.try_shutdown()
+        return EXIT_USAGE
+    except KeyboardInterrupt:   # Ctrl-C before the node was up: as quiet as one after
+        rclpy.try_shutdown()
+        return EXIT_OK
+    executor = SingleThreadedExecutor() if threads == 1 else MultiThreadedExecutor(threads)
+    executor.add_node(node)
+    try:
+        if own_signals:
+            stop = threading.Event()
+            for signum in (signal.SIGINT, signal.SIGTERM):
+                signal.signal(signum, lambda *_: stop.set())
+            while not stop.is_set() and rclpy.ok():
+                executor.spin_once(timeout_sec=0.1)
+            shut_down = getattr(node, 'shut_down', None)
+            if shut_down is not None:
+                shut_down(executor)
+        else:
+            executor.spin()
+    except (KeyboardInterrupt, ExternalShutdownException):
+        pass
+    except Exception:   # noqa: BLE001 - a Ctrl-C landing while a thread builds its wait set
+        if rclpy.ok():
+            raise
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        if cleanup is not None:
+            cleanup(node)
+        rclpy.try_shutdown()
+    return int(getattr(node, 'exit_code', EXIT_OK) or EXIT_OK)
+
+
+def quiet_after_shutdown(callback):
+    """A timer callback that Ctrl-C may catch mid-publish: once rclpy's signal handler has
+    shut the context down, its error would only print as "exception never retrieved"."""
+    def run():
+        try:
+            callback()
+        except Exception:   # noqa: BLE001 - re-raised unless the context is gone
+            if rclpy.ok():
+                raise
+    return run
+
+
+# ---------------------------------------------------------------------------- RunTeam
+class RunTeamServer:
+    """The RunTeam action server of the sim, the lab and deploy: one trial at a time (a goal
+    while one runs is refused at once), a fault inside a trial ends that trial with an
+    internal-error record and never the node, a faster-than-real-time server holds its result
+    FEEDBACK_GRACE after its last feedback (rclpy's client drops feedback that comes after the
+    result), and the goal ends as its record says (team_trial.finish_goal).
+
+    run_trial(goal_handle) -> team_trial.TeamTrial: the server's own trial (it validates the
+    goal, publishes feedback, polls goal_handle.is_cancel_requested). on_error(exc) -> TeamTrial:
+    the record of a trial that raised (default: refused, 'internal error: ...'); deploy stands
+    its robots there. on_finish(record): after every goal, refused ones included.
+    """
+
+    def __init__(self, node, name, run_trial, busy_message, faster_than_real_time=True,
+                 on_error=None, on_finish=None):
+        self._result = RunTeam.Result
+        self.node = node
+        self.name = name
+        self._run_trial = run_trial
+        self._busy_message = busy_message
+        self._grace = faster_than_real_time
+        self._on_error = on_error
+        self._on_finish = on_finish
+        self._lock = threading.Lock()
+        # its own group and a multi-threaded executor: feedback and cancels flow while it runs
+        self.server = ActionServer(
+            node, RunTeam, name, execute_callback=self._execute,
+            cancel_callback=lambda _goal: CancelResponse.ACCEPT,
+            callback_group=ReentrantCallbackGroup(), feedback_pub_qos_profile=RUN_TEAM_FEEDBACK)
+
+    @property
+    def busy(self):
+        """True while a trial runs (the node's other callbacks refuse what would disturb it)."""
+        return self._lock.locked()
+
+    def _execute(self, goal_handle):
+        log = self.node.get_logger()
+        if not self._lock.acquire(blocking=False):
+            record = team_trial.refused(self._busy_message)
+            log.warning(f'{self.name} refused: {record.message}')
+            return self._finish(goal_handle, record)
+        try:
+            record = self._run_trial(goal_handle)
+        except Exception as exc:   # a bad goal or a fault must never take the node down
+            log.error(f'{self.name}: internal error {type(exc).__name__}: {exc}')
+            record = (self._on_error(exc) if self._on_error is not None else
+                      team_trial.refused(f'internal error: {type(exc).__name__}: {exc}'))
+        finally:
+            self._lock.release()
+        if self._grace and record.steps:
+            time.sleep(team_trial.FEEDBACK_GRACE)   # let the last feedback reach the client
+        if record.success:   # one call site per severity: rclpy requires it
+            log.info(f'{self.name}: {record.message}')
+        else:
+            log.warning(f'{self.name}: {record.end_reason}: {record.message}')
+        return self._finish(goal_handle, record)
+
+    def _finish(self, goal_handle, record):
+        if self._on_finish is not None:
+            self._on_finish(record)
+        return team_trial.finish_goal(goal_handle, record, self._result)
+
+    def destroy(self):
+        self.server.destroy()
