@@ -7,6 +7,7 @@ import signal
 import sys
 import threading
 import time
+import traceback
 
 from rcl_interfaces.msg import FloatingPointRange, IntegerRange
 import rclpy
@@ -94,9 +95,9 @@ def float_range(low, high):
     return [FloatingPointRange(from_value=float(low), to_value=float(high), step=0.0)]
 
 
-def integer_range(low, high):
-    """A ParameterDescriptor's integer_range of low..high (step 1)."""
-    return [IntegerRange(from_value=int(low), to_value=int(high), step=1)]
+def integer_range(low, high, step=1):
+    """A ParameterDescriptor's integer_range of low..high (step 1 unless given)."""
+    return [IntegerRange(from_value=int(low), to_value=int(high), step=int(step))]
 
 
 # ---------------------------------------------------------------------------- the node main
@@ -221,7 +222,8 @@ class RunTeamServer:
         try:
             record = self._run_trial(goal_handle)
         except Exception as exc:   # a bad goal or a fault must never take the node down
-            log.error(f'{self.name}: internal error {type(exc).__name__}: {exc}')
+            log.error(f'{self.name}: internal error {type(exc).__name__}: {exc}\n'
+                      f'{traceback.format_exc()}')
             record = (self._on_error(exc) if self._on_error is not None else
                       team_trial.refused(f'internal error: {type(exc).__name__}: {exc}'))
         finally:

@@ -26,9 +26,10 @@ import yaml
 
 from servobot_msgs.msg import ArenaState, GaitCommand, Gene, Team
 from servobot_msgs.srv import RunTrial
-from servobot_sim import arena_config, gait_tables, model, sim_node, team_io
+from servobot_sim import arena_config, gait_tables, model, sim_clock, sim_node, team_io
 from servobot_sim import genes as genes_mod
 from servobot_sim.resources import config_file
+from servobot_sim.sim_settings import DEFAULTS, build_settings
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 SIM = ROOT / 'ros2_ws' / 'install' / 'servobot_sim' / 'lib' / 'servobot_sim' / 'sim'
@@ -259,14 +260,14 @@ def test_help_needs_no_ros_graph():
 
 def test_config_file_holds_the_declared_defaults():
     data = yaml.safe_load((ROOT / 'ros2_ws/src/servobot_sim/config/sim.yaml').read_text())
-    assert data == {sim_node.NODE_NAME: {'ros__parameters': sim_node.DEFAULTS}}
+    assert data == {sim_node.NODE_NAME: {'ros__parameters': DEFAULTS}}
 
 
 def test_defaults_are_the_paper_arena():
-    settings = sim_node.build_settings(sim_node.DEFAULTS)
+    settings = build_settings(DEFAULTS)
     assert settings.config == arena_config.ArenaConfig()
     assert settings.table == gait_tables.load_gait_table()
-    assert sim_node.CYCLE_SECONDS == pytest.approx(0.725)
+    assert sim_clock.CYCLE_SECONDS == pytest.approx(0.725)
 
 
 @pytest.fixture
@@ -293,14 +294,14 @@ def table_30_rows(tmp_path):
 ])
 def test_build_settings_names_the_bad_parameter(value, words):
     with pytest.raises(ValueError) as info:
-        sim_node.build_settings({**sim_node.DEFAULTS, **value})
+        build_settings({**DEFAULTS, **value})
     for word in words:
         assert word in str(info.value)
 
 
 def test_thirty_row_gait_table_is_refused(table_30_rows):
     with pytest.raises(ValueError, match=r'gait_table.*31'):
-        sim_node.build_settings({**sim_node.DEFAULTS, 'gait_table': str(table_30_rows)})
+        build_settings({**DEFAULTS, 'gait_table': str(table_30_rows)})
 
 
 @pytest.mark.parametrize('args,word', [
