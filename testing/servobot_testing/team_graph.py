@@ -10,17 +10,16 @@ from geometry_msgs.msg import PoseStamped
 import rclpy
 from rclpy.action import ActionClient
 from rclpy.executors import SingleThreadedExecutor
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.qos import QoSProfile
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
+from servobot_bridge.deploy_trial import STATUS_NAME
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import Chromosome, Gene, Team
-from servobot_sim import team_trial
+from servobot_sim import ros_layer, team_trial
 
-TRACKER_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
-                         reliability=ReliabilityPolicy.BEST_EFFORT,
-                         durability=DurabilityPolicy.VOLATILE)
+TRACKER_QOS = ros_layer.TRACKER   # a camera tracker's: best effort, volatile
 START_POSES = {'a': (0.10, 0.05, 0.0), 'b': (0.05, 0.10, math.pi / 2), 'box': (1.25, 1.25, 0.0)}
 
 
@@ -47,12 +46,12 @@ class TeamGraph:
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node(name, namespace=namespace, context=self.context)
-        self.action = ActionClient(self.node, RunTeam, 'run_team',
+        self.action = ActionClient(self.node, RunTeam, ros_layer.RUN_TEAM_ACTIONS['robots'],
                                    feedback_sub_qos_profile=QoSProfile(depth=1000))
-        self.lab_action = ActionClient(self.node, RunTeam, 'lab/run_team',
+        self.lab_action = ActionClient(self.node, RunTeam, ros_layer.RUN_TEAM_ACTIONS['lab'],
                                        feedback_sub_qos_profile=QoSProfile(depth=1000))
         self.stop_client = self.node.create_client(Trigger, 'stop')
-        self.estop = self.node.create_publisher(Bool, '/estop', 10)
+        self.estop = self.node.create_publisher(Bool, ros_layer.ESTOP_TOPIC, 10)
         self.lock = threading.Lock()
         self.poses = dict(START_POSES)   # metres, radians; what the tracker reports
         self.muted = set()
@@ -60,7 +59,8 @@ class TeamGraph:
         # (monotonic time, {key: value}) of the diagnostics of deploy in this namespace
         self.deploy_name = f'{(namespace or "").rstrip("/")}/deploy'
         self.deploy_status = []
-        self.node.create_subscription(DiagnosticArray, '/diagnostics', self._on_diagnostics, 50)
+        self.node.create_subscription(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC,
+                                      self._on_diagnostics, 50)
         if tracker:
             self.pubs = {e: self.node.create_publisher(PoseStamped, f'{tracker}/{n}/pose',
                                                        TRACKER_QOS)
@@ -82,7 +82,7 @@ class TeamGraph:
 
     def _on_diagnostics(self, msg):
         for status in msg.status:
-            if status.name == 'deploy: team trials' and status.hardware_id == self.deploy_name:
+            if status.name == STATUS_NAME and status.hardware_id == self.deploy_name:
                 with self.lock:
                     self.deploy_status.append(
                         (time.monotonic(), {kv.key: kv.value for kv in status.values}))

@@ -1,89 +1,41 @@
 """stamp_bridge: run gait commands and CGA chromosomes on a ServoBot through its BASIC Stamp II.
 
 A thin rclpy layer: commands go to commands.Commander, frames come from frames.GaitTable, and
-link.StampLink does the serial I/O and the pulse clock in its own thread. A Team or Chromosome
-on the topics only arms the bridge; the `start` service (or --run, or deploy) runs it. `stop`
-and the /estop topic stand the robot at once. The bumper switch the firmware reports is
-published on `bumper` and switches the CGA controller to its push cycle.
+link.StampLink does the serial I/O and the pulse clock in its own thread; bridge_options checks
+the options and parameters, bridge_diagnostics builds the status. A Team or Chromosome on the
+topics only arms the bridge; the `start` service (or --run, or deploy) runs it. `stop` and the
+/estop topic stand the robot at once. The bumper switch the firmware reports is published on
+`bumper` and switches the CGA controller to its push cycle.
 
     ros2 run servobot_bridge stamp_bridge --port /dev/serial/by-id/usb-FTDI_...-port0 --robot a
     ./run servobot_bridge stamp_bridge --dry-run --gait 16 --repetitions 3
 """
-import argparse
 import sys
 import time
 
 from builtin_interfaces.msg import Time
-from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
-from rcl_interfaces.msg import (
-    FloatingPointRange,
-    IntegerRange,
-    ParameterDescriptor,
-    SetParametersResult,
-)
-import rclpy
+from diagnostic_msgs.msg import DiagnosticArray
+from rcl_interfaces.msg import ParameterDescriptor, SetParametersResult
 from rclpy.duration import Duration
-from rclpy.exceptions import ParameterException
-from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.utilities import remove_ros_args
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, GaitCycle, Team
 from servobot_msgs.srv import StartRun
-from servobot_sim import gait_command, genes
+from servobot_sim import gait_command, ros_layer, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 
-from . import protocol
-from .commands import (
-    ALIGN_TOLERANCE_PULSES,
-    COMMAND_TIMEOUT_MAX,
-    COMMAND_TIMEOUT_MIN,
-    DEBOUNCE_MAX,
-    MAX_STEPS_DEFAULT,
-    MAX_STEPS_LIMIT,
-    Commander,
-    check_command_timeout,
-    check_debounce,
-    check_max_steps,
-)
-from .frames import PULSES_PER_CYCLE, load_gait_table
-from .link import StampLink, diagnostic_level
+from . import bridge_diagnostics, bridge_options, protocol
+from .bridge_options import DEFAULTS, READ_ONLY
+from .commands import ALIGN_TOLERANCE_PULSES, GAIT_OUTCOMES, Commander, RunStarts
+from .emulator import StampEmulator
+from .frames import load_gait_table
+from .link import StampLink
 from .servo_config import load_servo_config
 
-ROBOTS = {'a': Chromosome.ROBOT_A, 'b': Chromosome.ROBOT_B}
-DEFAULTS = {'port': '/dev/ttyUSB0', 'baud': protocol.DEFAULT_BAUD,
-            'stop_bits': protocol.DEFAULT_STOP_BITS, 'robot': 'a', 'command_timeout': 2.0,
-            'max_steps': MAX_STEPS_DEFAULT, 'bumper_debounce': 2, 'servo_config': '',
-            'run': False, 'reconnect_backoff_max': 0.5, 'realtime_priority': 10}
-READ_ONLY = ('port', 'baud', 'stop_bits', 'robot', 'bumper_debounce', 'servo_config', 'run',
-             'reconnect_backoff_max', 'realtime_priority')
-ERROR_RECENT = 5.0   # s: a serial error this recent makes the diagnostics WARN
-ESTOP_TOPIC = '/estop'
-LEVELS = {'ok': DiagnosticStatus.OK, 'warn': DiagnosticStatus.WARN,
-          'error': DiagnosticStatus.ERROR}
-
-
-def check_robot(robot, field='robot') -> str:
-    if robot not in ROBOTS:
-        raise ValueError(f'{field} = {robot!r} is an unknown robot (allowed: a, b)')
-    return robot
-
-
-def check_backoff(value, field='reconnect_backoff_max') -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)) \
-            or not 0.05 <= float(value) <= 2.0:
-        raise ValueError(f'{field} = {value!r} is out of range 0.05..2 s')
-    return float(value)
-
-
-def check_priority(value, field='realtime_priority') -> int:
-    if isinstance(value, bool) or not isinstance(value, int) or not 0 <= value <= 99:
-        raise ValueError(f'{field} = {value!r} is out of range 0..99')
-    return value
+ESTOP_TOPIC = ros_layer.ESTOP_TOPIC
 
 
 class StampBridge(Node):
@@ -92,126 +44,77 @@ class StampBridge(Node):
         overrides = [Parameter(name, value=getattr(options, name)) for name in DEFAULTS
                      if getattr(options, name, None) is not None]
         super().__init__('stamp_bridge', parameter_overrides=overrides)
-        d = ParameterDescriptor
-        self.declare_parameter('port', DEFAULTS['port'], d(
-            description='Serial device of the Stamp (e.g. /dev/serial/by-id/...)',
-            read_only=True))
-        self.declare_parameter('baud', DEFAULTS['baud'], d(
-            description='Line rate, 4800 or 9600 (4800 keeps a 25.7 ms pulse, see README)',
-            integer_range=[IntegerRange(from_value=4800, to_value=9600, step=4800)],
-            read_only=True))
-        self.declare_parameter('stop_bits', DEFAULTS['stop_bits'], d(
-            description='Stop bits the PC sends, 1 or 2 (2: Parallax advice for a PC sender)',
-            integer_range=[IntegerRange(from_value=1, to_value=2, step=1)], read_only=True))
-        self.declare_parameter('robot', DEFAULTS['robot'], d(
-            description="Which robot this bridge drives: 'a' or 'b' (Chromosome.ROBOT_A/B)",
-            read_only=True))
-        self.declare_parameter('command_timeout', DEFAULTS['command_timeout'], d(
-            description='Seconds a streamed chromosome keeps running without a chromosome '
-                        'message (its lease); then stand still. Trials have no lease',
-            floating_point_range=[FloatingPointRange(from_value=COMMAND_TIMEOUT_MIN,
-                                                     to_value=COMMAND_TIMEOUT_MAX)]))
-        self.declare_parameter('max_steps', DEFAULTS['max_steps'], d(
-            description='Gait cycles of a trial (a started Team) unless StartRun gives its own',
-            integer_range=[IntegerRange(from_value=1, to_value=MAX_STEPS_LIMIT, step=1)]))
-        self.declare_parameter('bumper_debounce', DEFAULTS['bumper_debounce'], d(
-            description='Statuses in a row the bumper must read closed to count as a contact',
-            integer_range=[IntegerRange(from_value=1, to_value=DEBOUNCE_MAX, step=1)],
-            read_only=True))
-        self.declare_parameter('servo_config', DEFAULTS['servo_config'], d(
-            description="Servo config YAML of this robot (as its firmware was written with); "
-                        "'' = the shipped servos_robot_<robot>.yaml", read_only=True))
-        self.declare_parameter('run', DEFAULTS['run'], d(
-            description='Start every controller armed from the topics at once (--run)',
-            read_only=True))
-        self.declare_parameter('reconnect_backoff_max', DEFAULTS['reconnect_backoff_max'], d(
-            description='Longest wait between reopen attempts after a serial fault, s',
-            floating_point_range=[FloatingPointRange(from_value=0.05, to_value=2.0)],
-            read_only=True))
-        self.declare_parameter('realtime_priority', DEFAULTS['realtime_priority'], d(
-            description='SCHED_FIFO priority of the serial thread, if the OS allows it '
-                        '(0 = normal scheduling)',
-            integer_range=[IntegerRange(from_value=0, to_value=99, step=1)], read_only=True))
+        for name, (text, bounds) in bridge_options.PARAMETERS.items():
+            ranges = {}
+            if bounds and bounds[0] == 'integer':
+                ranges['integer_range'] = ros_layer.integer_range(*bounds[1:])
+            elif bounds:
+                ranges['floating_point_range'] = ros_layer.float_range(*bounds[1:])
+            self.declare_parameter(name, DEFAULTS[name], ParameterDescriptor(
+                description=text, read_only=name in READ_ONLY, **ranges))
         unknown = unknown_parameter_error(self, DEFAULTS)
         if unknown:
             raise ValueError(unknown)
-        param = self.get_parameter
-        self.port = param('port').value
-        if not isinstance(self.port, str) or not self.port:
-            raise ValueError(f'port = {self.port!r} must be a device path')
-        self.baud = protocol.check_baud(param('baud').value)
-        self.stop_bits = protocol.check_stop_bits(param('stop_bits').value)
-        self.robot = check_robot(param('robot').value)
-        self.robot_id = ROBOTS[self.robot]
-        timeout = check_command_timeout(param('command_timeout').value)
-        max_steps = check_max_steps(param('max_steps').value)
-        debounce = check_debounce(param('bumper_debounce').value)
-        self.servo = load_servo_config(param('servo_config').value or None, self.robot)
-        self.auto_run = bool(param('run').value)
-        backoff = check_backoff(param('reconnect_backoff_max').value)
-        priority = check_priority(param('realtime_priority').value)
+        self.settings = s = bridge_options.bridge_settings(
+            {name: self.get_parameter(name).value for name in DEFAULTS})
+        self.robot, self.robot_id = s.robot, s.robot_id
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
-        self.period = protocol.pulse_period(self.baud, self.stop_bits,
-                                            self.servo.forward_pulse_us)
+        self.period = s.period
         self.gaits = load_gait_table()
-        self.commander = Commander(self.gaits, timeout, self.period, max_steps, debounce)
+        self.commander = Commander(self.gaits, s.command_timeout, self.period, s.max_steps,
+                                   s.bumper_debounce)
         self.rejected = 0
         self.last_rejection = ''
-        self._stops_logged = 0
-        self._finishes_logged = 0
+        self._run_log = bridge_diagnostics.RunLog()
         self._gait_log = gait_command.ResendLog()
         self._bumper_published = None
-        self._run_starts = {}   # run -> its start time, ROS ns: the schedule deploy compares
+        self._starts = RunStarts(self.period)   # the schedule deploy compares
 
-        command_qos = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                                 durability=DurabilityPolicy.VOLATILE)
+        commands, latched = ros_layer.COMMANDS, ros_layer.LATCHED
+        self.create_subscription(GaitCommand, ros_layer.BRIDGE_GAIT_COMMAND,
+                                 self._on_gait_command, commands)
+        self.create_subscription(Chromosome, 'chromosome',
+                                 lambda msg: self._arm(msg, 'chromosome', 'stream'), commands)
         # last-value topics: a late joiner gets the current one (the elite team, the bumper)
-        latched = QoSProfile(depth=1, history=HistoryPolicy.KEEP_LAST,
-                             reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
-        self.create_subscription(GaitCommand, 'gait_command', self._on_gait_command,
-                                 command_qos)
-        self.create_subscription(Chromosome, 'chromosome', self._on_chromosome, command_qos)
-        self.create_subscription(Team, 'team', self._on_team, latched)
-        self.create_subscription(Bool, 'box_contact', self._on_box_contact, command_qos)
+        self.create_subscription(Team, 'team', lambda msg: self._arm(
+            getattr(msg, f'robot_{self.robot}'), f'team.robot_{self.robot}', 'trial'), latched)
+        self.create_subscription(Bool, 'box_contact', lambda msg: self.commander.box_contact(
+            bool(msg.data), time.monotonic()), commands)
         # a stop button: volatile and reliable, so any reliable publisher (latched or not)
         # matches; publish true to stand every robot, false to allow commands again
-        self.create_subscription(Bool, ESTOP_TOPIC, self._on_estop, command_qos)
+        self.create_subscription(Bool, ESTOP_TOPIC, self._on_estop, commands)
         self.frame_pub = self.create_publisher(ActivationFrame, 'activation_frame',
-                                               QoSProfile(depth=100))
-        self.cycle_pub = self.create_publisher(GaitCycle, 'gait_cycle', QoSProfile(
-            depth=100, reliability=ReliabilityPolicy.RELIABLE,
-            durability=DurabilityPolicy.VOLATILE))
-        self.bumper_pub = self.create_publisher(Bool, 'bumper', latched)
-        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_service(StartRun, 'start', self._on_start)
-        self.create_service(Trigger, 'stop', self._on_stop)
+                                               ros_layer.STREAM)
+        self.cycle_pub = self.create_publisher(GaitCycle, ros_layer.BRIDGE_GAIT_CYCLE,
+                                               ros_layer.STREAM)
+        self.bumper_pub = self.create_publisher(Bool, ros_layer.BRIDGE_BUMPER, latched)
+        self.diag_pub = self.create_publisher(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC, 10)
+        self.create_service(StartRun, ros_layer.BRIDGE_START, self._on_start)
+        self.create_service(Trigger, ros_layer.BRIDGE_STOP, self._on_stop)
         self.create_timer(1.0, self._publish_diagnostics)   # few wakeups: the GIL stays free
 
         if getattr(options, 'gait', None) is not None:
             self.commander.run_gait(options.gait, options.repetitions, time.monotonic())
-        log = self.get_logger()
-        self.link = StampLink(self.port, self.baud, self.commander.next_frame,
+        self.link = StampLink(s.port, s.baud, self.commander.next_frame,
                               self.gaits.stand_still, on_frame=self._on_frame_sent,
-                              on_event=self._on_link_event, backoff_max=backoff,
-                              period=self.period, realtime_priority=priority,
-                              stop_bits=self.stop_bits, on_status=self._on_status)
+                              on_event=self._on_link_event, backoff_max=s.reconnect_backoff_max,
+                              period=self.period, realtime_priority=s.realtime_priority,
+                              stop_bits=s.stop_bits, on_status=self._on_status)
         self.link.start()
-        runs = '--run starts them' if self.auto_run else 'the start service runs them'
-        log.info(f'robot {self.robot} on {self.port} at {self.baud} baud 8N{self.stop_bits}; '
-                 f'one pulse every {self.period * 1000:g} ms; servo config {self.servo.source}'
-                 f' ({self.servo.describe()}: the Stamp must run firmware written from it); '
-                 f'teams and chromosomes arm, {runs}')
+        runs = '--run starts them' if s.run else 'the start service runs them'
+        self.get_logger().info(
+            f'robot {s.robot} on {s.port} at {s.baud} baud 8N{s.stop_bits}; one '
+            f'pulse every {self.period * 1000:g} ms; servo config {s.servo.source} '
+            f'({s.servo.describe()}: the Stamp must run firmware written from it); teams '
+            f'and chromosomes arm, {runs}')
 
     # --- time
     def _ros_now(self) -> float:
         return self.get_clock().now().nanoseconds / 1e9
 
     def _to_ros(self, t_mono: float) -> Time:
-        t = self._ros_now() + (t_mono - time.monotonic())
-        sec = int(t // 1)
-        return Time(sec=sec, nanosec=min(int(round((t - sec) * 1e9)), 999999999))
+        return team_trial.time_msg(self._ros_now() + (t_mono - time.monotonic()))
 
     # --- commands (executor thread)
     def _reject(self, topic, exc):
@@ -228,27 +131,16 @@ class StampBridge(Node):
             return
         repeats = self._gait_log.line((msg.turn, msg.repetitions, outcome), now)
         if repeats is not None:
-            what = {gait_command.START: 'starts now', gait_command.KEEP: 'keeps its place',
-                    gait_command.NEXT: 'follows the running gait cycle',
-                    gait_command.STOP: 'stands now'}[outcome]
             self.get_logger().info(f'gait_command: gait {msg.turn} for {msg.repetitions} '
-                                   f'cycles: {what}{gait_command.resend_suffix(repeats)}')
-
-    def _genes_of(self, chromosome, field):
-        if chromosome.robot not in ROBOTS.values():
-            raise ValueError(f'{field}.robot = {chromosome.robot} is an unknown robot '
-                             f'(allowed: {Chromosome.ROBOT_A} = a, {Chromosome.ROBOT_B} = b)')
-        if chromosome.robot != self.robot_id:
-            other = 'ab'[chromosome.robot]
-            raise ValueError(f'{field}.robot = {chromosome.robot} is robot {other}; this '
-                             f'bridge drives robot {self.robot}')
-        return genes.genes_from_cycles(chromosome.approach_cycle, chromosome.push_cycle, field)
+                                   f'cycles: {GAIT_OUTCOMES[outcome]}'
+                                   f'{gait_command.resend_suffix(repeats)}')
 
     def _arm(self, chromosome, field, kind):
         now = time.monotonic()
         try:
-            outcome = self.commander.arm(self._genes_of(chromosome, field), kind, chromosome.id,
-                                         field, now)
+            outcome = self.commander.arm(
+                bridge_options.chromosome_genes(chromosome, self.robot, field), kind,
+                chromosome.id, field, now)
         except ValueError as exc:
             self._reject(field.split('.')[0], exc)
             return
@@ -256,7 +148,7 @@ class StampBridge(Node):
             return
         what = 'a trial of max_steps gait cycles' if kind == 'trial' else \
             'a stream (while it keeps arriving)'
-        if self.auto_run:
+        if self.settings.run:
             try:
                 info = self._start_run(now)
             except ValueError as exc:
@@ -267,16 +159,6 @@ class StampBridge(Node):
         else:
             self.get_logger().info(f'{field}: armed chromosome {chromosome.id} of robot '
                                    f'{self.robot} as {what}; call the start service to run it')
-
-    def _on_chromosome(self, msg):
-        self._arm(msg, 'chromosome', 'stream')
-
-    def _on_team(self, msg):
-        self._arm(msg.robot_a if self.robot == 'a' else msg.robot_b, f'team.robot_{self.robot}',
-                  'trial')
-
-    def _on_box_contact(self, msg):
-        self.commander.box_contact(bool(msg.data), time.monotonic())
 
     def _on_estop(self, msg):
         engaged = bool(msg.data)
@@ -303,9 +185,8 @@ class StampBridge(Node):
         return info
 
     def _remember_start(self, run, stamp):
-        t = Time(sec=stamp.sec, nanosec=stamp.nanosec)
-        self._run_starts = {run: t.sec * 10 ** 9 + t.nanosec}
-        return t
+        self._starts.remember(run, stamp.sec, stamp.nanosec)
+        return Time(sec=stamp.sec, nanosec=stamp.nanosec)
 
     def _log_start(self, info, now):
         steps = f'{info["max_steps"]} gait cycles' if info['max_steps'] else 'under its lease'
@@ -316,16 +197,8 @@ class StampBridge(Node):
     def _on_start(self, request, response):
         now = time.monotonic()
         try:
-            chromosome = None
-            if len(request.chromosome.approach_cycle) or len(request.chromosome.push_cycle):
-                chromosome = self._genes_of(request.chromosome, 'start.chromosome')
-            start = None
-            stamp = request.start_time
-            if stamp.nanosec >= 10 ** 9:   # not a time: it would be echoed back as given
-                raise ValueError(f'start_time.nanosec = {stamp.nanosec} is out of range '
-                                 '0..999999999')
-            if stamp.sec or stamp.nanosec:
-                start = now + (stamp.sec + stamp.nanosec * 1e-9 - self._ros_now())
+            chromosome, start = bridge_options.start_request(request, self.robot, now,
+                                                             self._ros_now())
             info = self._start_run(now, start, request.max_steps or None, chromosome,
                                    request.chromosome.id)
         except ValueError as exc:
@@ -335,14 +208,12 @@ class StampBridge(Node):
             self.last_rejection = f'start: {exc}'
             self.get_logger().warning(f'start refused: {exc}')
             return response
-        response.accepted = True
-        response.run = info['run']
-        response.kind = info['kind']
+        response.accepted, response.run, response.kind = True, info['run'], info['kind']
         response.start_time = self._remember_start(
-            info['run'], stamp if start is not None else self._to_ros(info['start']))
+            info['run'], request.start_time if start is not None else
+            self._to_ros(info['start']))
         self._log_start(info, now)
-        response.max_steps = info['max_steps']
-        response.pulse_period = self.period
+        response.max_steps, response.pulse_period = info['max_steps'], self.period
         response.align_tolerance_pulses = ALIGN_TOLERANCE_PULSES
         response.message = (f'run {info["run"]}: {info["kind"]} of chromosome {info["id"]}'
                             f' ({info["source"]})')
@@ -350,30 +221,22 @@ class StampBridge(Node):
 
     def _on_set_parameters(self, params):
         for p in params:
-            if p.name in READ_ONLY:
-                return SetParametersResult(successful=False,
-                                           reason=f'{p.name} is read-only: restart the bridge')
-            try:
-                if p.name == 'command_timeout':
-                    check_command_timeout(p.value)
-                elif p.name == 'max_steps':
-                    check_max_steps(p.value)
-            except ValueError as exc:
-                return SetParametersResult(successful=False, reason=str(exc))
+            reason = bridge_options.parameter_change_refusal(p.name, p.value)
+            if reason:
+                return SetParametersResult(successful=False, reason=reason)
+        setters = {'command_timeout': self.commander.set_command_timeout,
+                   'max_steps': self.commander.set_max_steps}
         for p in params:
-            if p.name == 'command_timeout':
-                self.commander.set_command_timeout(p.value)
-            elif p.name == 'max_steps':
-                self.commander.set_max_steps(p.value)
+            if p.name in setters:
+                setters[p.name](p.value)
         return SetParametersResult(successful=True)
 
     def _log_stops(self):
-        if self.commander.stops != self._stops_logged:
-            self._stops_logged = self.commander.stops
-            self.get_logger().warning(f'standing still: {self.commander.last_stop_reason}')
-        if self.commander.finished_runs != self._finishes_logged:
-            self._finishes_logged = self.commander.finished_runs
-            self.get_logger().info(self.commander.last_finish)
+        stop, finish = self._run_log.news(self.commander)
+        if stop is not None:
+            self.get_logger().warning(f'standing still: {stop}')
+        if finish is not None:
+            self.get_logger().info(finish)
 
     # --- from the serial thread
     def _on_status(self, flags, t):
@@ -407,11 +270,8 @@ class StampBridge(Node):
 
     def _scheduled(self, start) -> Time:
         """start_time + step * 29 * period, exactly: two bridges given one start agree."""
-        base = self._run_starts.get(start.run)
-        if base is None:
-            return self._to_ros(start.scheduled)
-        t = base + round(start.step * PULSES_PER_CYCLE * self.period * 1e9)
-        return Time(sec=t // 10 ** 9, nanosec=t % 10 ** 9)
+        due = self._starts.scheduled(start.run, start.step)
+        return self._to_ros(start.scheduled) if due is None else Time(sec=due[0], nanosec=due[1])
 
     def _on_link_event(self, level, message):
         if not self.context.ok():   # after Ctrl-C rosout is gone; the console is not
@@ -426,25 +286,12 @@ class StampBridge(Node):
 
     def _publish_diagnostics(self):
         self._log_stops()
-        stats = self.link.stats()
-        level, message = diagnostic_level(stats, self.link.alive, ERROR_RECENT)
-        if self.commander.estopped:
-            level = 'error' if level == 'error' else 'warn'
-            message = f'e-stop engaged ({ESTOP_TOPIC}); {message}'
-        status = DiagnosticStatus(level=LEVELS[level], hardware_id=self.port, message=message,
-                                  name=f'stamp_bridge: Stamp link (robot {self.robot})')
-        values = dict(stats)
-        values.update({f'command_{k}': v for k, v in self.commander.status().items()})
-        values.update(rejected_inputs=self.rejected, last_rejection=self.last_rejection,
-                      last_stop=self.commander.last_stop_reason,
-                      last_finish=self.commander.last_finish, baud=self.baud,
-                      stop_bits=self.stop_bits, pulse_period_ms=round(self.period * 1000, 3),
-                      align_tolerance_pulses=ALIGN_TOLERANCE_PULSES,
-                      servo_config=f'{self.servo.source}: {self.servo.describe()}')
-        status.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
-        msg = DiagnosticArray(status=[status])
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self.diag_pub.publish(msg)
+        level, message, values = bridge_diagnostics.link_status(
+            self.link.stats(), self.link.alive, self.commander, self.settings, self.rejected,
+            self.last_rejection, ESTOP_TOPIC)
+        self.diag_pub.publish(bridge_diagnostics.diagnostics_msg(
+            level, bridge_diagnostics.status_name(self.robot), self.settings.port, message,
+            values, self.get_clock().now().to_msg()))
 
     def destroy_node(self):
         """Ctrl-C: one stand-still frame to the Stamp, then close the port."""
@@ -461,109 +308,41 @@ class StampBridge(Node):
         super().destroy_node()
 
 
-def build_parser():
-    parser = argparse.ArgumentParser(
-        prog='stamp_bridge',
-        description='Drive a ServoBot through its BASIC Stamp II: gait_command (runs at once), '
-                    'team and chromosome (arm; the start service runs them), 12-bit activation '
-                    'frames out, one per pulse. Command-line options set the ROS parameters of '
-                    'the same name.')
-    parser.add_argument('--port', help=f'serial device (default {DEFAULTS["port"]}; prefer a '
-                        '/dev/serial/by-id/ path, which survives a replug)')
-    parser.add_argument('--baud', type=int, help='4800 or 9600 (default 9600)')
-    parser.add_argument('--stop-bits', dest='stop_bits', type=int,
-                        help='stop bits the PC sends: 1 or 2 (default 2)')
-    parser.add_argument('--robot', choices=sorted(ROBOTS), help='robot to drive (default a)')
-    parser.add_argument('--servo-config', dest='servo_config', metavar='FILE',
-                        help='servo config YAML of the robot (default: the shipped one)')
-    parser.add_argument('--command-timeout', dest='command_timeout', type=float,
-                        help='seconds a streamed chromosome keeps running without a chromosome '
-                             'message (default 2)')
-    parser.add_argument('--max-steps', dest='max_steps', type=int,
-                        help=f'gait cycles of a trial (default {MAX_STEPS_DEFAULT})')
-    parser.add_argument('--run', action='store_const', const=True, default=None,
-                        help='run every team or chromosome armed from the topics at once (a '
-                             'team as a trial of max_steps gait cycles)')
-    parser.add_argument('--realtime-priority', dest='realtime_priority', type=int, metavar='P',
-                        help='SCHED_FIFO priority of the serial thread when the OS allows it '
-                             '(default 10; 0 = normal scheduling)')
-    parser.add_argument('--dry-run', action='store_true',
-                        help='start the Stamp emulator (stamp_emulator) in this process and '
-                             'drive it instead of a serial port')
-    parser.add_argument('--gait', type=int, metavar='TURN',
-                        help='run this gait index (0..31, 16 = straight) at start')
-    parser.add_argument('--repetitions', type=int, metavar='R',
-                        help='gait cycles for --gait (0..31, default 1)')
-    return parser
-
-
-def check_options(options):
-    if options.baud is not None:
-        protocol.check_baud(options.baud, '--baud')
-    if options.stop_bits is not None:
-        protocol.check_stop_bits(options.stop_bits, '--stop-bits')
-    if options.command_timeout is not None:
-        check_command_timeout(options.command_timeout, '--command-timeout')
-    if options.max_steps is not None:
-        check_max_steps(options.max_steps, '--max-steps')
-    if options.realtime_priority is not None:
-        check_priority(options.realtime_priority, '--realtime-priority')
-    if options.dry_run and options.port:
-        raise ValueError('--dry-run drives the built-in emulator: give --port or --dry-run')
-    if options.servo_config is not None:
-        load_servo_config(options.servo_config)
-    if options.gait is not None:
-        genes.check_turn(options.gait, '--gait')
-        if options.repetitions is None:
-            options.repetitions = 1
-        genes.check_repetitions(options.repetitions, '--repetitions')
-    elif options.repetitions is not None:   # it would be dropped without a word
-        raise ValueError(f'--repetitions = {options.repetitions} is only for --gait: give '
-                         '--gait TURN too')
-    options.reconnect_backoff_max = None
-    options.bumper_debounce = None
-
-
 def main(args=None):
-    argv = remove_ros_args(args=sys.argv if args is None else args)[1:]
-    options = build_parser().parse_args(argv)
+    argv, own = ros_layer.ros_argv(args)
+    options = bridge_options.build_parser().parse_args(own)
     try:
-        check_options(options)
+        bridge_options.check_options(options)
     except ValueError as exc:
         print(f'stamp_bridge: {exc}', file=sys.stderr)
-        return 2
+        return ros_layer.EXIT_USAGE
     sys.setswitchinterval(0.0005)   # the frame clock's thread never waits long for the GIL
-    rclpy.init(args=args)
-    emulator = node = None
-    try:
+    emulators = []   # --dry-run: the emulated Stamp this process drives
+
+    def make_node():
         if options.dry_run:
-            from .emulator import StampEmulator
             servo = load_servo_config(options.servo_config, options.robot or 'a')
-            emulator = StampEmulator(baud=options.baud or protocol.DEFAULT_BAUD,
-                                     servo_config=servo).start()
-            options.port = emulator.slave_path
-        node = StampBridge(options)
-    except (ValueError, ParameterException, KeyboardInterrupt) as exc:
-        if not isinstance(exc, KeyboardInterrupt):   # Ctrl-C before the node was up: quiet
-            print(f'stamp_bridge: {exc}', file=sys.stderr)
-        if emulator is not None:
+            emulators.append(StampEmulator(baud=options.baud or protocol.DEFAULT_BAUD,
+                                           servo_config=servo).start())
+            options.port = emulators[0].slave_path
+        try:
+            node = StampBridge(options)
+        except BaseException:
+            cleanup(None, quiet=True)
+            raise
+        if emulators:
+            node.get_logger().info(f'dry run: emulated Stamp on {emulators[0].slave_path}')
+        return node
+
+    def cleanup(_node, quiet=False):
+        for emulator in emulators:
             emulator.stop()
-        rclpy.try_shutdown()
-        return 0 if isinstance(exc, KeyboardInterrupt) else 2
-    if emulator is not None:
-        node.get_logger().info(f'dry run: emulated Stamp on {emulator.slave_path}')
-    try:
-        rclpy.spin(node)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    finally:
-        node.destroy_node()
-        if emulator is not None:
-            emulator.stop()
-            print(f'stamp_bridge: dry run: the emulated Stamp executed {len(emulator.frames)} '
-                  'frames', file=sys.stderr)
-        rclpy.try_shutdown()
-    return 0
+            if not quiet:
+                print(f'stamp_bridge: dry run: the emulated Stamp executed '
+                      f'{len(emulator.frames)} frames', file=sys.stderr)
+        emulators.clear()
+
+    return ros_layer.run_node('stamp_bridge', make_node, argv, cleanup=cleanup)
 
 
 if __name__ == '__main__':

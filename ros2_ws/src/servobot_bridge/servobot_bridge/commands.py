@@ -46,6 +46,10 @@ MAX_STEPS_LIMIT = 100000
 START_AHEAD_MAX = 60.0           # s: how far ahead a start time may lie
 ALIGN_TOLERANCE_PULSES = 4       # a gait cycle starts at most this late (100 ms at 25 ms)
 DEBOUNCE_MAX = 10
+# what the robot does after run_gait(), in the words of the bridge's log
+GAIT_OUTCOMES = {gait_command.START: 'starts now', gait_command.KEEP: 'keeps its place',
+                 gait_command.NEXT: 'follows the running gait cycle',
+                 gait_command.STOP: 'stands now'}
 
 
 def check_command_timeout(value, field: str = 'command_timeout') -> float:
@@ -463,3 +467,23 @@ class Commander:
         return CycleStart(run.run, run.step, gait, run.controller.cycle,
                           run.start + run.step * PULSES_PER_CYCLE * self.period, max(lag, 0),
                           dropped, skipped, bool(run.max_steps) and run.step == run.max_steps - 1)
+
+
+class RunStarts:
+    """The start time a run was given, ROS ns: its gait cycles' scheduled times are exactly
+    start_time + step * 29 * period, so two bridges given one start time report the same."""
+
+    def __init__(self, period: float):
+        self.period = float(period)
+        self._starts = {}
+
+    def remember(self, run: int, sec: int, nanosec: int):
+        """The newest run's start time (a run before it is forgotten)."""
+        self._starts = {run: sec * 10 ** 9 + nanosec}
+
+    def scheduled(self, run: int, step: int):
+        """(sec, nanosec) when gait cycle `step` of `run` was due, or None (not remembered)."""
+        base = self._starts.get(run)
+        if base is None:
+            return None
+        return divmod(base + round(step * PULSES_PER_CYCLE * self.period * 1e9), 10 ** 9)

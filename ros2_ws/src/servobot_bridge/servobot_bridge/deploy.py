@@ -1,9 +1,11 @@
 """deploy: one team trial on two ServoBots behind stamp_bridges, measured by a tracker (pure).
 
-The rules of the `deploy` node (deploy_node.py is its thin rclpy layer). Times are passed in
-(ROS time, seconds), poses in arena units and radians, so tests drive them without waiting.
+The rules of the `deploy` node (deploy_trial.py runs them in order, deploy_node.py is its thin
+rclpy layer). Times are passed in (ROS time, seconds), poses in arena units and radians, so
+tests drive them without waiting.
 
-- Settings: the node's parameters, each checked against its range (PARAMETERS).
+- Settings: the node's parameters, each checked against its range (PARAMETERS); load_model:
+  the arena and gait table its predictions run on.
 - TrackerView: the tracker's poses of robot a, robot b and the box. Liveness is judged by message
   age: the time since the newest message whose stamp moved on was received. A latched or
   re-sent last pose (same stamp, or older) never counts as fresh.
@@ -21,7 +23,7 @@ import collections
 import dataclasses
 import math
 
-from servobot_sim import arena_config, kernel_helpers, team_trial
+from servobot_sim import arena_config, gait_tables, kernel_helpers, team_trial
 from servobot_sim.poses import wrap_angle
 from servobot_sim.units import to_metres, to_units
 
@@ -89,6 +91,21 @@ class Settings:
     @property
     def position_tolerance_units(self):
         return to_units(self.position_tolerance)
+
+
+def load_model(gait_table, arena_spec):
+    """(ArenaConfig, GaitTable) of the prediction model; ValueError naming the parameter."""
+    config = arena_config.ArenaConfig(**arena_config.arena_options(arena_spec, 'arena'))
+    try:
+        table = gait_tables.load_gait_table(gait_tables.gait_table_path(gait_table, 'gait_table'))
+    except OSError as exc:
+        raise ValueError(f'gait_table = {gait_table!r}: cannot read: '
+                         f'{exc.strerror or exc}') from None
+    except ValueError as exc:
+        message = str(exc)
+        raise ValueError(message if message.startswith('gait_table') else
+                         f'gait_table: {message}') from None
+    return config, table
 
 
 # --------------------------------------------------------------------------------------------

@@ -334,7 +334,10 @@ def test_team_runs_approach_then_push_after_box_contact(rig, table):
     gaits = [c.gait for c in cycles]
     k = gaits.index(31) if 31 in gaits else len(gaits)
     assert 1 <= k < MAX_STEPS and gaits == [16] * k + [31] * (MAX_STEPS - k), gaits
-    assert_run_frames(harness, emulator, table, response, gaits)
+    # a loaded host may make the bridge skip a cycle to keep the schedule (it stands through
+    # it): the frames are those of the cycles it ran
+    assert_run_frames(harness, emulator, table, response,
+                      [c.gait for c in cycles if not c.skipped])
     # the push cycle starts with the gait cycle after the contact (its delivery may lag)
     assert _seconds(cycles[k].header.stamp) > _seconds(t_contact)
     assert _seconds(cycles[k - 1].header.stamp) < _seconds(t_contact) + 0.3, \
@@ -363,7 +366,10 @@ def test_bumper_closes_publishes_and_starts_the_push_cycle(rig, table):
     k = gaits.index(31)
     assert gaits == [16] * k + [31] * (5 - k), gaits
     assert [c.cycle for c in cycles] == [0] * k + [1] * (5 - k)
-    assert_run_frames(harness, emulator, table, response, gaits)
+    # a loaded host may make the bridge skip a cycle to keep the schedule (it stands through
+    # it): the frames are those of the cycles it ran
+    assert_run_frames(harness, emulator, table, response,
+                      [c.gait for c in cycles if not c.skipped])
     # push from the next gait cycle: the one running when the switch closed (+ the debounce
     # and the status that reports it) finished on the approach cycle
     assert _seconds(cycles[k].header.stamp) > _seconds(t_closed)
