@@ -9,7 +9,7 @@ import pytest
 
 from pal_evolver import config, fidelity, replicate
 from servobot_bridge import frames, servo_config
-from servobot_lab import lab, leg_model
+from servobot_lab import lab_config, leg_model
 from servobot_sim import arena_config, gait_tables, team_io
 
 LOADERS = {
@@ -18,7 +18,7 @@ LOADERS = {
     'sim gait table': gait_tables.load_gait_table,
     'team file': team_io.load_team_yaml,
     'lab --model': leg_model.load_model_config,
-    "the lab's world": lab.load_lab_config,
+    "the lab's world": lab_config.load_lab_config,
     'tripod gait table': frames.load_gait_table,
     'servo config': servo_config.load_servo_config,
     'fidelity --grid': fidelity.load_grid,
@@ -62,7 +62,7 @@ def test_a_garbled_yaml_file_is_one_line_naming_the_file(tmp_path, content):
     bad = tmp_path / 'garbled.yaml'
     bad.write_bytes(content)
     for load in (servo_config.load_servo_config, leg_model.load_model_config,
-                 frames.load_gait_table, lab.load_lab_config):
+                 frames.load_gait_table, lab_config.load_lab_config):
         with pytest.raises(ValueError) as info:
             load(bad)
         message = str(info.value)

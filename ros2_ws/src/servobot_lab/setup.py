@@ -26,7 +26,7 @@ setup(
     entry_points={
         'console_scripts': [
             'virtual_lab = servobot_lab.lab_node:main',
-            'calibrate = servobot_lab.calibrate:main',
+            'calibrate = servobot_lab.calibrate_cli:main',
         ],
     },
 )

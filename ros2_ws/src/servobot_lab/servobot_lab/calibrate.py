@@ -14,10 +14,11 @@ of a wrong trim or servo polarity.
 
 This module is the measurement logic and needs no ROS: `Source` classes deliver the poses (the
 in-process lab here; a tracker topic, tape-measure prompts and the lab's services in
-calibrate_node.py). `calibrate --in-process` runs it on the lab without any ROS graph.
+calibrate_node.py). The `calibrate` command is calibrate_cli.py; `calibrate --in-process` runs
+this on the lab without any ROS graph. Imports run one way: calibrate_cli -> calibrate_node ->
+calibrate, and the lab is loaded only by the lab paths (_lab below).
 """
 import abc
-import argparse
 import dataclasses
 import datetime
 import math
@@ -31,8 +32,6 @@ import yaml
 from servobot_sim import genes
 from servobot_sim.poses import cycle_motion, wrap_angle
 
-from . import lab as lab_module
-
 GAITS = tuple(range(genes.TURN_MAX + 1))    # stand-still and the 31 gaits
 REPETITIONS = 3
 CYCLES = 5            # gait cycles per repetition; the first is dropped
@@ -43,6 +42,14 @@ DECIMALS = 3
 REGENERATE_TOLERANCE = 0.002   # units and degrees: twice the rounding of a written table
 TOOL = 'servobot_bridge calibrate'
 LAB_START = (60.0, 60.0, 0.0)   # units, radians: room for 5 cycles of any gait, clear of the box
+
+
+def _lab():
+    """servobot_lab.lab, imported when a lab path first needs it: the lab brings the leg
+    model's numba kernel (heavy), which calibrate on hardware (a tracker, --manual) never
+    loads."""
+    from . import lab
+    return lab
 
 
 def steady_cycles(boundaries, drop=1):
@@ -314,7 +321,7 @@ class LabSource(Source):
         self.lab.place(**placement, rest_legs=True)
 
     def run(self, gait, cycles):
-        run = lab_module.run_gaits(self.lab, self.robot, [(gait, cycles)])
+        run = _lab().run_gaits(self.lab, self.robot, [(gait, cycles)])
         check_lab_run(gait, run.end_reason, run.contact, 'start it somewhere',
                       run.robot_contact)
         return steady_cycles(run.path)
@@ -411,14 +418,14 @@ def lab_source(lab, robot='a', start=LAB_START):
     params = lab.robot(robot).legs.params
     return LabSource(lab, robot, start), {'deviation_seed': params.deviations.seed,
                                           'model': params.config.source,
-                                          'pulse_s': lab_module.fast_pulse_s()}
+                                          'pulse_s': _lab().fast_pulse_s()}
 
 
 def calibrate_lab(robot='a', repetitions=REPETITIONS, cycles=CYCLES, gaits=GAITS, lab=None,
                   start=LAB_START, progress=None):
     """A calibration of a lab robot in-process (the fast path): the same procedure and
     measurement logic as through a stamp_bridge, with the lab's own poses at the boundaries."""
-    lab = lab_module.Lab() if lab is None else lab
+    lab = _lab().Lab() if lab is None else lab
     source, provenance = lab_source(lab, robot, start)
     return run_calibration(source, robot, gaits, repetitions, cycles, progress, provenance)
 
@@ -447,139 +454,6 @@ def write_table(calibration, path, header_lines=()):
     with open(path, 'w', encoding='utf-8') as stream:
         stream.write(text)
     return text
-
-
-def _parse_range(text):
-    out = []
-    for part in str(text).split(','):
-        part = part.strip()
-        if not part:
-            continue
-        if '..' in part:
-            lo, hi = part.split('..', 1)
-            out.extend(range(int(lo), int(hi) + 1))
-        else:
-            out.append(int(part))
-    return out
-
-
-def build_parser():
-    parser = argparse.ArgumentParser(
-        prog='calibrate',
-        description='Measure every gait (0..31) of a ServoBot and write the gait table '
-                    'servobot_sim loads. Through a running stamp_bridge, with the pose from a '
-                    'tracker topic (--pose-topic) or from a tape measure (--manual); in the '
-                    'virtual lab also through its in-process service (--fast) or with no ROS '
-                    'at all (--in-process).')
-    parser.add_argument('--robot', default='a', choices=('a', 'b'), help='robot (default a)')
-    parser.add_argument('-o', '--output', help='gait table YAML to write (default: '
-                        'gait_table_robot_<robot>.yaml in the current folder)')
-    parser.add_argument('--gaits', default='0..31',
-                        help='gaits to measure, e.g. 0..31 (default) or 1,16,31; a table is '
-                             'written only when all of 1..31 were measured')
-    parser.add_argument('--repetitions', type=int, default=REPETITIONS,
-                        help=f'runs per gait, each from rest (default {REPETITIONS})')
-    parser.add_argument('--cycles', type=int, default=CYCLES,
-                        help=f'gait cycles per run, the first dropped (default {CYCLES})')
-    mode = parser.add_mutually_exclusive_group()
-    mode.add_argument('--in-process', action='store_true',
-                      help='calibrate a virtual lab robot in this process (no ROS graph)')
-    mode.add_argument('--fast', action='store_true',
-                      help="through a running virtual_lab's lab/run_gaits service, faster than "
-                           'real time (no bridge)')
-    mode.add_argument('--manual', action='store_true',
-                      help="no tracker: type the robot's pose (cm, degrees) at prompts")
-    parser.add_argument('--pose-topic', help='tracker topic (geometry_msgs/PoseStamped, metres, '
-                        'best-effort; default lab/robot_<robot>/pose)')
-    parser.add_argument('--lab', action='store_true',
-                        help="put the robot back through the virtual lab's lab/place service "
-                             'before every run, instead of asking')
-    parser.add_argument('--start', default=None, metavar='X,Y,HEADING',
-                        help='lab start pose in metres and degrees (default 0.6,0.6,0)')
-    parser.add_argument('--gait-topic',
-                        help="the bridge's GaitCommand topic (default gait_command)")
-    parser.add_argument('--frame-topic',
-                        help="the bridge's ActivationFrame topic (default activation_frame)")
-    parser.add_argument('--restart', action='store_true',
-                        help='discard the saved progress of an interrupted calibration '
-                             '(OUTPUT.partial.yaml) instead of resuming it')
-    parser.add_argument('--timeout', type=float,
-                        help='seconds to wait for the bridge, the tracker or a service '
-                             '(default 30)')
-    return parser
-
-
-def check_options(options):
-    """Validated (gaits, start) from parsed options; ValueError names the option."""
-    try:
-        gaits = check_gaits(_parse_range(options.gaits), '--gaits')
-    except ValueError as exc:
-        if 'invalid literal' in str(exc):
-            raise ValueError(f'--gaits = {options.gaits!r} must be indices 0..31 like 0..31 or '
-                             '1,16,31') from None
-        raise
-    try:
-        check_counts(options.repetitions, options.cycles)
-    except ValueError as exc:
-        raise ValueError(f'--{exc}') from None
-    start = LAB_START
-    if options.start is not None:
-        try:
-            x, y, heading = (float(v) for v in options.start.split(','))
-        except ValueError:
-            raise ValueError(f'--start = {options.start!r} must be X,Y,HEADING (metres, '
-                             'metres, degrees)') from None
-        if not all(math.isfinite(v) for v in (x, y, heading)):
-            raise ValueError(f'--start = {options.start!r} must be finite numbers')
-        from servobot_sim.units import to_units
-        start = (to_units(x), to_units(y), math.radians(heading))
-        if options.in_process:
-            check_lab_start(options.start, options.robot, start)
-    if options.timeout is not None and not (options.timeout > 0
-                                            and math.isfinite(options.timeout)):
-        raise ValueError(f'--timeout = {options.timeout!r} must be a number of seconds > 0')
-    if options.manual and options.lab:
-        raise ValueError('--manual reads a tape measure: it cannot use --lab (a lab has a '
-                         'tracker: use --pose-topic)')
-    # flags a mode never reads are refused, not ignored
-    given = [flag for flag, value in (('--lab', options.lab or None),
-                                      ('--pose-topic', options.pose_topic),
-                                      ('--gait-topic', options.gait_topic),
-                                      ('--frame-topic', options.frame_topic),
-                                      ('--timeout', options.timeout)) if value is not None]
-    if options.in_process and given:
-        raise ValueError(f'--in-process runs its own lab: it cannot use {given[0]} (that '
-                         'calibrates through a running stamp_bridge and virtual_lab)')
-    unread = [f for f in given if f in ('--lab', '--pose-topic', '--frame-topic')]
-    if options.fast and unread:
-        raise ValueError(f"--fast runs gaits through the lab's lab/run_gaits service: it cannot "
-                         f'use {unread[0]} (no bridge, no tracker; the lab places the robot)')
-    if options.output is not None:   # refused now, not after the first gait's measurement
-        folder = os.path.dirname(options.output) or '.'
-        if os.path.isdir(options.output):
-            raise ValueError(f'--output = {options.output!r} is a folder: give the gait table '
-                             'file to write')
-        if not os.path.isdir(folder):
-            raise ValueError(f'--output = {options.output!r}: {folder} is not a folder')
-    options.gait_topic = options.gait_topic or 'gait_command'
-    options.frame_topic = options.frame_topic or 'activation_frame'
-    options.timeout = 30.0 if options.timeout is None else options.timeout
-    return gaits, start
-
-
-def check_lab_start(text, robot, start):
-    """Refuse a --start (given in metres) the in-process lab cannot place, in metres."""
-    from servobot_sim.units import to_metres
-    lab = lab_module.Lab()
-    size = to_metres(lab.config.arena.arena_size)
-    for value, axis in zip(start[:2], ('x', 'y')):
-        if not 0.0 <= to_metres(value) <= size:
-            raise ValueError(f"--start = {text!r}: {axis} = {to_metres(value):g} m is outside "
-                             f"the lab's arena 0..{size:g} m")
-    try:
-        lab.check_placement(**{f'robot_{robot}': start})
-    except ValueError as exc:
-        raise ValueError(f'--start = {text!r}: {exc}') from None
 
 
 def progress_settings(options, gaits, start, mode):
@@ -655,45 +529,7 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
     return 0
 
 
-def split_ros_args(argv):
-    """(our arguments, rclpy's arguments) of a command line with --ros-args sections."""
-    ours, ros, inside = [], [], False
-    for arg in argv:
-        if arg == '--ros-args':
-            inside = True
-            ros.append(arg)
-        elif arg == '--' and inside:
-            inside = False
-            ros.append(arg)
-        elif inside:
-            ros.append(arg)
-        else:
-            ours.append(arg)
-    return ours, ros
-
-
-def main(argv=None):
-    argv, ros_args = split_ros_args(sys.argv[1:] if argv is None else list(argv))
-    options = build_parser().parse_args(argv)
-    try:
-        gaits, start = check_options(options)
-    except ValueError as exc:
-        print(f'calibrate: {exc}', file=sys.stderr)
-        return 2
-    if not options.in_process:
-        from .calibrate_node import main as node_main
-        return node_main(options, gaits, start, ros_args, 'calibrate ' + ' '.join(argv))
-
-    def factory():
-        return lab_source(lab_module.Lab(), options.robot, start)
-
-    try:
-        return measure(options, gaits, start, 'in-process', factory,
-                       command='calibrate ' + ' '.join(argv))
-    except KeyboardInterrupt:
-        print('calibrate: interrupted; run the same command again to resume', file=sys.stderr)
-        return 130
-
-
-if __name__ == '__main__':
-    sys.exit(main())
+if __name__ == '__main__':   # the command is calibrate_cli's (imports run one way: not from here)
+    print('calibrate: the command is servobot_lab.calibrate_cli: run `calibrate ARGS`, or '
+          '`python -m servobot_lab.calibrate_cli ARGS`', file=sys.stderr)
+    sys.exit(2)

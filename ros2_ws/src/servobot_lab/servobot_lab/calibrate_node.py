@@ -11,6 +11,8 @@ where it went, and calibrate.py's measurement logic turns that into a gait table
   after a second run (calibrate.steady_from_endpoints).
 - --lab puts the robot back through the virtual lab's lab/place before every run; --fast runs
   the gaits through lab/run_gaits instead of a bridge (in-process in the lab, faster).
+
+The `calibrate` command (calibrate_cli.py) calls main here for every mode but --in-process.
 """
 import bisect
 import math
@@ -25,16 +27,14 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from servobot_msgs.msg import ActivationFrame, GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
+from servobot_sim import ros_layer
 from servobot_sim.poses import wrap_angle, yaw_of
 from servobot_sim.units import to_metres, to_units
 
 from . import calibrate
-from .lab_node import TRACKER_QOS
 
 SETTLE_S = 0.5         # rest before each run: every servo has arrived (0.32 s for 90 deg)
 TRACKER_GAP_S = 0.25   # two tracker samples further apart than this cannot place a boundary
-COMMANDS = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.VOLATILE)
 FRAMES = QoSProfile(depth=200, history=HistoryPolicy.KEEP_LAST,
                     reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 
@@ -74,16 +74,17 @@ class CalibrateNode(Node):
         self.executor_.add_node(self)
         self.frames = []    # (stamp s, pulse, gait)
         self.poses = []     # (stamp s, x, y, heading) in units
-        self.gait_pub = self.create_publisher(GaitCommand, options.gait_topic, COMMANDS)
+        self.gait_pub = self.create_publisher(GaitCommand, options.gait_topic,
+                                              ros_layer.COMMANDS)
         if not options.fast:
             self.create_subscription(ActivationFrame, options.frame_topic, self._on_frame,
                                      FRAMES)
         if not options.manual and not options.fast:
-            topic = options.pose_topic or f'lab/robot_{self.robot}/pose'
+            topic = options.pose_topic or ros_layer.LAB_POSE_TOPICS[self.robot]
             self.pose_topic = topic
-            self.create_subscription(PoseStamped, topic, self._on_pose, TRACKER_QOS)
-        self.place_client = self.create_client(PlaceLab, 'lab/place')
-        self.run_client = self.create_client(RunGaits, 'lab/run_gaits')
+            self.create_subscription(PoseStamped, topic, self._on_pose, ros_layer.TRACKER)
+        self.place_client = self.create_client(PlaceLab, ros_layer.LAB_PLACE)
+        self.run_client = self.create_client(RunGaits, ros_layer.LAB_RUN_GAITS)
 
     # --- plumbing
     def _on_frame(self, msg):

@@ -1,8 +1,8 @@
 """The virtual lab: the paper's colony space with its box and one or two leg-model ServoBots.
 
-The lab's world is its own, pinned in config/lab_arena.yaml (LabConfig): 250 x 250 units, no
-walls, a centre that leaves [0, 250]^2 ends the trial, the 18 x 18 box at (125, 125), robots
-that are points for the box and 6-unit circles for each other. Contact is the kernel's
+The lab's world is its own, pinned in config/lab_arena.yaml (lab_config.LabConfig): 250 x 250
+units, no walls, a centre that leaves [0, 250]^2 ends the trial, the 18 x 18 box at (125, 125),
+robots that are points for the box and 6-unit circles for each other. Contact is the kernel's
 resolve_step on the lab's own rules (resolve_contact below), called once per pulse on the
 pulse's displacement (a pulse is one activation the robot's Stamp pulsed, held
 through a missed window or not). Endurance counts gait cycles (in-process the trial's 29
@@ -11,7 +11,8 @@ that robot): through a cycle a lone pusher's pulses push with 2^-E of their forc
 pushes add up to the sim's F/2^E; at the end of a cycle in which it pushed alone E grows by one,
 and a joint push (both robots pushing in the same pulse) sets both to 0 at once. The bumper
 closes while a robot touches the box (it pushed or was put back by the box this pulse, or its
-centre is within `bumper_reach` of a face). No rclpy here: lab_node.py is the ROS layer.
+centre is within `bumper_reach` of a face). No rclpy here: lab_node.py is the ROS layer, and
+tracker.py what an overhead camera sees of the lab.
 
 Three ways to drive it:
 - `stamp_pulse(name, pins, t)`: robot `name`'s (emulated) Stamp starts a servo pulse at time t,
@@ -24,20 +25,17 @@ Three ways to drive it:
   in lockstep with the Stamp's pulse period (`fast_pulse_s`), faster than real time.
 """
 import dataclasses
-import functools
 import math
-import pathlib
 import threading
 
 import numpy as np
-import yaml
 
 from servobot_bridge import commands, frames, protocol
-from servobot_sim import arena_config, genes, kernel_helpers, team_trial, yaml_files
-from servobot_sim.resources import config_file
+from servobot_sim import arena_config, genes, kernel_helpers, team_trial
 from servobot_sim.team_trial import END_LEFT_ARENA, END_MAX_STEPS
 
 from . import leg_model
+from .lab_config import LabConfig, check_finite
 
 ROBOTS = ('a', 'b')
 PAIR_WINDOW = 0.5  # pulse periods: two robots' holds that end this close are one lockstep pulse
@@ -49,13 +47,6 @@ def fast_pulse_s(baud=protocol.DEFAULT_BAUD, stop_bits=protocol.DEFAULT_STOP_BIT
     """Seconds of one Stamp loop at this line setting (protocol.pulse_period: 25 ms, or what a
     mode really keeps): the in-process lab's pulse."""
     return float(protocol.pulse_period(baud, stop_bits))
-
-
-def _finite(value, field):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.number)) \
-            or not math.isfinite(float(value)):
-        raise ValueError(f'{field} must be a finite number, got {value!r}')
-    return float(value)
 
 
 def resolve_contact(xa, ya, dxa, dya, scale_a, present_a, xb, yb, dxb, dyb, scale_b, present_b,
@@ -71,74 +62,6 @@ def resolve_contact(xa, ya, dxa, dya, scale_a, present_a, xb, yb, dxb, dyb, scal
                                     xb, yb, dxb, dyb, 1.0, 0.0, scale_b, present_b, box_x,
                                     box_y, h, min_d2, rules)
     return r[0], r[1], r[2], r[3], r[6], r[7], r[8], r[9], r[12], r[13]
-
-
-CONFIG_FILE = 'lab_arena.yaml'
-_ARENA_KEYS = ('arena_size', 'box_size', 'box_start', 'robot_diameter', 'start_a', 'start_b',
-               'max_steps', 'oblique_threshold', 'face_friction', 'pusher_pace', 'box_load')
-
-
-def load_lab_config(path=None):
-    """The lab's world from config/lab_arena.yaml (or `path`): its arena, contact rules and
-    bumper reach, every key required; ValueError naming the key."""
-    if path is None:
-        path = config_file('servobot_lab', CONFIG_FILE)
-    path = pathlib.Path(path)
-    try:
-        data = yaml_files.load(yaml_files.read_bytes(path))
-    except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
-    except OSError as exc:
-        raise ValueError(f'{path}: cannot read: {exc.strerror}') from None
-    if not isinstance(data, dict) or set(data) != {'arena', 'bumper_reach'}:
-        raise ValueError(f'{path.name}: must hold exactly arena and bumper_reach')
-    arena = data['arena']
-    if not isinstance(arena, dict) or set(arena) != set(_ARENA_KEYS):
-        missing = sorted(set(_ARENA_KEYS) - set(arena or ())) if isinstance(arena, dict) else []
-        extra = sorted(set(arena) - set(_ARENA_KEYS)) if isinstance(arena, dict) else []
-        raise ValueError(f'{path.name}: arena must hold exactly {", ".join(_ARENA_KEYS)}'
-                         + (f' (missing {", ".join(missing)})' if missing else '')
-                         + (f' (unknown {", ".join(map(str, extra))})' if extra else ''))
-    values = dict(arena, contact_turn=0.0, execution_noise=0.0)
-    for name in ('start_a', 'start_b'):
-        pose = arena_config.check_sequence(values[name], f'arena.{name}', ('x', 'y', 'heading'))
-        values[name] = (pose[0], pose[1], math.radians(pose[2]))
-    try:
-        config = arena_config.ArenaConfig.from_dict(values, 'arena')
-        return LabConfig(arena=config, bumper_reach=data['bumper_reach'])
-    except ValueError as exc:
-        raise ValueError(f'{path.name}: {exc}') from None
-
-
-@functools.lru_cache(maxsize=1)
-def _shipped():
-    return load_lab_config()
-
-
-def _shipped_arena():
-    return _shipped().arena
-
-
-def _shipped_reach():
-    return _shipped().bumper_reach
-
-
-@dataclasses.dataclass(frozen=True)
-class LabConfig:
-    """The lab's world: its arena (an ArenaConfig: size, box, robot diameter, start poses,
-    trial length, contact rules) and its bumper reach (units: a lever switch closes a few mm
-    early). By default config/lab_arena.yaml's, never the simulator's default arena."""
-
-    arena: arena_config.ArenaConfig = dataclasses.field(default_factory=_shipped_arena)
-    bumper_reach: float = dataclasses.field(default_factory=_shipped_reach)
-
-    def __post_init__(self):
-        if not isinstance(self.arena, arena_config.ArenaConfig):
-            raise ValueError(f'arena must be an ArenaConfig, got {type(self.arena).__name__}')
-        reach = _finite(self.bumper_reach, 'bumper_reach')
-        if not 0.0 <= reach <= 5.0:
-            raise ValueError(f'bumper_reach = {reach:g} is out of range 0..5 units')
-        object.__setattr__(self, 'bumper_reach', reach)
 
 
 @dataclasses.dataclass
@@ -290,17 +213,16 @@ class Lab:
             if name not in self.robots:
                 raise ValueError(f'{field}: robot {name} is not in this lab (robots: '
                                  f'{", ".join(self.robots)})')
-            x, y, heading = (_finite(v, f'{field}.{k}') for v, k in zip(_triple(pose, field),
-                                                                           ('x', 'y',
-                                                                            'heading')))
+            x, y, heading = (check_finite(v, f'{field}.{k}')
+                             for v, k in zip(_triple(pose, field), ('x', 'y', 'heading')))
             for value, axis in ((x, 'x'), (y, 'y')):
                 if not 0.0 <= value <= size:
                     raise ValueError(f'{field}.{axis} = {value:g} units is outside the arena '
                                      f'0..{size:g}')
             poses[name] = (x, y, heading)
         if box is not None:
-            bx, by, bh = (_finite(v, f'box.{k}') for v, k in zip(_triple(box, 'box'),
-                                                                  ('x', 'y', 'heading')))
+            bx, by, bh = (check_finite(v, f'box.{k}')
+                          for v, k in zip(_triple(box, 'box'), ('x', 'y', 'heading')))
             if bh != 0.0:
                 raise ValueError(f'box.heading = {bh:g} must be 0: the box does not turn')
             h = self.half_box
@@ -376,7 +298,7 @@ class Lab:
         with self.lock:
             robot = self.robot(name)
             frames.check_servos(pins)
-            t = _finite(t, 't')
+            t = check_finite(t, 't')
             out = {}
             if robot.pending is not None:   # its last hold found no partner: it walks alone
                 out.update(self._resolve_holds([robot]))
@@ -443,7 +365,7 @@ class Lab:
                 robot.schedule = robot.window = None
                 robot.frames_in_cycle = 0
                 return
-            start, period = _finite(start, 'start'), _finite(period, 'period')
+            start, period = check_finite(start, 'start'), check_finite(period, 'period')
             if not 0.001 <= period <= 1.0:
                 raise ValueError(f'period = {period:g} s is out of range 0.001..1')
             if robot.schedule == (start, period):
@@ -645,7 +567,7 @@ def run_gaits(lab, robot, gaits, rest_legs=False, pulse_s=None):
     """Run `gaits` [(turn, repetitions)] on one lab robot in-process, the other standing; the
     lab's state moves on with it. Stops early if something leaves the arena."""
     gaits = check_gait_sequence(gaits)
-    pulse_s = fast_pulse_s() if pulse_s is None else _finite(pulse_s, 'pulse_s')
+    pulse_s = fast_pulse_s() if pulse_s is None else check_finite(pulse_s, 'pulse_s')
     with lab.lock:
         r = lab.robot(robot)
         if rest_legs:
@@ -709,7 +631,7 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
             or not 1 <= steps_max <= arena_config.MAX_STEPS_LIMIT:
         raise ValueError(f'max_steps must be an integer in 1..{arena_config.MAX_STEPS_LIMIT}, '
                          f'got {steps_max!r}')
-    pulse_s = fast_pulse_s() if pulse_s is None else _finite(pulse_s, 'pulse_s')
+    pulse_s = fast_pulse_s() if pulse_s is None else check_finite(pulse_s, 'pulse_s')
     stage = arena_config.STAGE_TEAM if len(names) == 2 else arena_config.STAGE_APPROACH
     with lab.lock:
         solo = lab if stage == arena_config.STAGE_TEAM or len(lab.robots) == 1 else _solo_lab(lab,
@@ -786,47 +708,3 @@ def _solo_lab(lab, name):
     solo.ended = lab.ended
     solo.joint_pushes = 0
     return solo
-
-
-
-# --------------------------------------------------------------------------------------------
-# The overhead tracker's view
-
-class Tracker:
-    """What an overhead camera tracker reports: each entity's pose as captured, with Gaussian
-    noise (sd `noise` units on x and y, `heading_noise` radians) and delivered `latency` s after
-    capture. Both off by default: the lab's true poses, at once. Seeded, so runs repeat."""
-
-    def __init__(self, noise=0.0, heading_noise=0.0, latency=0.0, seed=0):
-        self.noise = _range(noise, 'tracker_noise', 0.0, 50.0)
-        self.heading_noise = _range(heading_noise, 'tracker_heading_noise', 0.0, 1.0)
-        self.latency = _range(latency, 'tracker_latency', 0.0, 5.0)
-        self.rng = np.random.default_rng(leg_model.check_seed(seed, 'tracker_seed'))
-        self._pending = []   # (release time, name, capture time, pose)
-
-    def capture(self, t_now, captures):
-        """captures: {name: (t_capture, (x, y, heading))}; returns {name: (t_capture, pose)}
-        released by now (the newest of each name)."""
-        for name, (t_capture, pose) in captures.items():
-            x, y, heading = pose
-            if self.noise:
-                x += float(self.rng.normal(0.0, self.noise))
-                y += float(self.rng.normal(0.0, self.noise))
-            if self.heading_noise and name != 'box':
-                heading += float(self.rng.normal(0.0, self.heading_noise))
-            self._pending.append((t_capture + self.latency, name, t_capture, (x, y, heading)))
-        released, keep = {}, []
-        for item in self._pending:
-            if item[0] <= t_now:
-                released[item[1]] = (item[2], item[3])
-            else:
-                keep.append(item)
-        self._pending = keep
-        return released
-
-
-def _range(value, field, low, high):
-    value = _finite(value, field)
-    if not low <= value <= high:
-        raise ValueError(f'{field} = {value:g} is out of range {low:g}..{high:g}')
-    return value

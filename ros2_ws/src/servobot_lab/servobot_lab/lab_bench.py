@@ -89,7 +89,7 @@ def serial_calibration(tmp):
                                    '--port', link, '--robot', 'a'], stdout=logs[1],
                                   stderr=logs[1], env=env)
         t0 = time.monotonic()
-        proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', '--lab',
+        proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate_cli', '--lab',
                                '-o', os.path.join(tmp, 'table.yaml'), '--timeout', '60'],
                               capture_output=True, text=True, timeout=3600, cwd=tmp)
         wall = time.monotonic() - t0

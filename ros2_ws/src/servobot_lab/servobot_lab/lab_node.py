@@ -9,63 +9,38 @@ schedule, on which the robots' endurance windows lie. The lab publishes what an 
 tracker would see, serves reset / place, and runs gait sequences and team trials (the RunTeam
 action lab/run_team) in-process, faster than real time.
 
-    ./run servobot_bridge virtual_lab --link-a /tmp/servobot-a
+    ./run servobot_lab virtual_lab --link-a /tmp/servobot-a
     ./run servobot_bridge stamp_bridge --port /tmp/servobot-a --robot a
+
+Its plain parts (command line, parameters, placements, diagnostics) are in lab_api.py.
 """
-import argparse
-import math
-import os
 import sys
-import threading
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus, KeyValue
 from geometry_msgs.msg import PoseStamped
-from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
-import rclpy
-from rclpy.action import ActionServer, CancelResponse
-from rclpy.callback_groups import ReentrantCallbackGroup
+from rcl_interfaces.msg import ParameterDescriptor
 from rclpy.duration import Duration
-from rclpy.exceptions import (
-    InvalidParameterTypeException,
-    InvalidParameterValueException,
-    ParameterException,
-)
-from rclpy.executors import ExternalShutdownException, MultiThreadedExecutor
 from rclpy.node import Node
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
-from rclpy.utilities import remove_ros_args
 from std_srvs.srv import Trigger
 
-from servobot_bridge import frames, protocol
+from servobot_bridge import frames
 from servobot_bridge.emulator import StampEmulator
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle
 from servobot_msgs.srv import PlaceLab, RunGaits
-from servobot_sim import team_trial
+from servobot_sim import ros_layer, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.team_trial import pose_msg, seconds_of
-from servobot_sim.units import to_metres, to_units
+from servobot_sim.units import to_units
 
 from . import lab as lab_core
-from . import leg_model
+from . import lab_api
+from .lab_config import LabConfig
+from .tracker import Tracker
 
-FRAME = 'arena'
 MAX_HOLD_S = lab_core.HOLD_MAX_S   # s: a longer gap between two on_pulse calls is a stall
-# Cameras publish best-effort and volatile: a late or slow subscriber gets the next frame.
-TRACKER_QOS = QoSProfile(depth=10, history=HistoryPolicy.KEEP_LAST,
-                         reliability=ReliabilityPolicy.BEST_EFFORT,
-                         durability=DurabilityPolicy.VOLATILE)
-# lab/run_team's feedback comes as fast as the lab runs: room for a paper trial's burst
-FEEDBACK_QOS = QoSProfile(depth=team_trial.MAX_STEPS_PAPER + 1, history=HistoryPolicy.KEEP_LAST,
-                          reliability=ReliabilityPolicy.RELIABLE,
-                          durability=DurabilityPolicy.VOLATILE)
-DEFAULTS = {'tracker_rate': 40.0, 'tracker_noise': 0.0, 'tracker_heading_noise': 0.0,
-            'tracker_latency': 0.0, 'tracker_seed': 0, 'bumper_reach': 0.005}
-
-
-def _float_range(low, high):
-    return [FloatingPointRange(from_value=float(low), to_value=float(high), step=0.0)]
+BUSY = 'a lab/run_team trial is running; one at a time'
 
 
 class RobotLink:
@@ -102,73 +77,50 @@ class VirtualLab(Node):
 
     def __init__(self, options):
         super().__init__('virtual_lab')
-        d = ParameterDescriptor
-        self.declare_parameter('tracker_rate', DEFAULTS['tracker_rate'], d(
-            description='Tracker poses per second and entity, Hz', read_only=True,
-            floating_point_range=_float_range(1.0, 200.0)))
-        self.declare_parameter('tracker_noise', DEFAULTS['tracker_noise'], d(
-            description='Tracker position noise, sd in metres (0 = exact)', read_only=True,
-            floating_point_range=_float_range(0.0, 0.5)))
-        self.declare_parameter('tracker_heading_noise', DEFAULTS['tracker_heading_noise'], d(
-            description='Tracker heading noise, sd in radians (0 = exact)', read_only=True,
-            floating_point_range=_float_range(0.0, 1.0)))
-        self.declare_parameter('tracker_latency', DEFAULTS['tracker_latency'], d(
-            description='Seconds from capture to publication (stamps stay the capture time)',
-            read_only=True, floating_point_range=_float_range(0.0, 5.0)))
-        self.declare_parameter('tracker_seed', DEFAULTS['tracker_seed'], d(
-            description='Seed of the tracker noise', read_only=True,
-            integer_range=[IntegerRange(from_value=0, to_value=2 ** 31 - 1, step=1)]))
-        self.declare_parameter('bumper_reach', DEFAULTS['bumper_reach'], d(
-            description='The bumper closes this far (m) from a face of the box', read_only=True,
-            floating_point_range=_float_range(0.0, 0.05)))
-        unknown = unknown_parameter_error(self, DEFAULTS)
+        for name, (description, low, high) in lab_api.PARAMETERS.items():
+            default = lab_api.DEFAULTS[name]
+            ranges = ({'integer_range': ros_layer.integer_range(low, high)}
+                      if isinstance(default, int) else
+                      {'floating_point_range': ros_layer.float_range(low, high)})
+            self.declare_parameter(name, default, ParameterDescriptor(
+                description=description, read_only=True, **ranges))
+        unknown = unknown_parameter_error(self, lab_api.DEFAULTS)
         if unknown:
             raise ValueError(unknown)
-        value = {name: self.get_parameter(name).value for name in DEFAULTS}
-        rate = value['tracker_rate']
-        if not (isinstance(rate, float) and 1.0 <= rate <= 200.0):
-            raise ValueError(f'tracker_rate = {rate!r} is out of range 1..200 Hz')
-        reach = value['bumper_reach']
-        if not (isinstance(reach, float) and 0.0 <= reach <= 0.05):
-            raise ValueError(f'bumper_reach = {reach!r} is out of range 0..0.05 m')
-        self.tracker = lab_core.Tracker(to_units(value['tracker_noise']),
-                                        value['tracker_heading_noise'],
-                                        value['tracker_latency'], value['tracker_seed'])
-        config = lab_core.LabConfig(bumper_reach=to_units(reach))
+        value = lab_api.check_parameters({name: self.get_parameter(name).value
+                                          for name in lab_api.DEFAULTS})
+        self.tracker = Tracker(to_units(value['tracker_noise']), value['tracker_heading_noise'],
+                               value['tracker_latency'], value['tracker_seed'])
+        config = LabConfig(bumper_reach=to_units(value['bumper_reach']))
         self.lab = lab_core.Lab(config, robots=options.robots,
                                 model_config=options.model_config)
         self.baud = options.baud
         self.pulse_s = lab_core.fast_pulse_s(options.baud)
         self.lab.pulse_period = self.pulse_s
-        self.pose_pubs = {name: self.create_publisher(PoseStamped, f'lab/robot_{name}/pose',
-                                                      TRACKER_QOS)
-                          for name in self.lab.robots}
-        self.pose_pubs['box'] = self.create_publisher(PoseStamped, 'lab/box/pose', TRACKER_QOS)
-        self.diag_pub = self.create_publisher(DiagnosticArray, '/diagnostics', 10)
-        self.create_service(Trigger, 'lab/reset', self._on_reset)
-        self.create_service(PlaceLab, 'lab/place', self._on_place)
-        self.create_service(RunGaits, 'lab/run_gaits', self._on_run_gaits)
-        # its own group and a multi-threaded executor: feedback and cancels flow while it runs
-        self._run_team_busy = threading.Lock()
-        self._run_team = ActionServer(
-            self, RunTeam, 'lab/run_team', execute_callback=self._on_run_team,
-            cancel_callback=lambda _goal: CancelResponse.ACCEPT,
-            callback_group=ReentrantCallbackGroup(), feedback_pub_qos_profile=FEEDBACK_QOS)
+        self.pose_pubs = {name: self.create_publisher(PoseStamped, ros_layer.LAB_POSE_TOPICS[name],
+                                                      ros_layer.TRACKER)
+                          for name in (*self.lab.robots, 'box')}
+        self.diag_pub = self.create_publisher(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC, 10)
+        self.create_service(Trigger, ros_layer.LAB_RESET, self._on_reset)
+        self.create_service(PlaceLab, ros_layer.LAB_PLACE, self._on_place)
+        self.create_service(RunGaits, ros_layer.LAB_RUN_GAITS, self._on_run_gaits)
+        # while a trial runs (run_team.busy) it holds the lab: the timers skip, services refuse
+        self.run_team = ros_layer.RunTeamServer(self, ros_layer.RUN_TEAM_ACTIONS['lab'],
+                                                self._run_team_trial, BUSY)
         self.links = {}
-        self._t0 = time.monotonic()
-        self._state_t = {}
         for name, path in (('a', options.link_a), ('b', options.link_b)):
             if path:
                 self.links[name] = RobotLink(self, name, path, options.baud)
         # the bridges' runs: endurance windows are their gait cycles (lab.set_schedule)
         self._schedule_runs = {}
         for name in self.links:
-            self.create_subscription(GaitCycle, f'robot_{name}/gait_cycle',
+            self.create_subscription(GaitCycle,
+                                     ros_layer.bridge_name(name, ros_layer.BRIDGE_GAIT_CYCLE),
                                      lambda msg, n=name: self._on_gait_cycle(n, msg),
-                                     QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE,
-                                                durability=DurabilityPolicy.VOLATILE))
-        self.create_timer(1.0 / rate, quiet_after_shutdown(self._publish_poses))
-        self.create_timer(1.0, quiet_after_shutdown(self._publish_diagnostics))
+                                     ros_layer.STREAM)
+        self.create_timer(1.0 / value['tracker_rate'],
+                          ros_layer.quiet_after_shutdown(self._publish_poses))
+        self.create_timer(1.0, ros_layer.quiet_after_shutdown(self._publish_diagnostics))
         for link in self.links.values():
             link.emulator.start()
         log = self.get_logger()
@@ -186,7 +138,7 @@ class VirtualLab(Node):
                 ).to_msg()
 
     def _publish_poses(self):
-        if self._run_team_busy.locked():
+        if self.run_team.busy:
             # an in-process trial holds the lab (faster than real time, its poses come as its
             # feedback); waiting here would block the services that refuse meanwhile
             return
@@ -208,7 +160,7 @@ class VirtualLab(Node):
         self._ended_logged = ended
 
     def _publish_diagnostics(self):
-        if self._run_team_busy.locked():   # the trial holds the lab: say so, do not wait
+        if self.run_team.busy:   # the trial holds the lab: say so, do not wait
             return self._publish_status(DiagnosticStatus(
                 level=DiagnosticStatus.OK, name='virtual_lab', hardware_id='lab',
                 message='lab/run_team trial running'))
@@ -216,25 +168,9 @@ class VirtualLab(Node):
         status = DiagnosticStatus(level=DiagnosticStatus.WARN if snap['ended']
                                   else DiagnosticStatus.OK, name='virtual_lab', hardware_id='lab')
         status.message = f'trial ended: {snap["ended"]}' if snap['ended'] else 'running'
-        values = {'box': f'{to_metres(snap["box"][0]):.4f} {to_metres(snap["box"][1]):.4f}',
-                  'joint_pushes': snap['joint_pushes'], 'pulse_s': self.pulse_s}
-        holds = snap['holds']   # the serial path's pairing of the two Stamps' pulses
-        values.update(holds_paired=holds['paired'], holds_alone=holds['alone'],
-                      worst_pair_gap_ms=f'{holds["worst_pair_gap"] * 1e3:.1f}',
-                      longest_hold_ms=f'{holds["longest"] * 1e3:.1f}')
-        for name, r in snap['robots'].items():
-            x, y, h = r['pose']
-            values[f'robot_{name}_pose'] = f'{to_metres(x):.4f} {to_metres(y):.4f} {h:.4f}'
-            for key in ('endurance', 'cycles', 'bumper', 'pushes'):
-                values[f'robot_{name}_{key}'] = r[key]
-            link = self.links.get(name)
-            if link is not None:
-                # the bridge run whose gait cycles its endurance windows follow (0: none yet)
-                values[f'robot_{name}_schedule_run'] = self._schedule_runs.get(name, 0)
-                counts = link.emulator.counts
-                values[f'robot_{name}_frames'] = len(link.emulator.frames)
-                values[f'robot_{name}_stamp_pulses'] = counts.get('pulses', 0)
-                values[f'robot_{name}_stamp_timeouts'] = counts.get('timeouts', 0)
+        values = lab_api.diagnostic_values(
+            snap, self.pulse_s, {name: link.emulator for name, link in self.links.items()},
+            self._schedule_runs)
         status.values = [KeyValue(key=k, value=str(v)) for k, v in values.items()]
         self._publish_status(status)
 
@@ -248,7 +184,7 @@ class VirtualLab(Node):
         (start_time + step * 29 * period, the bridge's `scheduled`) on this host's clock."""
         if self._schedule_runs.get(name) == msg.run:
             return
-        if self._run_team_busy.locked():   # the trial holds the lab: the run's next cycle retries
+        if self.run_team.busy:   # the trial holds the lab: the run's next cycle retries
             return
         self._schedule_runs[name] = msg.run
         start_ros = seconds_of(msg.scheduled) - msg.step * frames.PULSES_PER_CYCLE * self.pulse_s
@@ -270,7 +206,7 @@ class VirtualLab(Node):
     def _trial_refusal(self):
         """Why lab/place, lab/run_gaits and lab/reset cannot run now (a trial holds the lab),
         or None."""
-        if self._run_team_busy.locked():
+        if self.run_team.busy:
             return ('a lab/run_team trial is running and holds the lab until it ends; cancel '
                     'it first')
         return None
@@ -280,7 +216,7 @@ class VirtualLab(Node):
             busy = self._trial_refusal()
             if busy:
                 raise ValueError(busy)
-            placement = placement_from_request(request)
+            placement = lab_api.placement_from_request(request)
             self.lab.place(**placement, rest_legs=request.rest_legs)
         except ValueError as exc:
             response.success, response.message = False, str(exc)
@@ -319,31 +255,11 @@ class VirtualLab(Node):
                             + (f'; ended: {run.end_reason}' if run.end_reason else ''))
         return response
 
-    def _on_run_team(self, goal_handle):
+    def _run_team_trial(self, goal_handle):
         """RunTeam in-process (lab.run_team): both robots in lockstep at the Stamp's pulse
         period, faster than real time, no serial link and no /clock. Stamps are the call's
         time plus the simulated time of each gait cycle. Robots on serial links stand meanwhile
         (the trial holds the lab)."""
-        if not self._run_team_busy.acquire(blocking=False):
-            return team_trial.finish_goal(goal_handle, team_trial.refused(
-                'a lab/run_team trial is running; one at a time'), RunTeam.Result)
-        log = self.get_logger()
-        try:
-            record = self._run_team_trial(goal_handle)
-        except Exception as exc:   # a bad goal must never take the lab down
-            log.error(f'lab/run_team failed: {type(exc).__name__}: {exc}')
-            record = team_trial.refused(f'internal error: {type(exc).__name__}: {exc}')
-        finally:
-            self._run_team_busy.release()
-        if record.steps:
-            time.sleep(team_trial.FEEDBACK_GRACE)   # let the last feedback reach the client
-        if record.success:
-            log.info(f'lab/run_team: {record.message}')
-        else:
-            log.warning(f'lab/run_team: {record.end_reason}: {record.message}')
-        return team_trial.finish_goal(goal_handle, record, RunTeam.Result)
-
-    def _run_team_trial(self, goal_handle):
         request = goal_handle.request
         try:
             team, steps = team_trial.check_goal(request)
@@ -380,118 +296,27 @@ class VirtualLab(Node):
         super().destroy_node()
 
 
-def quiet_after_shutdown(callback):
-    """A timer callback that Ctrl-C may catch mid-publish: once rclpy's signal handler has
-    shut the context down, its error would only print as "exception never retrieved"."""
-    def run():
-        try:
-            callback()
-        except Exception:   # noqa: BLE001 - re-raised unless the context is gone
-            if rclpy.ok():
-                raise
-    return run
-
-
-def placement_from_request(request):
-    """Lab.place keywords (arena units) from a PlaceLab request (metres); ValueError names the
-    request's field."""
-    out = {'robot_a': None, 'robot_b': None, 'box': None}
-    for flag, field in (('set_robot_a', 'robot_a'), ('set_robot_b', 'robot_b'),
-                        ('set_box', 'box')):
-        if not getattr(request, flag):
-            continue
-        pose = getattr(request, field)
-        for key in ('x', 'y', 'heading'):
-            value = getattr(pose, key)
-            if not math.isfinite(value):
-                raise ValueError(f'{field}.{key} = {value!r} must be a finite number')
-        out[field] = (to_units(pose.x), to_units(pose.y), pose.heading)
-    return out
-
-
-def build_parser():
-    parser = argparse.ArgumentParser(
-        prog='virtual_lab',
-        description='The virtual ServoBot lab: the 2.5 x 2.5 m arena, the box and one or two '
-                    'leg-model ServoBots, each behind an emulated BASIC Stamp on its own pty. '
-                    'Publishes lab/robot_a/pose, lab/robot_b/pose, lab/box/pose (tracker view, '
-                    'metres); services lab/reset, lab/place, lab/run_gaits; action '
-                    'lab/run_team (servobot_msgs/RunTeam, in-process).')
-    parser.add_argument('--link-a', help="keep robot a's Stamp behind a symlink at this path "
-                        '(give it to stamp_bridge --port)')
-    parser.add_argument('--link-b', help='likewise for robot b')
-    parser.add_argument('--robots', default='a,b',
-                        help='robots in the lab: a, b or a,b (default a,b); a robot without a '
-                             'link moves only in lab/run_gaits')
-    parser.add_argument('--baud', type=int, default=protocol.DEFAULT_BAUD,
-                        help=f"the Stamps' line rate, 4800 or 9600 (default "
-                             f'{protocol.DEFAULT_BAUD}); give the bridges the same')
-    parser.add_argument('--model', help='robot model YAML (default: the shipped '
-                        f'config/{leg_model.CONFIG_FILE})')
-    return parser
-
-
-def check_options(options):
-    robots = tuple(r.strip() for r in options.robots.split(',') if r.strip())
-    if not robots or len(set(robots)) != len(robots) or any(r not in 'ab' or len(r) != 1
-                                                            for r in robots):
-        raise ValueError(f'--robots = {options.robots!r} must be a, b or a,b')
-    options.robots = robots
-    protocol.check_baud(options.baud, '--baud')
-    for name in ('a', 'b'):
-        path = getattr(options, f'link_{name}')
-        if path is None:
-            continue
-        if name not in robots:
-            raise ValueError(f'--link-{name}: robot {name} is not in --robots {options.robots}')
-        folder = os.path.dirname(os.path.abspath(path)) or '.'
-        if not os.path.isdir(folder):
-            raise ValueError(f'--link-{name} = {path!r}: folder {folder} does not exist')
-        if os.path.exists(path) and not os.path.islink(path):
-            raise ValueError(f'--link-{name} = {path!r} exists and is not a symlink; refusing '
-                             'to replace it')
-    if options.link_a and options.link_b and \
-            os.path.abspath(options.link_a) == os.path.abspath(options.link_b):
-        raise ValueError('--link-a and --link-b must be different paths')
-    options.model_config = leg_model.load_model_config(options.model)
-    return options
+def make_node(options):
+    """The node, for ros_layer.run_node: a pty or link that cannot be made (OSError) is a
+    start-up error of one line too."""
+    try:
+        return VirtualLab(options)
+    except OSError as exc:
+        raise ValueError(str(exc)) from None
 
 
 def main(args=None):
-    argv = sys.argv if args is None else args
-    options = build_parser().parse_args(remove_ros_args(args=argv)[1:])
+    argv, ours = ros_layer.ros_argv(args)
+    options = lab_api.build_parser().parse_args(ours)
     try:
-        check_options(options)
+        lab_api.check_options(options)
     except ValueError as exc:
         print(f'virtual_lab: {exc}', file=sys.stderr)
-        return 2
+        return ros_layer.EXIT_USAGE
     sys.setswitchinterval(0.0005)   # the Stamps' threads never wait long for the GIL
-    rclpy.init(args=argv)
-    try:
-        node = VirtualLab(options)
-    except (ValueError, OSError, ParameterException, InvalidParameterValueException,
-            InvalidParameterTypeException) as exc:
-        print(f'virtual_lab: {" ".join(str(exc).split())}', file=sys.stderr)
-        rclpy.try_shutdown()
-        return 2
-    except KeyboardInterrupt:   # Ctrl-C before the node was up: as quiet as one after
-        rclpy.try_shutdown()
-        return 0
-    executor = MultiThreadedExecutor(num_threads=3)
-    executor.add_node(node)
-    try:
-        executor.spin()
-    except (KeyboardInterrupt, ExternalShutdownException):
-        pass
-    except Exception:   # noqa: BLE001 - a Ctrl-C landing while a thread builds its wait set
-        if rclpy.ok():
-            raise
-    finally:
-        node.destroy_node()
-        rclpy.try_shutdown()
-    return 0
+    # three threads: lab/run_team's feedback and cancels flow while its trial runs
+    return ros_layer.run_node('virtual_lab', lambda: make_node(options), argv, threads=3)
 
 
 if __name__ == '__main__':
     sys.exit(main())
-

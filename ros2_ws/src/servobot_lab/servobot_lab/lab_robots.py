@@ -8,7 +8,7 @@ import hashlib
 from servobot_bridge import frames
 
 from . import lab as lab_module
-from . import leg_model
+from . import lab_config, leg_model
 
 
 def noise_seed(*parts):
@@ -30,7 +30,7 @@ class LabRobots:
         self.seeds = {'a': int(seeds[0]), 'b': int(seeds[1])}
         for name, seed in self.seeds.items():
             leg_model.check_seed(seed, f'seeds.{name}')
-        self.config = lab_module.LabConfig()
+        self.config = lab_config.LabConfig()
         self.model_config = leg_model.load_model_config()
         self.frames = frames.load_gait_table()
         self.stream = int(stream)

@@ -168,7 +168,7 @@ def test_an_interrupted_calibration_resumes_without_measuring_again(tmp_path):
 
 
 def run_cli(*args, cwd=None):
-    return subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', *args],
+    return subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate_cli', *args],
                           capture_output=True, text=True, timeout=120, cwd=cwd)
 
 
@@ -280,3 +280,22 @@ def test_tape_measure_prompts_give_one_steady_sample_per_repetition():
     assert node.runs == [(16, 1), (16, 4)]
     assert d == pytest.approx(9.0, abs=1e-4) and t == pytest.approx(5.0, abs=1e-4)
     assert node.answers == []   # the bad answers were asked again, not taken
+
+
+def test_calibrate_on_hardware_loads_neither_the_lab_nor_numba():
+    """The tracker and --manual modes import the command, the node and the logic only: the lab
+    (its leg model's numba kernel) is loaded by the lab paths, and no node imports another."""
+    code = ('import sys\n'
+            'import servobot_lab.calibrate_cli, servobot_lab.calibrate_node\n'
+            "print(sorted(m for m in ('numba', 'servobot_lab.lab', 'servobot_lab.leg_model', "
+            "'servobot_lab.lab_node') if m in sys.modules))\n")
+    proc = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                          timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert proc.stdout.strip() == '[]'
+
+
+def test_the_command_is_calibrate_cli_not_the_logic_module():
+    proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', '--help'],
+                          capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2 and 'python -m servobot_lab.calibrate_cli' in proc.stderr

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from servobot_bridge import frames
-from servobot_lab import calibrate
+from servobot_lab import calibrate, lab_config, tracker
 from servobot_lab import lab as lab_core
 from servobot_sim import arena_config, genes, kernel_helpers
 
@@ -73,7 +73,7 @@ def test_a_robot_that_is_not_in_the_lab_cannot_be_placed():
     with pytest.raises(ValueError, match="robots must name 'a', 'b' or both"):
         lab_core.Lab(robots=('c',))
     with pytest.raises(ValueError, match='bumper_reach = 9 is out of range 0..5'):
-        lab_core.LabConfig(bumper_reach=9.0)
+        lab_config.LabConfig(bumper_reach=9.0)
 
 
 def test_pushing_alone_halves_the_force_every_gait_cycle(lab, table):
@@ -230,15 +230,15 @@ def test_run_team_refuses_bad_input(lab):
 
 def test_the_tracker_is_exact_by_default_and_noisy_or_late_when_asked():
     pose = {'a': (1.0, (10.0, 20.0, 0.5))}
-    assert lab_core.Tracker().capture(1.0, pose) == {'a': (1.0, (10.0, 20.0, 0.5))}
-    late = lab_core.Tracker(latency=0.1)
+    assert tracker.Tracker().capture(1.0, pose) == {'a': (1.0, (10.0, 20.0, 0.5))}
+    late = tracker.Tracker(latency=0.1)
     assert late.capture(1.05, pose) == {}
     assert late.capture(1.1, {}) == {'a': (1.0, (10.0, 20.0, 0.5))}
-    noisy = [lab_core.Tracker(noise=0.5, heading_noise=0.01, seed=s) for s in (3, 3, 4)]
+    noisy = [tracker.Tracker(noise=0.5, heading_noise=0.01, seed=s) for s in (3, 3, 4)]
     seen = [t.capture(1.0, pose)['a'][1] for t in noisy]
     assert seen[0] == seen[1] != seen[2] and seen[0] != (10.0, 20.0, 0.5)
     with pytest.raises(ValueError, match='tracker_latency = -1 is out of range 0..5'):
-        lab_core.Tracker(latency=-1.0)
+        tracker.Tracker(latency=-1.0)
 
 
 def test_the_fast_pulse_is_the_stamps_period():

@@ -24,7 +24,7 @@ from servobot_msgs.srv import PlaceLab, StartRun
 
 pytestmark = pytest.mark.slow   # processes and tens of seconds of real-time pulses
 
-CALIBRATE = [sys.executable, '-m', 'servobot_lab.calibrate']
+CALIBRATE = [sys.executable, '-m', 'servobot_lab.calibrate_cli']
 GAITS = (0, 1, 16, 31)
 # The serial path differs from the in-process one only by the pulses' real timing (the emulated
 # Stamp's loop, missed windows that hold a frame longer) and so by which foot-slip draw lands on

@@ -13,10 +13,10 @@ from rclpy.executors import SingleThreadedExecutor
 from std_srvs.srv import Trigger
 import yaml
 
-from servobot_lab.lab_node import TRACKER_QOS
 from servobot_msgs.msg import GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
 from servobot_sim.poses import yaw_of
+from servobot_sim.ros_layer import TRACKER
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of pulses
 
@@ -33,7 +33,7 @@ class Harness:
         self.poses = {name: [] for name in ('robot_a', 'robot_b', 'box')}
         for name, store in self.poses.items():
             self.node.create_subscription(PoseStamped, f'lab/{name}/pose', store.append,
-                                          TRACKER_QOS)
+                                          TRACKER)
         self.place = self.node.create_client(PlaceLab, 'lab/place')
         self.reset = self.node.create_client(Trigger, 'lab/reset')
         self.run = self.node.create_client(RunGaits, 'lab/run_gaits')
@@ -164,7 +164,7 @@ def test_calibrate_fast_measures_through_the_labs_service(rig):
     # path (where the bridge's real-time walk ended); put it back at its start pose
     assert harness.call(harness.place, place_request(robot_a=(0.10, 0.05, 0.0),
                                                      rest_legs=True)).success
-    proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', '--fast',
+    proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate_cli', '--fast',
                            '--robot', 'b', '--gaits', '16,31', '--repetitions', '2',
                            '--cycles', '4', '-o', str(tmp / 'fast.yaml')],
                           capture_output=True, text=True, timeout=120, cwd=tmp)
@@ -184,7 +184,7 @@ def test_calibrate_fast_refuses_a_walk_into_the_other_robot(rig):
     assert harness.call(harness.place, place_request(robot_a=(0.85, 0.60, 0.0),
                                                      rest_legs=True)).success
     try:
-        proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate', '--fast',
+        proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate_cli', '--fast',
                                '--robot', 'b', '--gaits', '31,16', '--repetitions', '1',
                                '--cycles', '4', '-o', str(tmp / 'blocked.yaml')],
                               capture_output=True, text=True, timeout=120, cwd=tmp)

@@ -17,7 +17,6 @@ are exact and fast:
   switched to the push cycle a gait cycle early, or on a contact the bridge never registers).
 """
 import math
-import threading
 import types
 
 from builtin_interfaces.msg import Time
@@ -162,7 +161,7 @@ def fake_lab_node(lab, offset):
     def now():
         return types.SimpleNamespace(nanoseconds=int((time_module.monotonic() + offset) * 1e9))
     return types.SimpleNamespace(lab=lab, pulse_s=PULSE, _schedule_runs={},
-                                 _run_team_busy=threading.Lock(),
+                                 run_team=types.SimpleNamespace(busy=False),
                                  get_clock=lambda: types.SimpleNamespace(now=now))
 
 
@@ -229,8 +228,9 @@ def test_a_gait_cycle_message_gives_the_schedule_on_the_labs_clock():
         lab.set_schedule('a', 0.0, 2.0)
     # while an in-process trial holds the lab, a new run's cycle waits for none: the next retries
     later = GaitCycle(run=8, step=0, scheduled=ros_time(5000.0 + 2000.0))
-    with node._run_team_busy:
-        VirtualLab._on_gait_cycle(node, 'a', later)
+    node.run_team.busy = True
+    VirtualLab._on_gait_cycle(node, 'a', later)
+    node.run_team.busy = False
     assert lab.robot('a').schedule == (1.0, PULSE) and node._schedule_runs['a'] == 7
     VirtualLab._on_gait_cycle(node, 'a', later)
     assert lab.robot('a').schedule[0] == pytest.approx(2000.0, abs=1e-3)
