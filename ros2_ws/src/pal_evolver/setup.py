@@ -25,7 +25,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'evolve = pal_evolver.evolve_node:main',
+            'evolve = pal_evolver.evolve:main',
             'replicate = pal_evolver.replicate:main',
             'compare = pal_evolver.compare:main',
             'fidelity = pal_evolver.fidelity:main',

@@ -38,8 +38,9 @@ Files in the run folder: robot_tests.jsonl (every robot trial, written and fsync
 used: a resumed run reads it and never repeats a trial it has), anytime.csv (one row per tested
 team: predicted and measured fitness, reality gap before and after the update), models.csv and
 models/gait_table_<robot>-v<NNN>.yaml (every model version, with its sha256). No rclpy here:
-the robots are an object with run_team() (evolve_node's RunTeam action client; the experiment's
-in-process lab).
+the robots are a robots.Robots (action_robots.ActionRobots, the RunTeam action's client; the
+experiment's in-process lab robots), and the run's generation loop calls the learning through
+the narrow evolution.Learning interface, never handing it the run.
 """
 import copy
 import csv
@@ -50,31 +51,26 @@ import os
 import pathlib
 
 import numpy as np
+import yaml
 
 from pal_evolver import cga, gait_estimate
 from pal_evolver import config as config_mod
-from servobot_sim import team_trial
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import STREAM_BEST, STREAM_PREDICT, make_evaluator, model_from_resolved
+from pal_evolver.robots import Robots, RobotsUnavailableError
+from pal_evolver.run_files import atomic_write
+from servobot_sim import gait_tables, team_trial
 
 LOG = 'robot_tests.jsonl'
 ROWS_CSV = 'anytime.csv'
 MODELS_CSV = 'models.csv'
 MODELS_DIR = 'models'
-STREAM_PREDICT, STREAM_BEST = 4, 5     # execution-noise streams (evolution.py has 1..3)
 BIAS_EPSILON_SHARE = 0.01
 ROW_FIELDS = ('test', 'stage', 'generation', 'team', 'robot_trial', 'model_version',
               'predicted_fitness', 'measured_fitness', 'reality_gap', 'predicted_after',
               'reality_gap_after', 'steps', 'end_reason', 'cycles_a', 'cycles_b')
 MODEL_FIELDS = ('version', 'stage', 'generation', 'robot_trials', 'observed_cycles_a',
                 'observed_cycles_b', 'sha256_a', 'sha256_b', 'file_a', 'file_b')
-
-
-class RobotsUnavailableError(RuntimeError):
-    """The robots cannot run a trial now (no server, a link or the tracker lost, a refused or
-    stopped trial): the run pauses, with this message, and can be resumed."""
-
-
-class TrialInterruptedError(RuntimeError):
-    """A stop was asked for while a robot trial ran: the trial was cancelled, not used."""
 
 
 def test_due(config, stage, generation):
@@ -246,13 +242,7 @@ def _fmt(value):
 
 
 def _atomic_text(path, text):
-    path = pathlib.Path(path)
-    tmp = path.with_name(f'.{path.name}.tmp')
-    with open(tmp, 'w', encoding='utf-8', newline='') as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    atomic_write(path, text, encoding='utf-8', newline='')
 
 
 def _csv_text(fields, rows):
@@ -265,24 +255,21 @@ def _csv_text(fields, rows):
 
 
 class AnytimeLearning:
-    """The robot tests of one run and what they changed (module docstring).
+    """The robot tests of one run and what they changed (module docstring); the generation
+    loop's evolution.Learning.
 
-    config: the run's flat config; resolved: its first model (evolution.resolve_model's record);
+    config: the run's flat config; resolved: its first model (evaluator.resolve_model's record);
     output: the run folder or None; robots: a robots.Robots (run_team(genes_a, genes_b,
     max_steps, key) -> TeamTrial, raising RobotsUnavailableError or TrialInterruptedError;
     None: a test pauses the run); on_message(text): one line per robot test (progress output).
     """
 
-    stream_best = STREAM_BEST
-
     def __init__(self, config, resolved, output=None, robots=None, on_message=None):
-        from pal_evolver.evolution import model_from_resolved
-        from servobot_sim import gait_tables
         self.config = config
         self.mode = config['anytime.update']
         self.resolved = resolved
         self.output = pathlib.Path(output) if output is not None else None
-        self.robots = robots
+        self.robots: Robots | None = robots
         self.on_message = on_message
         self.arena, self.start_tables = model_from_resolved(resolved)
         self.tables = list(self.start_tables)
@@ -327,7 +314,6 @@ class AnytimeLearning:
             return BiasedEvaluator(self.base_evaluator, self.bias)
         if self.version == 0:
             return self.base_evaluator
-        from pal_evolver.evolution import make_evaluator
         return make_evaluator(self.config, self.current_resolved())
 
     def current_resolved(self):
@@ -355,7 +341,6 @@ class AnytimeLearning:
 
     def _write_model_files(self, version):
         """Each robot's table of this version, a gait table file servobot_sim loads."""
-        import yaml
         (self.output / MODELS_DIR).mkdir(parents=True, exist_ok=True)
         for robot, table in zip(('a', 'b'), self.tables):
             header = (f'# anytime learning: robot {robot}, model version {version}\n'
@@ -421,22 +406,30 @@ class AnytimeLearning:
                 setter(before)
         return scores, n * len(teams)
 
+    def rescore(self, evaluator, genes, generation):
+        """(team fitness of genes = (genes_a, genes_b) on `evaluator`, trials spent): the
+        best team so far, judged on a new model."""
+        scores, n = self.score(evaluator, [genes], STREAM_BEST, generation)
+        return scores[0], n
+
     def _run_trial(self, key, ga, gb):
         if self.robots is None:
             raise RobotsUnavailableError('no robots are connected to this run (it was opened '
-                                    'without its RunTeam action client)')
+                                         'without its RunTeam action client)')
         trial = self.robots.run_team(ga, gb, self.arena.max_steps, key)
         if not trial.success:
             raise RobotsUnavailableError(f'the robot trial ended with {trial.end_reason}'
-                                    f'{": " + trial.message if trial.message else ""}')
+                                         f'{": " + trial.message if trial.message else ""}')
         return trial
 
-    def punctuate(self, evolution, stage, generation, genes_a, genes_b, fa, fb, evaluation):
+    def punctuate(self, stage, generation, genes_a, genes_b, fa, fb, evaluation, evaluator):
         """Run the robot test of this generation (from the log where it already ran) and update
-        the learning. Returns (simulated trials spent, whether the evaluator changed).
-        Raises RobotsUnavailableError / TrialInterruptedError before anything is applied."""
+        the learning; genes_a, genes_b, fa, fb, evaluation: the generation's populations, fitness
+        and scheme Evaluation (None in stage 1), as `evaluator` (the run's now) found them.
+        Returns (simulated trials spent, whether the evaluator changed). Raises
+        RobotsUnavailableError / TrialInterruptedError before anything is applied."""
         teams = self.candidates(stage, genes_a, genes_b, fa, fb, evaluation)
-        raw = self.base_evaluator if self.mode == 'bias' else evolution.evaluator
+        raw = self.base_evaluator if self.mode == 'bias' else evaluator
         predicted, spent = self.score(raw, teams, STREAM_PREDICT, generation)
         trials = []
         for i, (ga, gb) in enumerate(teams):
@@ -444,7 +437,6 @@ class AnytimeLearning:
             entry = self.log.get(key)
             if entry is not None:
                 if not (_same(entry['genes_a'], ga) and _same(entry['genes_b'], gb)):
-                    from pal_evolver.evolution import RunError
                     raise RunError(f'{self.log.path}: the robot test of stage {stage} '
                                    f'generation {generation} team {i} ran another team than '
                                    'this run has now: the folder was changed after the run')
@@ -528,9 +520,12 @@ class AnytimeLearning:
                 'tables': [t.to_dict() for t in self.tables], 'bias': self.bias.state()}
 
     def restore(self, state):
-        """Back to a checkpoint's state; the log is read again (it may hold trials made after
-        the checkpoint, which the resumed run uses instead of running them again)."""
-        from servobot_sim import gait_tables
+        """Back to a checkpoint's state (None: a checkpoint written before the state was
+        stored: the log only); the log is read again (it may hold trials made after the
+        checkpoint, which the resumed run uses instead of running them again)."""
+        if state is None:
+            self.log.load()
+            return
         self.version, self.tests = int(state['version']), int(state['tests'])
         self.robot_trials = int(state['robot_trials'])
         self.rows, self.models = list(state['rows']), list(state['models'])

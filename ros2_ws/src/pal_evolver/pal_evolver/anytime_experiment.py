@@ -29,7 +29,6 @@ import argparse
 import csv
 import datetime
 import math
-import os
 import pathlib
 import sys
 import time
@@ -39,10 +38,16 @@ import yaml
 
 from pal_evolver import anytime, cli, runner
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import Evolution, RunError, make_evaluator, resolve_model
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import make_evaluator, resolve_model
+from pal_evolver.evolution import Evolution
 from pal_evolver.fidelity import _label, _spec_difference
-from servobot_lab import lab_robots
-from servobot_sim import team_trial
+from pal_evolver.plots import pyplot
+from pal_evolver.run_files import atomic_write
+from servobot_lab import calibrate, lab_robots
+from servobot_lab import lab as lab_module
+from servobot_sim import arena_config, gait_tables, team_trial
+from servobot_sim.team_io import load_team_yaml
 
 CONDITIONS = ('ideal', 'default', 'calibrated', 'anytime', 'anytime-bias')
 DEFAULT_CONDITIONS = ('ideal', 'default', 'calibrated', 'anytime')
@@ -96,7 +101,6 @@ def check_options(args):
     if args.jobs is not None and not 1 <= args.jobs <= 256:
         raise ValueError(f'--jobs = {args.jobs} is out of range 1..256')
     if args.conditions is None:
-        from servobot_sim import gait_tables
         return [c for c in DEFAULT_CONDITIONS
                 if c != 'default' or gait_tables.DEFAULT_GAIT_TABLE != 'ideal']
     conditions = [c.strip() for c in args.conditions.split(',') if c.strip()]
@@ -111,13 +115,7 @@ def check_options(args):
 # One job: one condition of one run
 
 def _atomic_yaml(path, data):
-    path = pathlib.Path(path)
-    tmp = path.with_name(f'.{path.name}.tmp')
-    with open(tmp, 'w', encoding='utf-8') as f:
-        yaml.safe_dump(data, f, sort_keys=False)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    atomic_write(path, yaml.safe_dump(data, sort_keys=False), encoding='utf-8')
 
 
 def _finite(x):
@@ -127,8 +125,6 @@ def _finite(x):
 def calibrate_robots(seeds, arena, folder):
     """Both robots calibrated in-process (the calibration's noise seeded per robot); returns
     the tables' files and the robot trials (runs) and gait cycles the calibration spent."""
-    from servobot_lab import calibrate
-    from servobot_lab import lab as lab_module
     files, runs, cycles = {}, 0, 0
     for robot in ('a', 'b'):
         noise = {robot: lab_robots.noise_seed(seeds[robot], STREAM_CALIBRATE)}
@@ -150,7 +146,6 @@ def run_condition(job):
     if result_path.exists():
         with open(result_path) as f:
             return yaml.safe_load(f)
-    from servobot_sim import arena_config
     started = time.perf_counter()
     folder = pathlib.Path(job['folder'])
     folder.mkdir(parents=True, exist_ok=True)
@@ -185,7 +180,6 @@ def run_condition(job):
         evolution.run(runner.stop_event())
         if not evolution.finished:
             return {'name': job['name'], 'finished': False}
-    from servobot_sim.team_io import load_team_yaml
     team = load_team_yaml(output / 'elite_team.yaml')
     predicted = float(team.fitness)
     curve = []
@@ -218,7 +212,6 @@ def run_condition(job):
 def default_table_and_arena():
     """The names servobot_sim uses by default, the arena's option values and the table's
     sha256: what the figures were made on."""
-    from servobot_sim import arena_config, gait_tables
     resolved = resolve_model(config_mod.default_config())
     return {'arena': arena_config.DEFAULT_ARENA, 'arena_options': dict(resolved['arena']),
             'gait_table': gait_tables.DEFAULT_GAIT_TABLE,
@@ -322,8 +315,7 @@ def format_table(summary, model_info):
 
 
 def plot(results, summary, path, model_info):
-    from pal_evolver.plots import _pyplot
-    plt = _pyplot()
+    plt = pyplot()
     fig, (ax, gx) = plt.subplots(1, 2, figsize=(12, 4.5), gridspec_kw={'width_ratios': [3, 2]})
     colours = {'ideal': 'tab:grey', 'default': 'tab:green', 'calibrated': 'tab:blue',
                'anytime': 'tab:red', 'anytime-bias': 'tab:orange'}

@@ -27,6 +27,10 @@ import math
 
 import numpy as np
 
+from pal_evolver import config as config_mod
+from pal_evolver.evaluator import STREAM_RESCORE, model_from_resolved, resolve_model
+from servobot_sim import execution_noise, model
+
 ROBOTS = ('a', 'b')
 
 
@@ -153,7 +157,6 @@ def pooled_joint_share(behaviours):
 def team_trials(genes_a, genes_b, config, tables, noise_key=None, trials=1):
     """The recorded trajectories of a team: one trial, or with execution noise `trials` of
     them keyed (*noise_key, 0..trials - 1)."""
-    from servobot_sim import model
     keys = [None] if noise_key is None else [(*noise_key, t) for t in range(trials)]
     return [model.run_trial(genes_a, genes_b, config=config, table=tables, record=True,
                             noise_key=key).trajectory for key in keys]
@@ -200,9 +203,6 @@ def _share(value):
 def run_summary(result, config, rule=CircleRule()):
     """TeamSummary of a run summary's final elite team (runner.run_one's), on the model the
     run evaluated on; with execution noise, on the trials its fitness was re-scored on."""
-    from pal_evolver import config as config_mod
-    from pal_evolver.evolution import STREAM_RESCORE, model_from_resolved, resolve_model
-    from servobot_sim import execution_noise
     elite = result.get('elite')
     if elite is None:
         return TeamSummary(result['name'], 'none', ())

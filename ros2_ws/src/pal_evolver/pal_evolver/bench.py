@@ -10,7 +10,9 @@ import argparse
 import time
 
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import Evolution, make_evaluator
+from pal_evolver.evaluator import make_evaluator
+from pal_evolver.evolution import Evolution
+from pal_evolver.runner import single_threaded_numba
 
 
 class _TimedEvaluator:
@@ -37,7 +39,6 @@ def main(argv=None):
     p.add_argument('--bench-generations', type=int, default=1000,
                    help='stage-2 generations of the measured run (default 1000)')
     args, _ = p.parse_known_args(argv or [])
-    from pal_evolver.runner import single_threaded_numba
     single_threaded_numba()   # as each replicate worker runs
     cfg = config_mod.default_config()
     cfg.update({'stage1.generations': 100, 'stage2.generations': args.bench_generations,

@@ -12,7 +12,9 @@ import threading
 import time
 
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import Evolution, RunError, make_evaluator
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import make_evaluator
+from pal_evolver.evolution import Evolution
 
 EXIT_OK, EXIT_CONFIG, EXIT_STOPPED = 0, 2, 130
 EXIT_PAUSED = 75   # EX_TEMPFAIL: an anytime run whose robots vanished; resume it later
@@ -136,7 +138,7 @@ class Progress:
 
 def open_run(args, prog, config=None, robots=None):
     """Start or resume the run named by the flags; returns (evolution, None) or (None, code).
-    robots: an anytime run's robots (evolve_node's RunTeam client)."""
+    robots: an anytime run's robots (a robots.Robots: the evolve node's RunTeam client)."""
     if args.resume:
         refused = resume_refusal(args)
         if refused:

@@ -22,7 +22,8 @@ import yaml
 
 from pal_evolver import cli
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import RunError, resolve_model
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import resolve_model
 from pal_evolver.plots import TARGET, plot_compare
 from pal_evolver.runner import MultiProgress, ray_refusal, run_local, run_ray
 from pal_evolver.schemes import SCHEMES

@@ -15,7 +15,8 @@ import yaml
 
 from pal_evolver.cga import CROSSOVERS, SELECTIONS, STAGE1_PUSH
 from pal_evolver.schemes import CREDITS, SCHEMES
-from servobot_sim import yaml_files
+from servobot_sim import arena_config, gait_tables, yaml_files
+from servobot_sim.resources import config_file
 
 SEED_MAX = 2**32 - 1
 ANYTIME_ROBOTS = ('off', 'lab', 'robots')
@@ -168,7 +169,6 @@ LEGACY_DEFAULT_TABLE = 'ideal'   # what '' meant before tables had names
 
 def default_config():
     """The defaults, from config/default.yaml, validated."""
-    from servobot_sim.resources import config_file
     path = config_file('pal_evolver', 'default.yaml')
     with open(path) as f:
         data = yaml_files.load(f)
@@ -271,7 +271,6 @@ def load(path=None, overrides=None):
     if overrides:
         config.update(flatten(nest(overrides), 'override'))
     config = absolute_paths(validate(config))
-    from servobot_sim import arena_config
     arena_config.arena_options(config['evaluator.arena'], 'evaluator.arena')   # fail early
     return config
 
@@ -284,7 +283,6 @@ def absolute_paths(config):
     config never picks up a later default), names stay, files are made absolute (against the
     working directory, so that a run resumed from another directory still finds them).
     gait_table_b '' stays: the same table as robot A's. Works on a partial config too."""
-    from servobot_sim import arena_config, gait_tables
     defaults = {'evaluator.gait_table': gait_tables.DEFAULT_GAIT_TABLE,
                 'evaluator.arena': arena_config.DEFAULT_ARENA, 'evaluator.gait_table_b': ''}
     names = {'evaluator.gait_table': gait_tables.GAIT_TABLES, 'evaluator.gait_table_b':

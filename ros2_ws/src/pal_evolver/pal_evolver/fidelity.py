@@ -35,10 +35,13 @@ import yaml
 
 from pal_evolver import behaviour, cli
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import RunError, fitness_at, resolve_model
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_fidelity
+from pal_evolver.run_files import fitness_at
 from pal_evolver.runner import RUNS_MAX, MultiProgress, check_runs, ray_refusal, run_local, run_ray
-from servobot_sim import yaml_files
+from servobot_sim import arena_config, yaml_files
+from servobot_sim.resources import config_file
 
 GRID_KEYS = ('description', 'runs', 'config', 'bench_cell', 'cells')
 CELL_KEYS = ('name', 'note', 'arena', 'gait_table', 'gait_table_b', 'config')
@@ -76,7 +79,6 @@ def load_grid(path):
 
 
 def grid_from_dict(data, source='grid'):
-    from servobot_sim import arena_config
     if not isinstance(data, dict):
         raise ValueError(f'must be a mapping with keys {", ".join(GRID_KEYS)}')
     unknown = sorted(str(k) for k in set(data) - set(GRID_KEYS))
@@ -270,7 +272,6 @@ def main(argv=None):
         if args.grid:
             grid_path = pathlib.Path(args.grid)
         else:
-            from servobot_sim.resources import config_file
             grid_path = config_file('pal_evolver', 'fidelity.yaml')
         grid = load_grid(grid_path)
         runs = grid.runs if args.runs is None else check_runs(args.runs)
@@ -417,7 +418,6 @@ def _run_ray(cells, pending, runs, output, generations, address):
 
 
 def _arena_label(options):
-    from servobot_sim import arena_config
     changed = {k: v for k, v in options.items() if arena_config.OPTIONS[k].off != v}
     preset = next((n for n, p in arena_config.ARENA_PRESETS.items() if p == options), None)
     if preset:

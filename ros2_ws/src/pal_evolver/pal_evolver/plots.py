@@ -2,11 +2,15 @@
 
 import numpy as np
 
+from pal_evolver.run_files import read_csv
+
 FIGURE5_GENERATIONS = (0, 50, 200, 500, 1000, 2000, 5000)
 TARGET = 14000.0
 
 
-def _pyplot():
+def pyplot():
+    """matplotlib.pyplot on the Agg backend (no display)."""
+    # lazy: matplotlib is heavy, and only a plot needs it
     import matplotlib
     matplotlib.use('Agg')
     import matplotlib.pyplot as plt
@@ -15,9 +19,8 @@ def _pyplot():
 
 def plot_run(csv_path, png_path, title=''):
     """Stage 1: best solo fitness of A and B; stage 2: elite and best-so-far team fitness."""
-    from pal_evolver.evolution import read_csv
     rows = read_csv(csv_path)
-    plt = _pyplot()
+    plt = pyplot()
     fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4), gridspec_kw={'width_ratios': [1, 2]})
     s1 = [r for r in rows if r['stage'] == 1]
     s2 = [r for r in rows if r['stage'] == 2]
@@ -49,7 +52,7 @@ def plot_figure5(series, png_path, generations=FIGURE5_GENERATIONS):
 
     series: list of (label, [fitness at each of generations]).
     """
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(7, 4.5))
     values = np.array([v for _, v in series], dtype=float)
     for label, v in series:
@@ -69,7 +72,7 @@ def plot_compare(curves, png_path):
 
     curves: {scheme: (trials (n_points,), values (n_seeds, n_points))}.
     """
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     for scheme, (trials, values) in curves.items():
         values = np.asarray(values, dtype=float)
@@ -91,7 +94,7 @@ def plot_fidelity(cells, png_path):
 
     cells: list of (name, generations, average fitness at them).
     """
-    plt = _pyplot()
+    plt = pyplot()
     fig, ax = plt.subplots(figsize=(8, 5))
     for name, generations, average in cells:
         ax.plot(generations, average, marker='o', ms=3, lw=1.4, label=name)

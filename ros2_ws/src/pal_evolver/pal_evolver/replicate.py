@@ -20,8 +20,10 @@ import yaml
 
 from pal_evolver import behaviour, cli
 from pal_evolver import config as config_mod
-from pal_evolver.evolution import RunError, fitness_at, resolve_model
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_figure5
+from pal_evolver.run_files import fitness_at
 from pal_evolver.runner import RUNS_MAX, MultiProgress, check_runs, run_local
 from servobot_sim import yaml_files
 

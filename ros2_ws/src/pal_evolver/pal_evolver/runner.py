@@ -10,13 +10,18 @@ import multiprocessing
 import os
 import pathlib
 import queue
+import signal
+import socket
 import sys
 import threading
 import time
 
 import yaml
 
-from pal_evolver.evolution import Evolution, make_evaluator, read_csv, team_genes
+from pal_evolver.evaluator import make_evaluator
+from pal_evolver.evolution import Evolution
+from pal_evolver.run_files import read_csv, team_genes
+from servobot_sim.team_io import load_team_yaml
 
 RUNS_MAX = 1000   # runs of one experiment (replicate, fidelity cell, anytime condition)
 
@@ -36,6 +41,7 @@ _stop_event = None
 def set_numba_threads(threads):
     """Threads of the batch kernel in this process (at most numba's maximum)."""
     try:
+        # lazy: numba is heavy, and a process that runs no kernel need not load it
         import numba
         numba.set_num_threads(max(1, min(threads, numba.config.NUMBA_NUM_THREADS)))
     except (ImportError, ValueError):
@@ -51,13 +57,12 @@ def _init_worker(threads, progress_queue, stop_event):
     _progress_queue, _stop_event = progress_queue, stop_event
     set_numba_threads(threads)
     # Ctrl-C goes to the parent, which sets the stop event: runs end at a generation boundary.
-    import signal
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def run_one(job):
     """Run (or resume, or read back) one job: {'name', 'config', 'output'} and optionally
-    'resolved' (the concrete model, evolution.resolve_model's record); returns a summary.
+    'resolved' (the concrete model, evaluator.resolve_model's record); returns a summary.
 
     The summary holds the run's generations.csv rows (or the in-memory rows without output),
     its resolved model and its final elite team ('elite': genes_a, genes_b, fitness,
@@ -116,7 +121,6 @@ def _elite(team, kind):
 def _saved_elite(output):
     """The final elite team of a finished run folder (its best team if it predates
     elite_team.yaml), or None."""
-    from servobot_sim.team_io import load_team_yaml
     for name, kind in (('elite_team.yaml', 'elite'), ('best_team.yaml', 'best')):
         if (output / name).exists():
             team = load_team_yaml(output / name)
@@ -230,7 +234,7 @@ def run_ray(jobs, address, on_result=None):
     """
     if ray_missing():
         raise RuntimeError(ray_missing())
-    import ray
+    import ray  # lazy: an optional extra (ray_missing checked it is there)
     _check_ray_address(address)
     try:
         ray.init(address=address, ignore_reinit_error=True, log_to_driver=False)
@@ -270,7 +274,6 @@ def _first_line(exc):
 def _check_ray_address(address, timeout=5.0):
     """Refuse a host:port (or ray://host:port) where nothing listens: ray.init would retry
     for minutes."""
-    import socket
     host, _, port = address.removeprefix('ray://').rpartition(':')
     if not host or not port.isdigit():
         return   # 'auto', or a form ray.init checks itself

@@ -10,7 +10,11 @@ import numpy as np
 import pytest
 
 from pal_evolver import anytime, config, gait_estimate
-from pal_evolver.evolution import Evolution, make_evaluator, read_csv
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import make_evaluator
+from pal_evolver.evolution import Evolution
+from pal_evolver.robots import RobotsUnavailableError
+from pal_evolver.run_files import read_csv
 from servobot_lab import lab_robots
 from servobot_sim import arena_config, gait_tables, team_trial
 
@@ -27,7 +31,7 @@ def small(**over):
 class Counting:
     """LabRobots that count the trials they really ran, and can fail from a given call on."""
 
-    def __init__(self, fail_from=None, error=anytime.RobotsUnavailableError):
+    def __init__(self, fail_from=None, error=RobotsUnavailableError):
         self.inner = lab_robots.LabRobots((3, 4))
         self.calls = 0
         self.fail_from, self.error = fail_from, error
@@ -364,7 +368,7 @@ def test_robots_that_vanish_pause_the_run_and_it_resumes_without_losing_work(tmp
     whole = uninterrupted(cfg, tmp_path / 'whole')
     part = tmp_path / 'part'
     run = started(cfg, part, Counting(fail_from=7))   # the 4th test's second team fails
-    with pytest.raises(anytime.RobotsUnavailableError, match='link_lost'):
+    with pytest.raises(RobotsUnavailableError, match='link_lost'):
         run.run()
     log = anytime.TestLog(part / anytime.LOG).load()
     assert len(log.entries) == 7                 # the one that ran is kept
@@ -380,14 +384,13 @@ def test_an_edited_log_is_refused_on_resume(tmp_path):
     cfg = small()
     run = Evolution(cfg, make_evaluator(cfg), tmp_path, robots=Counting(fail_from=3))
     run.start()
-    with pytest.raises(anytime.RobotsUnavailableError):
+    with pytest.raises(RobotsUnavailableError):
         run.run()
     lines = (tmp_path / anytime.LOG).read_text().splitlines()
     entry = json.loads(lines[2])
     entry['genes_a'][1][0][0] = (entry['genes_a'][1][0][0] + 1) % 32
     lines[2] = json.dumps(entry)
     (tmp_path / anytime.LOG).write_text('\n'.join(lines) + '\n')
-    from pal_evolver.evolution import RunError
     resumed = Evolution.resume(tmp_path, robots=Counting())
     with pytest.raises(RunError, match='another team'):
         resumed.run()
@@ -410,7 +413,7 @@ def test_a_copied_folder_keeps_its_log(tmp_path):
     cfg = small(**{'stage2.generations': 4})
     run = Evolution(cfg, make_evaluator(cfg), tmp_path / 'a', robots=Counting(fail_from=2))
     run.start()
-    with pytest.raises(anytime.RobotsUnavailableError):
+    with pytest.raises(RobotsUnavailableError):
         run.run()
     shutil.copytree(tmp_path / 'a', tmp_path / 'b')
     again = Counting()

@@ -14,14 +14,10 @@ import pytest
 import yaml
 
 from pal_evolver import config, schemes
-from pal_evolver.evolution import (
-    Evolution,
-    RunError,
-    make_evaluator,
-    model_from_resolved,
-    read_csv,
-    team_genes,
-)
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import make_evaluator, model_from_resolved
+from pal_evolver.evolution import Evolution
+from pal_evolver.run_files import read_csv, team_genes
 from servobot_sim import arena_config, gait_tables, model, team_io
 from servobot_sim.genes import APPROACH
 

@@ -13,7 +13,9 @@ import rclpy
 import yaml
 
 from pal_evolver import cli, config, replicate
-from pal_evolver.evolution import Evolution, RunError, make_evaluator
+from pal_evolver.errors import RunError
+from pal_evolver.evaluator import make_evaluator
+from pal_evolver.evolution import Evolution
 from servobot_sim.resources import config_file
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]

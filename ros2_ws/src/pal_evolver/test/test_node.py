@@ -14,7 +14,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 import yaml
 
 from pal_evolver import cli, config
-from pal_evolver.evolution import read_csv, team_genes
+from pal_evolver.run_files import read_csv, team_genes
 from servobot_msgs.msg import GenerationStats, Team
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
