@@ -17,11 +17,11 @@ from pal_evolver.cga import CROSSOVERS, SELECTIONS, STAGE1_PUSH
 from pal_evolver.schemes import CREDITS, SCHEMES
 from servobot_sim import arena_config, gait_tables, yaml_files
 from servobot_sim.resources import config_file
+from servobot_sim.ros_names import RUN_TEAM_ACTIONS
 
 SEED_MAX = 2**32 - 1
 ANYTIME_ROBOTS = ('off', 'lab', 'robots')
 ANYTIME_UPDATES = ('model', 'bias')
-ANYTIME_ACTIONS = {'lab': 'lab/run_team', 'robots': 'run_team'}   # anytime.action ''
 _ROS_NAME = re.compile(r'^[~/]?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$')
 GENERATIONS_MAX = 10_000_000
 POPULATION_MAX = 4096
@@ -253,7 +253,7 @@ def validate(flat):
 
 def anytime_action(config):
     """The RunTeam action name of an anytime config: anytime.action, or the robots' default."""
-    return config['anytime.action'] or ANYTIME_ACTIONS.get(config['anytime.robots'], '')
+    return config['anytime.action'] or RUN_TEAM_ACTIONS.get(config['anytime.robots'], '')
 
 
 def load(path=None, overrides=None):

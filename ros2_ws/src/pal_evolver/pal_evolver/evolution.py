@@ -48,13 +48,7 @@ from pal_evolver.evaluator import (
     resolve_model,
 )
 from pal_evolver.plots import plot_run
-from pal_evolver.run_files import (
-    CHECKPOINT,
-    CHECKPOINT_VERSION,
-    team_dict,
-    team_genes,
-    write_team,
-)
+from pal_evolver.run_files import CHECKPOINT, CHECKPOINT_VERSION, team_dict, team_genes, write_team
 from pal_evolver.schemes import make_scheme
 from servobot_sim.genes import APPROACH, PUSH
 from servobot_sim.team_io import STAGE_APPROACH, STAGE_TEAM

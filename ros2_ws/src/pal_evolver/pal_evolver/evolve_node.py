@@ -35,13 +35,8 @@ from pal_evolver.evolution import Evolution
 from pal_evolver.robots import RobotsUnavailableError, TrialInterruptedError
 from pal_evolver.run_files import team_genes
 from servobot_msgs.msg import Chromosome, Gene, GenerationStats, Team
-from servobot_sim.ros_layer import (
-    BEST_TEAM_TOPIC,
-    GENERATION_STATS_TOPIC,
-    LATCHED,
-    float_range,
-    integer_range,
-)
+from servobot_sim.ros_layer import LATCHED, float_range, integer_range
+from servobot_sim.ros_names import BEST_TEAM_TOPIC, GENERATION_STATS_TOPIC
 from servobot_sim.ros_params import unknown_parameter_error
 
 

@@ -24,7 +24,7 @@ from std_srvs.srv import Trigger
 
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, GaitCycle, Team
 from servobot_msgs.srv import StartRun
-from servobot_sim import gait_command, ros_layer, team_trial
+from servobot_sim import gait_command, ros_layer, ros_names, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 
 from . import bridge_diagnostics, bridge_options, protocol
@@ -35,7 +35,7 @@ from .frames import load_gait_table
 from .link import StampLink
 from .servo_config import load_servo_config
 
-ESTOP_TOPIC = ros_layer.ESTOP_TOPIC
+ESTOP_TOPIC = ros_names.ESTOP_TOPIC
 
 
 class StampBridge(Node):
@@ -72,7 +72,7 @@ class StampBridge(Node):
         self._starts = RunStarts(self.period)   # the schedule deploy compares
 
         commands, latched = ros_layer.COMMANDS, ros_layer.LATCHED
-        self.create_subscription(GaitCommand, ros_layer.BRIDGE_GAIT_COMMAND,
+        self.create_subscription(GaitCommand, ros_names.BRIDGE_GAIT_COMMAND,
                                  self._on_gait_command, commands)
         self.create_subscription(Chromosome, 'chromosome',
                                  lambda msg: self._arm(msg, 'chromosome', 'stream'), commands)
@@ -86,12 +86,12 @@ class StampBridge(Node):
         self.create_subscription(Bool, ESTOP_TOPIC, self._on_estop, commands)
         self.frame_pub = self.create_publisher(ActivationFrame, 'activation_frame',
                                                ros_layer.STREAM)
-        self.cycle_pub = self.create_publisher(GaitCycle, ros_layer.BRIDGE_GAIT_CYCLE,
+        self.cycle_pub = self.create_publisher(GaitCycle, ros_names.BRIDGE_GAIT_CYCLE,
                                                ros_layer.STREAM)
-        self.bumper_pub = self.create_publisher(Bool, ros_layer.BRIDGE_BUMPER, latched)
-        self.diag_pub = self.create_publisher(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC, 10)
-        self.create_service(StartRun, ros_layer.BRIDGE_START, self._on_start)
-        self.create_service(Trigger, ros_layer.BRIDGE_STOP, self._on_stop)
+        self.bumper_pub = self.create_publisher(Bool, ros_names.BRIDGE_BUMPER, latched)
+        self.diag_pub = self.create_publisher(DiagnosticArray, ros_names.DIAGNOSTICS_TOPIC, 10)
+        self.create_service(StartRun, ros_names.BRIDGE_START, self._on_start)
+        self.create_service(Trigger, ros_names.BRIDGE_STOP, self._on_stop)
         self.create_timer(1.0, self._publish_diagnostics)   # few wakeups: the GIL stays free
 
         if getattr(options, 'gait', None) is not None:

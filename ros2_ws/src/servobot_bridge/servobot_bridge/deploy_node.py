@@ -29,7 +29,7 @@ from std_srvs.srv import Trigger
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle, PlanarPose
 from servobot_msgs.srv import PlaceLab, StartRun
-from servobot_sim import ros_layer, team_trial
+from servobot_sim import ros_layer, ros_names, team_trial
 from servobot_sim.poses import yaw_of
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.team_trial import seconds_of
@@ -38,10 +38,10 @@ from servobot_sim.units import to_metres
 from . import bridge_diagnostics, deploy, deploy_trial
 
 ROBOTS = deploy_trial.ROBOTS
-TRACKER_TOPICS = ros_layer.TRACKER_POSE_TOPICS
+TRACKER_TOPICS = ros_names.TRACKER_POSE_TOPICS
 STRINGS = {'placement': 'wait', 'gait_table': '', 'arena': ''}
 DEFAULTS = {**{name: spec[0] for name, spec in deploy.PARAMETERS.items()}, **STRINGS}
-SERVICE_NAMES = {'start': ros_layer.BRIDGE_START, 'stop': ros_layer.BRIDGE_STOP}
+SERVICE_NAMES = {'start': ros_names.BRIDGE_START, 'stop': ros_names.BRIDGE_STOP}
 
 
 def call_all(clients, requests, timeout, clock):
@@ -66,7 +66,7 @@ class Bridges:
     def __init__(self, node, clock, group):
         self.clock = clock
         self.clients = {(r, s): node.create_client(
-            StartRun if s == 'start' else Trigger, ros_layer.bridge_name(r, name),
+            StartRun if s == 'start' else Trigger, ros_names.bridge_name(r, name),
             callback_group=group) for r in ROBOTS for s, name in SERVICE_NAMES.items()}
         self.names = {key: node.resolve_service_name(client.srv_name)
                       for key, client in self.clients.items()}
@@ -94,7 +94,7 @@ class LabPlacement:
 
     def __init__(self, node, clock, group):
         self.clock = clock
-        self.client = node.create_client(PlaceLab, ros_layer.LAB_PLACE, callback_group=group)
+        self.client = node.create_client(PlaceLab, ros_names.LAB_PLACE, callback_group=group)
         self.name = node.resolve_service_name(self.client.srv_name)
 
     def ready(self):
@@ -144,7 +144,7 @@ class Deploy(Node):
         self.runner = deploy_trial.TrialRunner(
             s, self.config, self.table, Bridges(self, clock, group),
             LabPlacement(self, clock, group), clock, self.get_logger(), tracker,
-            ros_layer.ESTOP_TOPIC)
+            ros_names.ESTOP_TOPIC)
         runner = self.runner
         for entity, topic in TRACKER_TOPICS.items():
             self.create_subscription(PoseStamped, topic,
@@ -152,25 +152,25 @@ class Deploy(Node):
                                      ros_layer.TRACKER, callback_group=group)
         for robot in ROBOTS:
             self.create_subscription(
-                GaitCycle, ros_layer.bridge_name(robot, ros_layer.BRIDGE_GAIT_CYCLE),
+                GaitCycle, ros_names.bridge_name(robot, ros_names.BRIDGE_GAIT_CYCLE),
                 lambda msg, r=robot: runner.on_gait_cycle(
                     r, msg.run, msg.step, msg.gait, msg.offset_pulses, msg.skipped, msg.last,
                     seconds_of(msg.header.stamp)),
                 ros_layer.STREAM, callback_group=group)
             self.create_subscription(
-                Bool, ros_layer.bridge_name(robot, ros_layer.BRIDGE_BUMPER),
+                Bool, ros_names.bridge_name(robot, ros_names.BRIDGE_BUMPER),
                 lambda msg, r=robot: runner.on_bumper(r, msg.data), ros_layer.LATCHED,
                 callback_group=group)
-        self.create_subscription(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC,
+        self.create_subscription(DiagnosticArray, ros_names.DIAGNOSTICS_TOPIC,
                                  self._on_diagnostics, 50, callback_group=group)
-        self.create_subscription(Bool, ros_layer.ESTOP_TOPIC,
+        self.create_subscription(Bool, ros_names.ESTOP_TOPIC,
                                  lambda msg: runner.on_estop(msg.data), ros_layer.COMMANDS,
                                  callback_group=group)
         self.create_service(Trigger, 'stop', self._on_stop, callback_group=group)
-        self.diag_pub = self.create_publisher(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC, 10)
+        self.diag_pub = self.create_publisher(DiagnosticArray, ros_names.DIAGNOSTICS_TOPIC, 10)
         self.create_timer(1.0, self._publish_diagnostics, callback_group=group)
         self.server = ros_layer.RunTeamServer(
-            self, ros_layer.RUN_TEAM_ACTIONS['robots'], self._trial, deploy_trial.BUSY,
+            self, ros_names.RUN_TEAM_ACTIONS['robots'], self._trial, deploy_trial.BUSY,
             faster_than_real_time=False, on_error=runner.fault)
         self.get_logger().info(
             f'run_team ready: robots behind robot_a/ and robot_b/ bridges, tracker on '

@@ -27,7 +27,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from servobot_msgs.msg import ActivationFrame, GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
-from servobot_sim import ros_layer
+from servobot_sim import ros_layer, ros_names
 from servobot_sim.poses import wrap_angle, yaw_of
 from servobot_sim.units import to_metres, to_units
 
@@ -80,11 +80,11 @@ class CalibrateNode(Node):
             self.create_subscription(ActivationFrame, options.frame_topic, self._on_frame,
                                      FRAMES)
         if not options.manual and not options.fast:
-            topic = options.pose_topic or ros_layer.LAB_POSE_TOPICS[self.robot]
+            topic = options.pose_topic or ros_names.LAB_POSE_TOPICS[self.robot]
             self.pose_topic = topic
             self.create_subscription(PoseStamped, topic, self._on_pose, ros_layer.TRACKER)
-        self.place_client = self.create_client(PlaceLab, ros_layer.LAB_PLACE)
-        self.run_client = self.create_client(RunGaits, ros_layer.LAB_RUN_GAITS)
+        self.place_client = self.create_client(PlaceLab, ros_names.LAB_PLACE)
+        self.run_client = self.create_client(RunGaits, ros_names.LAB_RUN_GAITS)
 
     # --- plumbing
     def _on_frame(self, msg):

@@ -29,7 +29,7 @@ from servobot_bridge.emulator import StampEmulator
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle
 from servobot_msgs.srv import PlaceLab, RunGaits
-from servobot_sim import ros_layer, team_trial
+from servobot_sim import ros_layer, ros_names, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.team_trial import pose_msg, seconds_of
 from servobot_sim.units import to_units
@@ -97,15 +97,15 @@ class VirtualLab(Node):
         self.baud = options.baud
         self.pulse_s = lab_core.fast_pulse_s(options.baud)
         self.lab.pulse_period = self.pulse_s
-        self.pose_pubs = {name: self.create_publisher(PoseStamped, ros_layer.LAB_POSE_TOPICS[name],
+        self.pose_pubs = {name: self.create_publisher(PoseStamped, ros_names.LAB_POSE_TOPICS[name],
                                                       ros_layer.TRACKER)
                           for name in (*self.lab.robots, 'box')}
-        self.diag_pub = self.create_publisher(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC, 10)
-        self.create_service(Trigger, ros_layer.LAB_RESET, self._on_reset)
-        self.create_service(PlaceLab, ros_layer.LAB_PLACE, self._on_place)
-        self.create_service(RunGaits, ros_layer.LAB_RUN_GAITS, self._on_run_gaits)
+        self.diag_pub = self.create_publisher(DiagnosticArray, ros_names.DIAGNOSTICS_TOPIC, 10)
+        self.create_service(Trigger, ros_names.LAB_RESET, self._on_reset)
+        self.create_service(PlaceLab, ros_names.LAB_PLACE, self._on_place)
+        self.create_service(RunGaits, ros_names.LAB_RUN_GAITS, self._on_run_gaits)
         # while a trial runs (run_team.busy) it holds the lab: the timers skip, services refuse
-        self.run_team = ros_layer.RunTeamServer(self, ros_layer.RUN_TEAM_ACTIONS['lab'],
+        self.run_team = ros_layer.RunTeamServer(self, ros_names.RUN_TEAM_ACTIONS['lab'],
                                                 self._run_team_trial, BUSY)
         self.links = {}
         for name, path in (('a', options.link_a), ('b', options.link_b)):
@@ -115,7 +115,7 @@ class VirtualLab(Node):
         self._schedule_runs = {}
         for name in self.links:
             self.create_subscription(GaitCycle,
-                                     ros_layer.bridge_name(name, ros_layer.BRIDGE_GAIT_CYCLE),
+                                     ros_names.bridge_name(name, ros_names.BRIDGE_GAIT_CYCLE),
                                      lambda msg, n=name: self._on_gait_cycle(n, msg),
                                      ros_layer.STREAM)
         self.create_timer(1.0 / value['tracker_rate'],

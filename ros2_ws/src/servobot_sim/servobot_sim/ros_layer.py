@@ -1,7 +1,8 @@
-"""The ROS layer every node shares: names and QoS profiles that several nodes must agree on,
-parameter ranges, the node main (start-up, spin, Ctrl-C, shutdown, exit codes) and the RunTeam
-action server that the sim, the lab and deploy all run. No node imports another node; each
-imports this. The rules behind a trial live in team_trial.py, not here.
+"""The ROS layer every node shares: the QoS profiles that several nodes must agree on (the
+names they agree on are ros_names.py's), parameter ranges, the node main (start-up, spin,
+Ctrl-C, shutdown, exit codes) and the RunTeam action server that the sim, the lab and deploy
+all run. No node imports another node; each imports this. The rules behind a trial live in
+team_trial.py, not here.
 """
 import signal
 import sys
@@ -34,35 +35,6 @@ try:   # rclpy's name check raises this; older rclpy has no such class
     from rclpy.exceptions import NameValidationException
 except ImportError:   # pragma: no cover - Jazzy and Kilted both have it
     NameValidationException = ValueError
-
-# ---------------------------------------------------------------------------- names
-FRAME = team_trial.FRAME                 # every pose and marker: the arena's frame, metres
-ESTOP_TOPIC = '/estop'                   # std_msgs/Bool: true engages every bridge's e-stop
-DIAGNOSTICS_TOPIC = '/diagnostics'
-RUN_TEAM_ACTIONS = {'sim': 'sim/run_team', 'lab': 'lab/run_team', 'robots': 'run_team'}
-GENERATION_STATS_TOPIC = 'generation_stats'
-BEST_TEAM_TOPIC = 'best_team'
-
-
-def bridge_name(robot, name):
-    """A name in robot `robot`'s bridge namespace, e.g. bridge_name('a', 'gait_cycle')."""
-    return f'robot_{robot}/{name}'
-
-
-# a bridge's own names (relative: a bridge runs in its robot's namespace)
-BRIDGE_GAIT_COMMAND = 'gait_command'
-BRIDGE_GAIT_CYCLE = 'gait_cycle'
-BRIDGE_BUMPER = 'bumper'
-BRIDGE_START = 'start'
-BRIDGE_STOP = 'stop'
-# the lab's names
-LAB_POSE_TOPICS = {'a': 'lab/robot_a/pose', 'b': 'lab/robot_b/pose', 'box': 'lab/box/pose'}
-LAB_RESET = 'lab/reset'
-LAB_PLACE = 'lab/place'
-LAB_RUN_GAITS = 'lab/run_gaits'
-# where deploy (and calibrate on hardware) read a camera tracker, remapped to the lab's
-TRACKER_POSE_TOPICS = {'a': 'tracker/robot_a/pose', 'b': 'tracker/robot_b/pose',
-                       'box': 'tracker/box/pose'}
 
 # ---------------------------------------------------------------------------- QoS
 # A last value (the best team, a chromosome, a run's config): every late joiner gets it.

@@ -26,6 +26,7 @@ from servobot_sim import (
     arena_config,
     model,
     ros_layer,
+    ros_names,
     sim_clock,
     sim_live,
     sim_markers,
@@ -90,7 +91,7 @@ class SimNode(Node):
         # the bridges' topic: a teleop drives the sim as it drives a robot
         for name in arena_config.ROBOTS:
             self.create_subscription(
-                GaitCommand, ros_layer.bridge_name(name, ros_layer.BRIDGE_GAIT_COMMAND),
+                GaitCommand, ros_names.bridge_name(name, ros_names.BRIDGE_GAIT_COMMAND),
                 lambda msg, name=name: self._on_gait_command(name, msg), ros_layer.COMMANDS,
                 callback_group=live)
         team_topic = self.get_parameter('team_topic').value
@@ -111,7 +112,7 @@ class SimNode(Node):
         # Not `run_team`: that name is the robots' (deploy), and a client asking the robots must
         # never be answered by a simulation.
         self._run_team = ros_layer.RunTeamServer(
-            self, ros_layer.RUN_TEAM_ACTIONS['sim'], self._run_team_trial,
+            self, ros_names.RUN_TEAM_ACTIONS['sim'], self._run_team_trial,
             'a run_team trial is running on this node; one at a time')
         self._timer = None
         if team is not None:   # before the first (latched) state: that says the node is up
