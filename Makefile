@@ -10,10 +10,6 @@ setup:
 	@tools/setup.sh
 
 run: setup
-	@if ! $(ENV) python -c 'import pal_evolver.evolve_node' 2>/dev/null; then \
-	  echo "make run: the main job (ros2 run pal_evolver evolve) is not built yet: pal_evolver has no evolve node" >&2; \
-	  exit 1; \
-	fi
 	@SERVOBOT_JOIN_DOMAIN=1 $(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/evolve $(ARGS)
 
 test: setup

@@ -41,9 +41,9 @@ from pal_evolver import config as config_mod
 from pal_evolver.errors import RunError
 from pal_evolver.evaluator import make_evaluator, resolve_model
 from pal_evolver.evolution import Evolution
-from pal_evolver.fidelity import _label, _spec_difference
 from pal_evolver.plots import pyplot
 from pal_evolver.run_files import atomic_write
+from pal_evolver.runner import spec_difference, spec_label
 from servobot_lab import calibrate, lab_robots
 from servobot_lab import lab as lab_module
 from servobot_sim import arena_config, gait_tables, team_trial
@@ -252,7 +252,7 @@ def check_saved(jobs):
         except (OSError, yaml.YAMLError) as exc:
             raise ValueError(f'{path}: cannot read it ({exc}); delete it to run that job '
                              'again') from None
-        differs = _spec_difference((saved or {}).get('spec'), job['spec'])
+        differs = spec_difference((saved or {}).get('spec'), job['spec'])
         if differs:
             raise ValueError(f'{path} was made with other settings ({differs} differs): use '
                              'another --output, or the settings it was made with')
@@ -343,7 +343,7 @@ def plot(results, summary, path, model_info):
            ylabel='fitness measured on the lab robots (max 15,625)',
            ylim=(-0.03 * min(15625.0, 1.15 * max(top)), min(15625.0, 1.15 * max(top))),
            title=f'measured fitness against robot trials (arena {model_info["arena"]}, '
-           f'default table {_label(model_info["gait_table"])})')
+           f'default table {spec_label(model_info["gait_table"])})')
     ax.legend(fontsize=7, loc='upper left')
     data = [[r['reality_gap'] for r in results if r['condition'] == c and
              r['reality_gap'] is not None] for c in summary]
@@ -369,8 +369,8 @@ def main(argv=None):
         model_info['arena_options'] = dict(resolved['arena'])
         model_info['gait_table'] = config['evaluator.gait_table']
         model_info['gait_table_sha256'] = resolved['gait_tables']['a']['sha256']
-        output = pathlib.Path(args.output or f'runs/anytime-{_label(model_info["arena"])}-'
-                              f'{_label(model_info["gait_table"])}')
+        output = pathlib.Path(args.output or f'runs/anytime-{spec_label(model_info["arena"])}-'
+                              f'{spec_label(model_info["gait_table"])}')
         jobs = jobs_for(config, conditions, args.runs, args.robot_seed, args.deploy_trials,
                         output, model_info)
         check_saved(jobs)

@@ -39,7 +39,16 @@ from pal_evolver.errors import RunError
 from pal_evolver.evaluator import resolve_model
 from pal_evolver.plots import FIGURE5_GENERATIONS, TARGET, plot_fidelity
 from pal_evolver.run_files import fitness_at
-from pal_evolver.runner import RUNS_MAX, MultiProgress, check_runs, ray_refusal, run_local, run_ray
+from pal_evolver.runner import (
+    RUNS_MAX,
+    MultiProgress,
+    check_runs,
+    ray_refusal,
+    run_local,
+    run_ray,
+    spec_difference,
+    spec_label,
+)
 from servobot_sim import arena_config, yaml_files
 from servobot_sim.resources import config_file
 
@@ -164,12 +173,8 @@ def cell_spec(config, resolved, runs):
             if k not in config_mod.FILE_KEYS and not k.startswith('anytime.')}
     return {'runs': runs, 'config': config_mod.nest(flat),
             'arena': dict(resolved['arena']),
-            'gait_tables': {r: {'name': _label(t['name']), 'sha256': t['sha256']}
+            'gait_tables': {r: {'name': spec_label(t['name']), 'sha256': t['sha256']}
                             for r, t in resolved['gait_tables'].items()}}
-
-
-def _label(spec):
-    return spec if os.sep not in spec else pathlib.Path(spec).stem
 
 
 # spec fields that cannot change a cell's results (how often a run checkpoints): recorded,
@@ -185,19 +190,6 @@ def _result_fields(spec):
         if isinstance(out.get(section), dict):
             out[section] = {k: v for k, v in out[section].items() if k not in keys}
     return out
-
-
-def _spec_difference(saved, spec, prefix=''):
-    """The first field at which two specs differ, or None."""
-    if isinstance(saved, dict) and isinstance(spec, dict):
-        for key in sorted(set(saved) | set(spec)):
-            if key not in saved or key not in spec:
-                return f'{prefix}{key}'
-            found = _spec_difference(saved[key], spec[key], f'{prefix}{key}.')
-            if found:
-                return found
-        return None
-    return None if saved == spec else prefix.rstrip('.')
 
 
 def summarise_cell(cell, spec, results, generations, wall):
@@ -305,7 +297,7 @@ def main(argv=None):
             spec = cell_spec(config, resolved, runs)
             saved = _read_result(output, cell.name)
             if saved is not None:
-                differs = _spec_difference(_result_fields(saved.get('spec')),
+                differs = spec_difference(_result_fields(saved.get('spec')),
                                            _result_fields(spec))
                 if differs:
                     raise ValueError(f'{output}/results/{cell.name}.yaml was made with another '

@@ -322,3 +322,22 @@ class MultiProgress:
         if self._drawn:
             self.stream.write('\n')
             self.stream.flush()
+
+
+def spec_label(spec):
+    """A table's or arena's short name in a label: a path becomes its file's stem."""
+    return spec if os.sep not in spec else pathlib.Path(spec).stem
+
+
+def spec_difference(saved, spec, prefix=''):
+    """The first field at which two specs (a saved experiment's and this one's) differ, or
+    None: a resumed experiment re-uses only what ran on the same spec."""
+    if isinstance(saved, dict) and isinstance(spec, dict):
+        for key in sorted(set(saved) | set(spec)):
+            if key not in saved or key not in spec:
+                return f'{prefix}{key}'
+            found = spec_difference(saved[key], spec[key], f'{prefix}{key}.')
+            if found:
+                return found
+        return None
+    return None if saved == spec else prefix.rstrip('.')
