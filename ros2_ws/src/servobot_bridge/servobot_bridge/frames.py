@@ -21,8 +21,6 @@ side runs the base cycle unchanged and both sides end each step in phase. No rcl
 import math
 import pathlib
 
-import yaml
-
 from servobot_sim import genes, yaml_files
 
 SERVOS = 12
@@ -231,10 +229,5 @@ def load_gait_table(path=None) -> GaitTable:
         from servobot_sim.resources import config_file
         path = config_file('servobot_bridge', GAIT_FILE)
     path = pathlib.Path(path)
-    try:
-        data = yaml_files.load(yaml_files.read_bytes(path))
-    except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
-    except OSError as exc:
-        raise ValueError(f'{path}: cannot read: {exc.strerror or exc}') from None
+    data = yaml_files.load_file(path)
     return gait_table_from_dict(data, path.name)

@@ -9,7 +9,6 @@ import math
 import pathlib
 
 import numpy as np
-import yaml
 
 from servobot_sim import arena_config, yaml_files
 from servobot_sim.resources import config_file
@@ -34,12 +33,7 @@ def load_lab_config(path=None):
     if path is None:
         path = config_file('servobot_lab', CONFIG_FILE)
     path = pathlib.Path(path)
-    try:
-        data = yaml_files.load(yaml_files.read_bytes(path))
-    except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
-    except OSError as exc:
-        raise ValueError(f'{path}: cannot read: {exc.strerror}') from None
+    data = yaml_files.load_file(path)
     if not isinstance(data, dict) or set(data) != {'arena', 'bumper_reach'}:
         raise ValueError(f'{path.name}: must hold exactly arena and bumper_reach')
     arena = data['arena']

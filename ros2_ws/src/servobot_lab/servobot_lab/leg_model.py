@@ -19,7 +19,6 @@ import pathlib
 
 import numba
 import numpy as np
-import yaml
 
 from servobot_bridge import frames
 from servobot_sim import yaml_files
@@ -150,12 +149,7 @@ def load_model_config(path=None) -> ModelConfig:
         from servobot_sim.resources import config_file
         path = config_file('servobot_lab', CONFIG_FILE)
     path = pathlib.Path(path)
-    try:
-        data = yaml_files.load(yaml_files.read_bytes(path))
-    except yaml.YAMLError as exc:
-        raise ValueError(f'{path.name}: not valid YAML: {yaml_files.describe(exc)}') from None
-    except OSError as exc:
-        raise ValueError(f'{path}: cannot read: {exc.strerror}') from None
+    data = yaml_files.load_file(path)
     return ModelConfig.from_dict(data, path.name)
 
 

@@ -56,3 +56,16 @@ def load(stream):
 def describe(error):
     """A yaml.YAMLError on one line (PyYAML's own text spans several), for a message."""
     return ' '.join(str(error).split())
+
+
+def load_file(path):
+    """The document in the config file at `path`, for loaders that name the file in their
+    errors: ValueError '<name>: not valid YAML: ...' or '<path>: cannot read: ...' (a FIFO or
+    a device included)."""
+    path = pathlib.Path(path)
+    try:
+        return load(read_bytes(path))
+    except yaml.YAMLError as exc:
+        raise ValueError(f'{path.name}: not valid YAML: {describe(exc)}') from None
+    except OSError as exc:
+        raise ValueError(f'{path}: cannot read: {exc.strerror or exc}') from None
