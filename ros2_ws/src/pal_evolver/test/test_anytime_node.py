@@ -9,13 +9,15 @@ import threading
 
 import pytest
 import rclpy
-from rclpy.action import ActionServer
+from rclpy.action import ActionClient, ActionServer
 from rclpy.executors import SingleThreadedExecutor
 import yaml
 
 from pal_evolver import anytime, config
 from servobot_lab import lab_robots
-from servobot_sim import team_trial
+from servobot_msgs.action import RunTeam
+from servobot_sim import team_io, team_trial
+from servobot_testing.graph import TestGraph
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 INSTALL = ROOT / 'ros2_ws' / 'install'
@@ -60,10 +62,16 @@ def lab(tmp_path):
 
 
 def resume_with_lab(tmp_path, out):
+    """Resume once lab/run_team answers: the resumed run keeps its config's server_timeout,
+    which may be shorter than the lab's start-up on a busy machine."""
     server = VirtualLab(tmp_path)
+    graph = TestGraph('resume_waits_for_the_lab')
     try:
+        client = ActionClient(graph.node, RunTeam, 'lab/run_team')
+        graph.spin_until(client.server_is_ready, 60.0, 'the lab/run_team action server')
         return evolve('--resume', str(out))
     finally:
+        graph.close()
         server.stop()
 
 
@@ -108,8 +116,6 @@ class FlakyServer:
     `fail_from` on with link_lost, as deploy does when a bridge's link goes down."""
 
     def __init__(self, fail_from):
-        from servobot_msgs.action import RunTeam
-        from servobot_sim import team_io
         self.context = rclpy.Context()
         rclpy.init(context=self.context)
         self.node = rclpy.create_node('flaky_lab', context=self.context)
