@@ -1,6 +1,6 @@
 # pal_evolver defaults: the paper's experiment (PAL, 5000 stage-2 generations), sized so that
 # `make replicate` (5 runs) finishes in about a minute and a half on 2 cores.
-# The paper gives no GA values; the reason for each default is in the package README.
+# The paper gives no GA values; the reason for each default is in doc/evolution.md.
 # A user config may hold any subset of these keys; the rest keep these values.
 seed: 1
 scheme: pal                 # pal | pal-sampled | cca | single | random
@@ -27,7 +27,7 @@ evaluator:
   gait_table_b: ''          # robot B's; '' = the same as gait_table
   arena: ''                 # model options: classic | paper | an arena file; '' = the default
   rescore_trials: 20        # with execution noise: noisy trials averaged for the elite's fitness
-anytime:                    # anytime learning with the robots in the loop (README, "Anytime learning")
+anytime:                    # anytime learning with the robots in the loop (doc/anytime.md)
   robots: 'off'             # off | lab (virtual_lab's lab/run_team) | robots (deploy's run_team)
   action: ''                # RunTeam action; '' = lab/run_team for lab, run_team for robots
   update: model             # model (re-estimate the gait tables) | bias (fitness biasing)

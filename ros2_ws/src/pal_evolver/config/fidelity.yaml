@@ -1,4 +1,4 @@
-# The default grid of `make fidelity` (pal_evolver/README.md, "Which arena reproduces the
+# The default grid of `make fidelity` (doc/experiments.md, "Which arena reproduces the
 # paper?", gives the reasons). Each cell runs the replicate protocol: `runs` PAL runs with the
 # default GA settings, seeds 1..runs, 5000 stage-2 generations.
 #

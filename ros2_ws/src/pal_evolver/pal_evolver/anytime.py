@@ -344,7 +344,7 @@ class AnytimeLearning:
         (self.output / MODELS_DIR).mkdir(parents=True, exist_ok=True)
         for robot, table in zip(('a', 'b'), self.tables):
             header = (f'# anytime learning: robot {robot}, model version {version}\n'
-                      f'# sha256 {table.sha256} (servobot_sim.model.GaitTable.sha256)\n')
+                      f'# sha256 {table.sha256} (servobot_sim.gait_tables.GaitTable.sha256)\n')
             _atomic_text(self.output / self._model_file(robot, version),
                          header + yaml.safe_dump(table.to_dict(), sort_keys=False, width=99))
 

@@ -13,9 +13,9 @@ compares, each deployed on those lab robots:
   anytime      anytime learning (anytime.py), model update, from the default table;
   anytime-bias the same with fitness biasing (--conditions ... anytime-bias).
 
-Every evolution runs on the default arena (servobot_sim.model.DEFAULT_ARENA) and the config's
-other defaults, so the figures follow the defaults when they change; both are recorded in the
-output. Deploying a run's final elite team is `--deploy-trials` robot trials; its measured
+Every evolution runs on the default arena (servobot_sim.arena_config.DEFAULT_ARENA) and the
+config's other defaults, so the figures follow the defaults when they change; both are recorded
+in the output. Deploying a run's final elite team is `--deploy-trials` robot trials; its measured
 fitness is their mean and its reality gap (measured - predicted) / predicted, predicted being
 the team's fitness on the model it was evolved on (the last model version for anytime).
 

@@ -114,7 +114,7 @@ SCHEMA = {
     'evaluator.rescore_trials': Key(int, "With execution noise: fresh noisy trials whose mean "
                                     "is the generation's elite team fitness (Figure 5, best "
                                     'team)', 1, 10000),
-    # anytime learning with the robots in the loop (pal_evolver/anytime.py, README)
+    # anytime learning with the robots in the loop (pal_evolver/anytime.py, doc/anytime.md)
     'anytime.robots': Key(str, 'Anytime learning: off, lab (the virtual lab, lab/run_team) or '
                           "robots (deploy's run_team, two ServoBots); robot trials go through "
                           'the RunTeam action', choices=ANYTIME_ROBOTS),

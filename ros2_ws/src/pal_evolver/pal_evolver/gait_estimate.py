@@ -162,7 +162,7 @@ def spread_prior(spread_table):
 
 def estimate_table(prior, spread_table, observations, hyper=Hyper(), description='',
                    provenance=None, source='anytime estimate'):
-    """The re-estimated gait table (servobot_sim.model.GaitTable) and a summary dict.
+    """The re-estimated gait table (servobot_sim.gait_tables.GaitTable) and a summary dict.
 
     prior: the run's first table of this robot; spread_table: a table with a measured spread
     (the prior itself when it has one); observations: [(gait, distance, turn)]."""

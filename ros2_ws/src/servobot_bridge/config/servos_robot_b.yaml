@@ -1,6 +1,6 @@
 # Servo config of ServoBot b: what its Stamp firmware must know about its servos.
 # stamp_firmware --servo-config servos_robot_b.yaml -o robot_b.bs2 writes its firmware; load
-# that into robot b's Stamp (README.md, "Hardware checklist"). Validated on load.
+# that into robot b's Stamp (doc/hardware.md, "Hardware checklist"). Validated on load.
 #
 # invert: 12 characters in the paper's order (character 2*leg = that leg's vertical servo,
 #   2*leg+1 its horizontal servo; legs 0, 2, 4 right, 1, 3, 5 left). 1 = this servo is mounted

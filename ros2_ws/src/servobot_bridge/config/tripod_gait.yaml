@@ -6,7 +6,7 @@
 # Bit meaning: 1 = the servo's full-forward end, 0 = its full-back end. Vertical: 1 = foot lifted.
 # Horizontal: 1 = the end of the power stroke, the stroke that drives the body forward, which
 # sweeps the foot back; 0 = foot reaching forward. That is why the paper's 000001000000
-# "pulls the second right leg backward" (see README.md, "Bit meaning").
+# "pulls the second right leg backward" (see doc/hardware.md, "Activation frames").
 #
 # Tripods: A = legs 0, 3, 4 and B = legs 1, 2, 5. The paper gives the cycle's length, not its
 # activations (its CGA learned them for its robot's leg rates); these four are ours, timed to the

@@ -36,7 +36,7 @@ READ_ONLY = ('port', 'baud', 'stop_bits', 'robot', 'bumper_debounce', 'servo_con
 # high) or None), in the order the node declares them
 PARAMETERS = {
     'port': ('Serial device of the Stamp (e.g. /dev/serial/by-id/...)', None),
-    'baud': ('Line rate, 4800 or 9600 (4800 keeps a 25.7 ms pulse, see README)',
+    'baud': ('Line rate, 4800 or 9600 (4800 keeps a 25.7 ms pulse, see doc/hardware.md)',
              ('integer', 4800, 9600, 4800)),
     'stop_bits': ('Stop bits the PC sends, 1 or 2 (2: Parallax advice for a PC sender)',
                   ('integer', 1, 2, 1)),

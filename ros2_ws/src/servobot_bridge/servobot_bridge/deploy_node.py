@@ -1,7 +1,7 @@
 """deploy: the RunTeam action `run_team` for two ServoBots behind stamp_bridges.
 
     ros2 run servobot_bridge deploy                          (./run servobot_bridge deploy)
-    ros2 launch servobot_bridge lab_team.launch.xml          the virtual lab, two bridges, deploy
+    ros2 launch servobot_lab lab_team.launch.xml             the virtual lab, two bridges, deploy
     ros2 launch servobot_bridge robots.launch.xml port_a:=/dev/serial/by-id/... port_b:=...
 
 The ROS side of deploy_trial.TrialRunner, which runs a trial on deploy.py's rules. It drives

@@ -38,7 +38,7 @@ from . import protocol
 from .commands import Frame
 
 READY_TIMEOUT = 0.25   # s without a READY before the link counts as 'stamp_silent'
-FINAL_TRIES = 3        # stand-still frames tried on stop() before giving up
+FINAL_TRIES = 3        # stop(): stand-still frames sent, or READY waits in vain, at most
 READY_MARGIN = 0.008   # s: a READY older than LISTEN_MS minus this (and the latency) waits
 POLL = 0.01            # s: longest blocking read, so stop() is seen promptly
 SPIN = 0.001           # s before a deadline spent polling the clock instead of sleeping
@@ -289,7 +289,7 @@ class StampLink:
             self._set('low_latency', state)
             self._error(f'could not set low-latency mode on {self.port}: {_reason(exc)}. The '
                         f"adapter holds the Stamp's replies up to {self.latency * 1000:g} ms: "
-                        'expect late pulses (README.md, "USB latency")')
+                        'expect late pulses (doc/hardware.md, "USB latency")')
             return
         self.latency = adapter_latency(self.port, 0.001)
         self._set('low_latency', f'on ({self.latency * 1000:g} ms)')
@@ -384,19 +384,27 @@ class StampLink:
             self._error(f'no ACK of frame seq {seq} in the status: sending again')
 
     def _final_stand_still(self):
-        """Ctrl-C: leave the robot standing. A few tries, each waiting as long as a READY may
-        take before the Stamp counts as silent; then give up, well within stop()'s join."""
-        end = self.clock() + FINAL_TRIES * (READY_TIMEOUT + self.period)
+        """Ctrl-C: leave the robot standing. Up to FINAL_TRIES sends of a stand-still frame,
+        each after a READY; the Stamp counts as gone after FINAL_TRIES waits of READY_TIMEOUT
+        that found no READY. Counted in tries, not on one deadline: a thread the host holds up
+        (the GIL, a loaded machine) finds the READYs that came meanwhile in the port and still
+        tries. At most FINAL_TRIES waits in vain and FINAL_TRIES sends, each after a READY:
+        about a second, well within stop()'s join."""
+        silences = tries = 0
         ready_t = self._take_ready(READY_TIMEOUT)   # settles the frame in flight, if any
         # a fresh seq: the Stamp may yet report the frame in flight as executed
         seq = self._seq if self._pending is None else (self._pending[1] + 1) % protocol.SEQ_MODULO
         self._pending = (Frame(self.stand_still, 0, 0, 'shutdown'), seq, self.clock())
-        while self.clock() < end:
-            if ready_t is None:   # no READY yet (a busy host): wait again, up to the end
-                ready_t = self._take_ready(min(READY_TIMEOUT, max(0.0, end - self.clock())))
+        while tries < FINAL_TRIES:
+            if ready_t is None:   # no READY within READY_TIMEOUT (nothing waiting in the port)
+                silences += 1
+                if silences >= FINAL_TRIES:
+                    return
+                ready_t = self._take_ready(READY_TIMEOUT)
                 continue
             self._sleep_until(ready_t + protocol.LISTEN_DELAY_S)
             self._send(self.clock())
+            tries += 1
             ready_t = self._take_ready(READY_TIMEOUT)
             if self._pending is None:
                 self.final_stand_still_sent = True

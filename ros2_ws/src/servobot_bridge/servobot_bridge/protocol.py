@@ -50,12 +50,12 @@ NO_SEQ = 63              # the Stamp's last seq after a reset or a stand-still: 
 BAUD_RATES = (4800, 9600)  # rates whose exchange fits one pulse; the BS2 is reliable <= 9600
 BAUDMODES = {4800: 16572, 9600: 16468}  # BS2 SERIN/SEROUT baudmode, 8N1 (pin 16 is inverted)
 STOP_BITS = (1, 2)       # what the PC sends; the Stamp's SEROUT always sends one
-DEFAULT_BAUD = 9600      # see README.md, "Timing budget": 4800 cannot keep 25 ms
+DEFAULT_BAUD = 9600      # see doc/hardware.md, "Timing budget": 4800 cannot keep 25 ms
 DEFAULT_STOP_BITS = 2    # Parallax's advice for a sender that is not a Stamp (Manual 2.2 p.411)
 
-# --- The Stamp's timing: the one place that holds it (the emulator, pulse_period() and the
-# README's budget table all come from here). Parallax gives 3000..4000 PBASIC instructions/s
-# (Manual 1.8 p.316): 0.25..0.33 ms each. The budget uses the slow end.
+# --- The Stamp's timing: the one place that holds it (the emulator, pulse_period() and
+# doc/hardware.md's budget table all come from here). Parallax gives 3000..4000 PBASIC
+# instructions/s (Manual 1.8 p.316): 0.25..0.33 ms each. The budget uses the slow end.
 STAMP_INSTRUCTION_S = 0.00033
 STAMP_INSTRUCTION_FAST_S = 0.00025
 PULSOUT_UNIT_S = 2e-6    # BS2 PULSOUT unit
@@ -350,7 +350,7 @@ def byte_time(baud: int, stop_bits: int = 1) -> float:
 
 def exchange_budget(baud: int, stop_bits: int = DEFAULT_STOP_BITS,
                     instruction_s: float = STAMP_INSTRUCTION_S) -> dict:
-    """One pulse's line and Stamp time, in ms (the README's timing-budget table)."""
+    """One pulse's line and Stamp time, in ms (doc/hardware.md's timing-budget table)."""
     ms = 1000
     frame = FRAME_BYTES * byte_time(baud, stop_bits) * ms
     status = 2 * byte_time(baud, 1) * ms

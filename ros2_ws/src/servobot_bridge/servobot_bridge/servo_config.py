@@ -9,7 +9,7 @@ paper's logical activations; the Stamp applies the mask (`OUTS = servos ^ Invert
 
 Per-servo trims are not offered: each one needs its own falling edge, an OUTS and a PULSOUT of
 about 0.3 ms each, so a dozen of them would add ~8 ms to every pulse and spread each servo's
-width by the instructions before its edge (README.md, "Timing budget").
+width by the instructions before its edge (doc/hardware.md, "Timing budget").
 
     stamp_firmware --servo-config config/servos_robot_a.yaml -o robot_a.bs2
 """

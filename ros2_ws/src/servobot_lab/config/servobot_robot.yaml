@@ -1,4 +1,4 @@
-# The virtual ServoBot's physics (servobot_bridge/leg_model.py): geometry, servos, feet, and
+# The virtual ServoBot's physics (servobot_lab/leg_model.py): geometry, servos, feet, and
 # each lab robot's own small deviations. Every value was fixed from the physical reasoning
 # written beside it BEFORE any gait was measured or any evolution ran on it; none was adjusted
 # to make a test or an evolution come out one way or another. Lengths are arena units (1 unit =
@@ -9,7 +9,7 @@
 # per leg" and a BASIC Stamp II, without a drawing or measures). The paper's 6-unit circle is its
 # contact abstraction (robots are points for the box), not the robot's size: twelve standard
 # hobby servos (40 x 20 x 38 mm each, two per leg, three legs a side) cannot fit a 6 cm circle.
-# So the size below is reasoned from that hardware; see README.md, "Leg model".
+# So the size below is reasoned from that hardware; see doc/lab.md, "Leg model".
 #
 # Keys are validated on load (unknown keys, missing keys, non-numbers and values outside the
 # ranges in leg_model.py are errors that name the key).
@@ -74,7 +74,7 @@ deviations:
   friction_sd: 0.1
 
 robots:
-  # The lab's two robots; their deviations follow from these seeds (README, "Leg model").
+  # The lab's two robots; their deviations follow from these seeds (doc/lab.md, "Leg model").
   a: {seed: 1}
   b: {seed: 2}
 

@@ -40,7 +40,7 @@ DRIFT_TURN = 0.5      # degrees per cycle, likewise
 ASYMMETRY_WARN = 2.0  # degrees per cycle of mean left/right asymmetry worth a warning
 DECIMALS = 3
 REGENERATE_TOLERANCE = 0.002   # units and degrees: twice the rounding of a written table
-TOOL = 'servobot_bridge calibrate'
+TOOL = 'servobot_lab calibrate'
 LAB_START = (60.0, 60.0, 0.0)   # units, radians: room for 5 cycles of any gait, clear of the box
 
 
@@ -470,12 +470,12 @@ def header_lines(calibration, command=None):
     if 'virtual lab' in calibration.source:
         seed = calibration.provenance.get('deviation_seed')
         seeded = '' if seed is None else f', deviation seed {seed}'
-        text.append("This robot is the virtual lab's leg model (servobot_bridge/leg_model.py, "
+        text.append("This robot is the virtual lab's leg model (servobot_lab/leg_model.py, "
                     f'config/servobot_robot.yaml{seeded}), not hardware: see '
-                    'servobot_bridge/README.md, "Leg model".')
+                    'doc/lab.md, "Leg model".')
     if calibration.source == LabSource.name:
         text.append('In-process the lab is deterministic (its noise is seeded): the command '
-                    'below reproduces this file, and servobot_bridge/test/'
+                    'below reproduces this file, and servobot_lab/test/'
                     'test_gait_table_servobot.py holds the shipped table to it within '
                     f'{REGENERATE_TOLERANCE} units and degrees (the values are rounded to '
                     f'{10 ** -DECIMALS:g}).')

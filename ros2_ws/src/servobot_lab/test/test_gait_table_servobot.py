@@ -32,7 +32,9 @@ def test_the_shipped_table_says_where_it_comes_from(shipped):
     assert 'virtual lab' in shipped['description'] and "virtual lab's leg model" in text
     assert '# Command: calibrate --in-process --robot a' in text
     cal = shipped['calibration']
-    assert cal['robot'] == 'a' and cal['tool'] == calibrate.TOOL
+    # measured before calibrate moved to servobot_lab: its content (and sha256, which runs
+    # record) stays as measured
+    assert cal['robot'] == 'a' and cal['tool'] in (calibrate.TOOL, 'servobot_bridge calibrate')
     assert cal['deviation_seed'] == leg_model.load_model_config().seeds['a']
     assert cal['model'] == leg_model.CONFIG_FILE
     table = gait_tables.load_gait_table(TABLE)

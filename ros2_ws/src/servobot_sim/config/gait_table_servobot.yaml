@@ -9,12 +9,11 @@
 # gait cycles from rest per gait, the first cycle of each dropped; distance and turn are the means
 # of the steady cycles, distance_sd and turn_sd their spread.
 #
-# This robot is the virtual lab's leg model (servobot_bridge/leg_model.py,
-# config/servobot_robot.yaml, deviation seed 1), not hardware: see servobot_bridge/README.md, "Leg
-# model".
+# This robot is the virtual lab's leg model (servobot_lab/leg_model.py,
+# config/servobot_robot.yaml, deviation seed 1), not hardware: see doc/lab.md, "Leg model".
 #
 # In-process the lab is deterministic (its noise is seeded): the command below reproduces this
-# file, and servobot_bridge/test/test_gait_table_servobot.py holds the shipped table to it within
+# file, and servobot_lab/test/test_gait_table_servobot.py holds the shipped table to it within
 # 0.002 units and degrees (the values are rounded to 0.001).
 #
 # Command: calibrate --in-process --robot a -o ros2_ws/src/servobot_sim/config/gait_table_servobot.yaml

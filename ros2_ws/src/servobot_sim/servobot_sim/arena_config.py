@@ -65,7 +65,7 @@ class _Option:
         return value
 
 
-# The model choices the paper leaves open (README.md, "Model options", gives the physics of
+# The model choices the paper leaves open (doc/model.md, "Model options", gives the physics of
 # each). Every option has an `off` value; all of them off is the classic model.
 OPTIONS = {
     'oblique_threshold': _Option(
@@ -90,7 +90,7 @@ OPTIONS = {
 ARENA_PRESETS = {
     # The rules as they were before the options existed (every option off).
     'classic': {name: option.off for name, option in OPTIONS.items()},
-    # Our reading of the paper's world (README.md, "The default arena"): point robots (no
+    # Our reading of the paper's world (doc/model.md, "The default arena"): point robots (no
     # contact turn), a box that loads its pushers, glancing walks that slide, held strides, a
     # frictionless face, and the paper's deterministic table.
     'paper': {'oblique_threshold': 60.0, 'contact_turn': 0.0, 'face_friction': 0.0,

@@ -96,7 +96,7 @@ def _best_rate(function, trials, repeats, budget):
     return trials / best
 
 
-# Each model option at a representative setting (README.md, "Model options"), for --options.
+# Each model option at a representative setting (doc/model.md, "Model options"), for --options.
 BENCH_OPTIONS = {
     'oblique_threshold': {'oblique_threshold': 60.0},
     'contact_turn': {'contact_turn': 10.0},

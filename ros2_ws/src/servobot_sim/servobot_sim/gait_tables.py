@@ -265,7 +265,7 @@ def gait_table_path(spec=None, field='gait_table'):
         try:
             return config_file('servobot_sim', GAIT_TABLES[spec])
         except FileNotFoundError:
-            hint = (" (the lab's calibration writes it: ros2 run servobot_bridge calibrate)"
+            hint = (" (the lab's calibration writes it: ros2 run servobot_lab calibrate)"
                     if spec == 'servobot' else '')
             raise ValueError(f'{field} = {spec!r}: servobot_sim/config/{GAIT_TABLES[spec]} '
                              f'does not exist yet{hint}') from None

@@ -219,7 +219,7 @@ def build_parser():
         prog='render',
         description="Draw a team's trial like the paper's Figure 3: the arena, the box's "
                     "start, path and final place, and both robots' paths. Input: a team YAML "
-                    'file (schema: servobot_sim/README.md, "Pictures").')
+                    'file (schema: doc/team-files.md).')
     parser.add_argument('team', help='team YAML file (as the evolver writes its best team)')
     parser.add_argument('--png', help='PNG to write (default: TEAM.png when no --gif)')
     parser.add_argument('--gif', help='animated GIF to write')

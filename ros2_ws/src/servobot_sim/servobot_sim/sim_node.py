@@ -271,7 +271,8 @@ def build_parser():
                     f'{topics}.',
         epilog=f'ROS parameters (--ros-args -p NAME:=VALUE): {", ".join(DEFAULTS)}. '
                'Example: sim --team best_team.yaml --ros-args -p rate:=10.0')
-    parser.add_argument('--team', help='team YAML file to run at start (schema: README)')
+    parser.add_argument('--team',
+                        help='team YAML file to run at start (schema: doc/team-files.md)')
     return parser
 
 
