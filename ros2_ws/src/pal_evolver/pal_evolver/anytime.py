@@ -1,46 +1,14 @@
-"""Anytime learning with the robots in the loop: the paper's cited form of punctuated anytime
-learning, "at every n generations the computer runs tests on the actual robot and uses these
-results for fitness biasing in the GA [5] or in the co-evolution of model parameters [3]".
+"""Anytime learning with the robots in the loop: robot tests during a run, and their use.
 
-An Evolution with `anytime.robots` other than off holds an AnytimeLearning. At a robot test
-generation (`test_due`) the generation is evaluated on the current model, its elite team (and
-`anytime.extra_teams` more) run on the robots, the results update the learning, and the
-generation is evaluated again, from the same random state, on the updated model: its record,
-selection and alphas come from that second evaluation. Then evolution goes on.
+doc/anytime.md gives what this module implements: the schedule of robot tests ("Schedule",
+`test_due`), fitness biasing and its formula ("Fitness biasing", `bias_factor`, `BiasMemory`,
+`BiasedEvaluator`), the files it writes in the run folder ("Output files") and resume ("Resume
+and pause"); the model update's estimator is gait_estimate.py's.
 
-Schedule: stage 2 tests at generations m*n, 2*m*n, ... (m = anytime.every, n = pal.period: for
-pal and pal-sampled every m-th punctuated generation; generation 0's push cycles are random, so
-the first test comes after m periods). With the model update, stage 1 also tests at generations
-0, s, 2s, ... (s = anytime.stage1_every): stage 2 never changes an approach cycle, so a model
-that is wrong about the robots' gaits has to be put right while the approach cycles evolve. A
-stage-1 test runs the i-th fittest approach cycle of A with the i-th fittest of B as a team (each
-running what stage 1 scores: stage1.push_cycle after the contact). Fitness biasing tests in
-stage 2 only: it biases team fitness, which stage 1 does not have.
-
-Update rules:
-- model (default): gait_estimate.estimate_table re-estimates each robot's gait table from every
-  gait cycle of every robot trial so far (its docstring gives the estimator), always from the
-  run's first table as the prior. Evolution continues on the new tables.
-- bias: each tested team t gets the factor beta_t = (measured + eps) / (predicted + eps), eps = 1
-  % of the arena's largest team fitness (so a 0 against a 0 is 1, and noise-level fitness does
-  not swing it), kept within 1/L..L (L = anytime.bias_limit). An individual that was never
-  tested gets the bias of the tested chromosomes it resembles: for robot r's chromosome x,
-      log b_r(x) = 1/2 * sum_t w_t log beta_t / max(1, sum_t w_t),   w_t = 2^(-d(x, x_t) / h)
-  with d the Hamming distance of the 180 chromosome bits to robot r's member of team t and h =
-  anytime.bias_halving_bits. Every simulated team fitness is multiplied by b_a(A) * b_b(B), so a
-  tested team's own fitness becomes predicted * beta_t (measured, when unclipped), its close
-  relatives move part of the way, and chromosomes far from every tested one keep their
-  simulated fitness. (A bias shared by the whole population would change nothing: selection
-  is fitness-proportional, so it ignores a common factor.) The half in each member's share
-  splits a team's factor between its two members. Every test is remembered.
-
-Files in the run folder: robot_tests.jsonl (every robot trial, written and fsynced before it is
-used: a resumed run reads it and never repeats a trial it has), anytime.csv (one row per tested
-team: predicted and measured fitness, reality gap before and after the update), models.csv and
-models/gait_table_<robot>-v<NNN>.yaml (every model version, with its sha256). No rclpy here:
-the robots are a robots.Robots (action_robots.ActionRobots, the RunTeam action's client; the
-experiment's in-process lab robots), and the run's generation loop calls the learning through
-the narrow evolution.Learning interface, never handing it the run.
+An Evolution with `anytime.robots` other than off holds an AnytimeLearning, and the run's
+generation loop calls it through the narrow evolution.Learning interface, never handing it the
+run. No rclpy here: the robots are a robots.Robots (action_robots.ActionRobots, the RunTeam
+action's client; the experiment's in-process lab robots).
 """
 import copy
 import csv
@@ -160,7 +128,7 @@ def bias_factor(measured, predicted, epsilon, limit):
 
 class BiasMemory:
     """The tested teams' chromosome bits and factors; member(robot, genes) is each
-    chromosome's bias share b_r (module docstring)."""
+    chromosome's bias share b_r (doc/anytime.md, "Fitness biasing")."""
 
     def __init__(self, halving_bits):
         self.halving_bits = float(halving_bits)
@@ -255,7 +223,7 @@ def _csv_text(fields, rows):
 
 
 class AnytimeLearning:
-    """The robot tests of one run and what they changed (module docstring); the generation
+    """The robot tests of one run and what they changed (doc/anytime.md); the generation
     loop's evolution.Learning.
 
     config: the run's flat config; resolved: its first model (evaluator.resolve_model's record);

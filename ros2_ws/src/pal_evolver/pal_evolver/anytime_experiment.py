@@ -1,29 +1,12 @@
 """`make anytime`: does learning with the robots in the loop beat a model made without them?
 
-On the same runs (evolution seed seed + i, and lab robots of deviation seeds robot_seed + 2i and
-robot_seed + 2i + 1, never seed 1, the robot the shipped `servobot` table was measured on) it
-compares, each deployed on those lab robots:
-
-  ideal        evolve on gait_table_ideal (a pulse-count model of a gait, no robot), deploy;
-  default      evolve on servobot_sim's default gait table (gait_tables.DEFAULT_GAIT_TABLE: today
-               `servobot`, measured on lab robot A, seed 1: another robot of the same build),
-               then deploy (left out when the default table is `ideal`);
-  calibrated   calibrate both robots in-process (servobot_lab.calibrate: 32 gaits x 3
-               repetitions per robot, each a robot trial), evolve on their tables, then deploy;
-  anytime      anytime learning (anytime.py), model update, from the default table;
-  anytime-bias the same with fitness biasing (--conditions ... anytime-bias).
-
-Every evolution runs on the default arena (servobot_sim.arena_config.DEFAULT_ARENA) and the
-config's other defaults, so the figures follow the defaults when they change; both are recorded
-in the output. Deploying a run's final elite team is `--deploy-trials` robot trials; its measured
-fitness is their mean and its reality gap (measured - predicted) / predicted, predicted being
-the team's fitness on the model it was evolved on (the last model version for anytime).
-
-The robot trials run in-process through servobot_lab.lab.run_team, the code the virtual
-lab's lab/run_team server runs, without the action (`evolve --anytime lab` goes through it).
-Each trial builds the lab afresh with its foot-slip noise seeded by the trial, so the whole
-experiment is reproducible and an interrupted one continues where it stopped: every (run,
-condition) keeps its own evolve folder and writes its result file when deployed.
+doc/experiments.md, "The experiment: `make anytime`", gives what this module runs: the
+conditions (ideal, default, calibrated, anytime, anytime-bias), the seeds of each run's
+evolution and lab robots, the deployment with its measured fitness and reality gap, and the
+output. The robot trials run in-process through servobot_lab.lab.run_team, the code of the
+lab/run_team server, without the action. Each trial builds the lab afresh with its foot-slip
+noise seeded by the trial, and every (run, condition) keeps its own evolve folder and writes its
+result file when deployed: the experiment is reproducible and continues where it stopped.
 """
 import argparse
 import csv

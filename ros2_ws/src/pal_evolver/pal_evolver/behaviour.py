@@ -1,26 +1,10 @@
 """What a team's robots do in a trial: how often they push together, and whether one of them
 circles away and comes back while the other keeps pushing.
 
-The paper (Results) on its evolved teams: "no test evolved a team in which both robots
-simultaneously pushed the box for the entire duration ... Inevitably a robot slips off the face
-of the box and it is hard for its partner to adjust. The solution produced by the evolution is
-for one to continue to push the box, while the other makes a circle and regains timing."
-
-Both measures read a trial's trajectory (servobot_sim.model.Trajectory, rows 0..steps; row i is
-the state after step i):
-
-- **Joint-push share**: of the steps in which the box moved, the share in which both robots
-  pushed. Pooled over trials (sum of joint box-moving steps over the sum of box-moving steps),
-  so a short trial does not weigh as much as a long one.
-- **Circling**: an *excursion* of a robot is a stretch of steps out of contact with the box
-  that starts right after a step in contact and ends with a step in contact again (it comes
-  back). It is a *circle* (CircleRule) if, over the excursion, the robot's heading turns by at
-  least `turn` degrees net in one direction (three quarters of a circle by default: a robot that
-  backs off by turning away and back again turns about 0 net), it gets at least `away` units
-  from the box's surface (one robot diameter: it really left the box), and its partner pushes
-  in at least `partner_share` of the excursion's steps (the other continues to push).
-
-No rclpy here.
+doc/experiments.md, "What a team's robots do", defines the two measures this module implements
+(the joint-push share, pooled over trials, and the circle, `CircleRule`) and the paper's words
+they test. Both read a trial's trajectory (servobot_sim.model.Trajectory, rows 0..steps; row i
+is the state after step i). No rclpy here.
 """
 import dataclasses
 import math
@@ -36,7 +20,8 @@ ROBOTS = ('a', 'b')
 
 @dataclasses.dataclass(frozen=True)
 class CircleRule:
-    """When an excursion counts as the paper's circle (see the module docstring)."""
+    """When an excursion counts as the paper's circle (doc/experiments.md, "What a team's
+    robots do")."""
 
     turn: float = 270.0          # degrees of net heading change, at least
     away: float = 6.0            # units from the box's surface at the farthest, at least

@@ -1,10 +1,8 @@
 """The cyclic genetic algorithm: chromosome bits and the operators, vectorised over a population.
 
-Bit order of the 180-bit chromosome (one robot): cycle-major, approach cycle first, then the 9
-genes in order, and in each gene the 5-bit turn then the 5-bit repetitions, most significant
-bit first. So bit  cycle*90 + gene*10 + part*5 + j  holds bit (4 - j) of genes[cycle, gene, part]
-(part 0 = turn, 1 = repetitions). A population is a uint8 array (k, 180) of 0/1 values; the
-single-chromosome scheme's two-robot chromosome is robot A's 180 bits then robot B's (360).
+doc/evolution.md, "What a run does", gives the bit order of the 180-bit chromosome (one robot)
+that `encode` and `decode` implement, and of the single scheme's 360-bit two-robot chromosome.
+A population is a uint8 array (k, 180) of 0/1 values.
 
 Operators take a `mask` of evolving bits: stage 1 evolves the approach bits only, stage 2 the
 push bits only, so an operator can never change a bit outside the mask. No rclpy here.

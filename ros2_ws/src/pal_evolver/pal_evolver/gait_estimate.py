@@ -1,41 +1,10 @@
 """Anytime learning's model update: a robot's gait table re-estimated from its robot trials.
 
-The paper's "co-evolution of model parameters [3]": the model's parameters are the gait table's
-31 rows (distance and turn of one gait cycle of each gait, per robot). Every gait cycle a robot
-ran in a robot trial is an observation of its gait, from the tracked poses at the cycle's two
-ends (servobot_sim.poses.cycle_motion, the calibration's own measure). This module turns
-them into a new table for that robot, in closed form. No rclpy here.
-
-Which cycles count (`cycle_observations`): every cycle of a successful trial except
-  - the robot's first cycle, which starts from rest (the calibration drops it too);
-  - a cycle during which its bumper closed (the box moved it, not its gait);
-  - a cycle that began or ended with the two robots' centres closer than twice the robot
-    diameter (they may have blocked each other);
-  - the last cycle of a trial that ended because something left the arena (cut short);
-  - stand-still (gait 0, not in the table), and a cycle whose motion no gait can make
-    (|turn| > 90 degrees or |distance| > 50 units per cycle: a tracker glitch).
-Cycles after a change of gait count: the robot's legs then start from the last gait's stance,
-which is how a CGA controller runs its gaits.
-
-The estimate (`estimate_table`), for distance and turn separately, per robot:
-  1. Spread. The per-cycle variance of gait g pools the calibration's measured spread s0 (with
-     its nu0 = cycles - 1 degrees of freedom) with the spread seen in the trials:
-     sigma2_g = (nu0 s0^2 + sum (x - mean)^2) / (nu0 + n_g - 1).
-  2. A systematic correction of the prior table m0: x_g = c + k m0_g + e_g, where c (offset) and
-     k (scale) hold what every gait of this robot shares (a longer stride scales every
-     distance; servo trims add a constant turn) and e_g ~ N(0, tau^2) is gait g's own
-     difference. (c, k) is the posterior mode of a weighted least-squares fit of the gait means
-     with a Gaussian prior c ~ N(0, offset_sd^2), k ~ N(1, scale_sd^2): with few observations it
-     stays near the prior table. tau^2 is the method-of-moments estimate from the fit's
-     residuals (empirical Bayes), iterated with the fit.
-  3. Each gait's mean, by shrinkage: mu_g = base_g + w_g (mean_g - base_g) with base_g = c +
-     k m0_g and w_g = n_g tau^2 / (n_g tau^2 + sigma2_g). A gait seen often gets its own mean; a
-     gait seen rarely or never gets the corrected prior base_g.
-The table keeps the distance >= 0 and the turn in -180..180, its distance_sd / turn_sd are the
-pooled spreads (execution noise reads them), `cycles` the observed cycles of each gait.
-
-The estimate always starts from the run's first table (the prior) and uses every observation so
-far, so no observation is counted twice, and the same observations give the same table.
+doc/anytime.md, "Model update", gives the estimator this module implements: which gait cycles
+count as observations (`cycle_observations`) and the closed-form estimate
+(`estimate_table`: pooled spread, shared correction of the prior table, shrinkage per gait).
+Distances are in units and turns in degrees per gait cycle, as in servobot_sim's gait tables.
+No rclpy here.
 """
 import dataclasses
 import math
@@ -56,7 +25,7 @@ FIT_ITERATIONS = 50
 
 @dataclasses.dataclass(frozen=True)
 class Hyper:
-    """The estimator's prior on the systematic correction (see the module docstring)."""
+    """The estimator's prior on the systematic correction (doc/anytime.md, "Model update")."""
 
     scale_sd: float = 0.5            # k ~ N(1, scale_sd^2), distance and turn
     distance_offset_sd: float = 1.0  # c ~ N(0, sd^2), units per cycle
@@ -72,8 +41,8 @@ def cycle_motion(start, end):
 
 def cycle_observations(trial, robot, arena):
     """[(gait, distance, turn)] of the cycles of `robot` ('a' or 'b') in a robot trial that
-    measure its gait (rules in the module docstring). trial: a team_trial.TeamTrial; arena:
-    the ArenaConfig (its size and robot diameter)."""
+    measure its gait (the rules: doc/anytime.md, "Model update"). trial: a
+    team_trial.TeamTrial; arena: the ArenaConfig (its size and robot diameter)."""
     path = np.asarray(trial.paths.get(robot, ()), dtype=float)
     gaits = list(trial.gaits.get(robot, ()))
     steps = len(gaits)

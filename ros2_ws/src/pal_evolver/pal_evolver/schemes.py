@@ -7,18 +7,9 @@ the exact number of trials. Schemes that remember partners across generations (t
 PAL, the representatives of CCA) keep them as chromosomes, since indices do not survive
 reproduction; `state()` / `restore()` carry them through checkpoints. No rclpy here.
 
-  pal          every `period` generations (the punctuated generations, from 0) all k x k pairs:
-               each individual's fitness is the mean (or max) of its row/column of the score
-               matrix, and each population's fittest becomes its alpha. In between, every
-               individual is paired with the other population's alpha: 2k trials.
-  pal-sampled  as pal, but at a punctuated generation each population meets one random sample
-               of `sample_size` individuals of the other: 2 k s trials.
-  cca          Potter & De Jong: the partner is the other population's best of the previous
-               generation (random partners at generation 0): 2k trials.
-  single       Luke & Spector: one population of two-robot chromosomes; individual i is the
-               team (genes_a[i], genes_b[i]): k trials.
-  random       each individual meets one uniformly random individual of the other population,
-               drawn afresh every generation: 2k trials.
+doc/evolution.md, "Partner schemes", gives each scheme's partners and its trials per
+generation. `single` is one population of two-robot chromosomes: its individual i is the team
+(genes_a[i], genes_b[i]).
 """
 from dataclasses import dataclass
 

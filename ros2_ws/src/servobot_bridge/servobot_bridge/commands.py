@@ -1,29 +1,8 @@
 """What the bridge sends on each pulse: a gait command's frames, a run's, else stand-still (pure).
 
-Commands:
-- a GaitCommand is a direct command: gait `turn` for `repetitions` gait cycles, by the one rule of
-  servobot_sim.gait_command (shared with the sim node): from standing it starts at once; else the
-  running gait cycle finishes and the command follows it, so a re-sent command keeps the robot's
-  place in the cycle and its count restarts; repetitions 0 stands at once.
-- a Team or a Chromosome only arms the bridge. Running it is explicit: start() (the bridge's
-  `start` service, `--run`, or deploy). The paper's CGA controller (servobot_sim.genes.
-  CycleController) then runs it: the approach cycle, then the push cycle from the gait cycle
-  after the first box contact (bumper or box_contact).
-  - A run of a Team, or of a chromosome given to start(), is a trial: `max_steps` gait cycles on
-    a schedule, then stand still. Gait cycle k is due at start + k * 29 * period.
-  - A run of a chromosome armed from the `chromosome` topic is a stream: no step bound, a lease
-    instead: it stands still when that chromosome has not arrived for `command_timeout` s.
-- stop() and the e-stop stand the robot at the next pulse.
-
-Re-alignment (trials and streams): the link's pulse grid holds the start time, so a pulse lost to
-a resend or a stall leaves the robot behind the schedule, never shifts the grid. The lag is made
-up within the gait cycle: a frame that repeats the two frames before it in the same cycle (an
-activation held for a third pulse or more) is dropped while the robot is behind, at most
-ALIGN_TOLERANCE_PULSES per cycle. A cycle is started at most ALIGN_TOLERANCE_PULSES late; a
-robot later than that skips the scheduled cycle, standing (its controller advances as if the
-cycle ran, so its program keeps the schedule), and starts the next one on time. So every gait
-cycle of two robots given one start time starts within ALIGN_TOLERANCE_PULSES pulses of the
-schedule and of each other.
+doc/bridge.md, "Commands and runs", gives the rules the Commander implements: gait commands (by
+servobot_sim.gait_command's rule), arming and starting trials and streams, the schedule of a
+run's gait cycles and the re-alignment to it within ALIGN_TOLERANCE_PULSES, stop and e-stop.
 
 Time is passed in (`now`, time.monotonic seconds) so tests drive it without waiting. Thread-safe:
 the executor calls the commands, the serial thread calls next_frame().

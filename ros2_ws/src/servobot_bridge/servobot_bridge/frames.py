@@ -1,22 +1,10 @@
 """12-bit activation frames: the servo/leg bit mapping, the tripod gait cycle and its turns.
 
-An activation is one 12-bit word, one bit per servo, held for one pulse (~25 ms). Written as a
-12-character string, character 2*leg is that leg's vertical servo and character 2*leg+1 its
-horizontal servo; the string's first character is bit 11 (MSB). Legs 0, 2, 4 are the right side
-front to back, legs 1, 3, 5 the left side. 1 = full forward, 0 = full back (vertical: 1 = lifted;
-horizontal: 1 = end of the power stroke, foot swept back). The paper's examples:
-0b001000000000 lifts the front left leg, 0b000001000000 pulls the second right leg back.
-
-Turns (the paper: "decreasing the total number of pulses sent to one side"): for gait index
-`turn` the inner side gets genes.side_pulses(turn) of the 29 pulses; on its 29 - n dropped
-pulses it gets no new activation and holds its last one. A servo keeps slewing toward the end
-it was last sent, so a dropped pulse matters only where the side's commands would have changed:
-the dropped pulses are taken at the start of each step (a step starts where a tripod lifts;
-`steps`), split between the steps in proportion to their lengths (`dropped_pulses`). There the
-inner side's feet are all down, so it waits planted while the outer side strokes, then lifts
-late and low, its swing foot lands before the swing ends and is dragged forward, and its stroke
-starts late: the paper's "drag created by the legs". More dropped pulses drag longer. The outer
-side runs the base cycle unchanged and both sides end each step in phase. No rclpy here.
+doc/hardware.md, "Activation frames", gives what this module implements: the bit layout and
+meaning of an activation (`servo_bit`, `bits_of`), the tripod gait cycle (`GaitTable`, from
+config/tripod_gait.yaml) and its turns, whose dropped pulses open each step (`lift_starts`,
+`GaitTable.steps`) and are shared between the steps (`dropped_pulses`). An activation is an
+int of 12 bits (bit 0 = LSB), one per servo, held for one pulse. No rclpy here.
 """
 import math
 import pathlib

@@ -1,29 +1,10 @@
 """Wire protocol between the PC and the ServoBot's BASIC Stamp II (pure: no serial, no rclpy).
 
-The Stamp has no receive buffer, so the Stamp leads every exchange. Each pulse:
-
-    Stamp -> PC   ACK (0x80 | last_seq), READY (0xF0 | flags)   status; now inside SERIN
-    PC -> Stamp   SYNC D1 D2 D3 D4 (5 bytes)                   one frame; the port echoes it
-    Stamp         checks it, pulses the servos, loops to the status
-
-ACK carries the sequence number of the last frame the Stamp executed, so the PC knows exactly
-whether its frame was taken: it sends the next frame only after an ACK of the previous one, and
-otherwise sends the same frame again. The Stamp ignores a frame whose seq equals the last one it
-executed (it already holds that activation) and goes on listening, so a resend can never run a
-frame twice, nor use up the window that the PC's next frame needs (which would leave the PC one
-status behind for good): every frame is executed once, in order, one per pulse.
-READY flags: BOOT (first status after a reset; its ACK means nothing), MISSED (the last listen
-window got no good frame), REJECTED (it got a corrupted one), BUMPER (the bumper switch on P12
-was closed as the Stamp sent this status).
-
-Frame: SYNC = 0xE5, D1 = seq (0..62; 63 = NO_SEQ, "none held", is only ever an ACK),
-D2 = servo bits 11..6, D3 = servo bits 5..0, D4 = (D1 + 3*D2 + 5*D3 + 0x2B) & 0x7F. Data bytes
-are < 0x80 and every Stamp-to-PC byte is >= 0x80 and != SYNC, so the PC drops its own echo by
-value, and the Stamp's SERIN WAIT(SYNC) skips garbage: resynchronisation is automatic at the next
-frame. The checksum's weights are odd, so any single corrupted data byte is detected. The same
-constants are in firmware/servobot_receiver.bs2; a test holds the two equal. So is the Stamp's
-timing: FIRMWARE_PATHS counts the firmware's instructions per path, once, and pulse_period()
-derives from it the period a baud rate and stop-bit setting really keep.
+doc/hardware.md, "Wire protocol", gives what this module encodes and decodes: the exchange the
+Stamp leads, the frame's bytes and checksum, the ACK and READY statuses; its "Timing budget"
+gives the Stamp's timing that FIRMWARE_PATHS counts and pulse_period() derives. The constants
+marked [protocol] in firmware/servobot_receiver.bs2 equal this module's, and every statement of
+the firmware is counted in FIRMWARE_PATHS: test_protocol.py holds both.
 """
 from dataclasses import dataclass
 import math

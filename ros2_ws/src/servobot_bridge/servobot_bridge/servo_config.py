@@ -7,9 +7,8 @@ lost) and because the widths are PULSOUT arguments: `stamp_firmware` writes a co
 firmware with a robot's values, to be loaded into that robot's Stamp. The PC keeps sending the
 paper's logical activations; the Stamp applies the mask (`OUTS = servos ^ InvertMask`).
 
-Per-servo trims are not offered: each one needs its own falling edge, an OUTS and a PULSOUT of
-about 0.3 ms each, so a dozen of them would add ~8 ms to every pulse and spread each servo's
-width by the instructions before its edge (doc/hardware.md, "Timing budget").
+Per-servo trims are not offered: they do not fit in a pulse (doc/hardware.md, "Timing budget",
+gives the count).
 
     stamp_firmware --servo-config config/servos_robot_a.yaml -o robot_a.bs2
 """

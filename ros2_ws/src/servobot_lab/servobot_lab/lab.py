@@ -1,25 +1,16 @@
 """The virtual lab: the paper's colony space with its box and one or two leg-model ServoBots.
 
-The lab's world is its own, pinned in config/lab_arena.yaml (lab_config.LabConfig): 250 x 250
-units, no walls, a centre that leaves [0, 250]^2 ends the trial, the 18 x 18 box at (125, 125),
-robots that are points for the box and 6-unit circles for each other. Contact is the kernel's
-resolve_step on the lab's own rules (resolve_contact below), called once per pulse on the
-pulse's displacement (a pulse is one activation the robot's Stamp pulsed, held
-through a missed window or not). Endurance counts gait cycles (in-process the trial's 29
-frames; on the serial path the bridge's run schedule, `set_schedule`; else 29 executed frames of
-that robot): through a cycle a lone pusher's pulses push with 2^-E of their force, so the cycle's
-pushes add up to the sim's F/2^E; at the end of a cycle in which it pushed alone E grows by one,
-and a joint push (both robots pushing in the same pulse) sets both to 0 at once. The bumper
-closes while a robot touches the box (it pushed or was put back by the box this pulse, or its
-centre is within `bumper_reach` of a face). No rclpy here: lab_node.py is the ROS layer, and
-tracker.py what an overhead camera sees of the lab.
+doc/lab.md, "Virtual lab", gives the rules this module implements on the lab's world
+(config/lab_arena.yaml, lab_config.LabConfig): contact once per pulse (`resolve_contact`),
+per-cycle endurance (on the serial path its cycles follow the bridge's run, `set_schedule`),
+the bumper, the arena's edge, and the pairing of two Stamps' holds into one lockstep pulse
+(PAIR_WINDOW). No rclpy here: lab_node.py is the ROS layer, and tracker.py what an overhead
+camera sees of the lab.
 
 Three ways to drive it:
 - `stamp_pulse(name, pins, t)`: robot `name`'s (emulated) Stamp starts a servo pulse at time t,
-  ending the hold of its previous activation. That hold is walked and resolved together with
-  the partner's hold that ends within half a pulse period of it, as one lockstep pulse; so two
-  Stamps that pulse a few ms apart move, push and meet as the in-process run does, whichever
-  thread comes first. The lab node calls it from each emulator's on_pulse.
+  ending the hold of its previous activation, which is paired with the partner's. The lab node
+  calls it from each emulator's on_pulse.
 - `pulse(name, servos, duration, frame=True)`: one robot's pulse alone; the other stands.
 - `run_gaits` / `run_team`: whole gait sequences or team trials in-process, both robots pulsing
   in lockstep with the Stamp's pulse period (`fast_pulse_s`), faster than real time.

@@ -1,15 +1,11 @@
 """The virtual ServoBot, leg by leg: 12-bit activations in, the body's planar motion out.
 
-Each of the twelve servos slews toward the end its bit commands (frames.py's layout and bit
-meaning) at a finite rate, for as long as the pulse lasts; a pulse held through a missed window
-simply lasts longer. A foot's load comes from the legs' vertical compliance: the body settles
-on the deepest feet, a lifted foot carries nothing. Each integration step, the body makes the
-rigid planar motion that best fits the stance feet's strokes (weighted least squares, weights
-friction x load): feet that stroke drive it, planted feet that do not stroke hold it back (the
-paper's "drag created by the legs"), and each foot slips back by a small seeded fraction of its
-stroke, drawn anew at every footfall. Parameters: config/servobot_robot.yaml, each with its
-physical reason. One numba kernel (`_pulse`) is the only implementation of the physics: the
-per-pulse call and the batched walk both run it. No rclpy here.
+doc/lab.md, "Leg model", gives the physics this module implements (servos that slew at a finite
+rate for as long as a pulse lasts, stance from the legs' vertical compliance, the body's
+weighted least-squares fit to the stance feet's strokes, seeded foot slip) and the physical
+reason of each parameter in config/servobot_robot.yaml. One numba kernel (`_pulse`) is the only
+implementation of the physics: the per-pulse call and the batched walk both run it. No rclpy
+here.
 
 Body frame: x forward, y left, heading counter-clockwise; lengths in arena units (~1 cm).
 """

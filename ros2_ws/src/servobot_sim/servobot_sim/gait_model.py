@@ -1,19 +1,10 @@
 """The `ideal` gait table, derived from a pulse-count model of the ServoBot's tripod gait.
 
-The paper measured its 31 gaits on the real robot but does not print them. This module derives
-a physically plausible stand-in from the way the turns are made (genes.side_pulses): a side
-given p of the cycle's 29 pulses strokes p/29 of a full stride, and its feet stay planted for
-the missing pulses, dragging that side back. The robot then moves like a differential drive:
-
-    stroke(p)  = stride * (p - drag * (29 - p)) / 29        each side, p = its pulses
-    theta      = (stroke(right) - stroke(left)) / track      radians, + = left (counter-clockwise)
-    arc        = (stroke(right) + stroke(left)) / 2          path length of the centre
-    distance   = 2 * arc / theta * sin(theta / 2)            chord of that arc (arc if theta = 0)
-
-The motion model (model.move: half the turn, the chord, the other half) puts the robot exactly
-at the end of that arc. `python -m servobot_sim.gait_model -o config/gait_table_ideal.yaml`
-regenerates the shipped table; a test holds the file equal to this output. It has no spread
-(distance_sd, turn_sd): a formula repeats itself exactly.
+doc/model.md, "The gait tables", gives the model this module implements (each side's stroke
+from its share of the cycle's 29 pulses, the differential-drive arc and its chord) and the
+reasons for its parameters STRIDE, DRAG and TRACK. `python -m servobot_sim.gait_model -o
+config/gait_table_ideal.yaml` regenerates the shipped table; a test holds the file equal to
+this output, HEADER included (the file's comment, which restates the model for its reader).
 """
 import argparse
 import math

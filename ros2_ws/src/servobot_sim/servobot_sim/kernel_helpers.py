@@ -100,16 +100,13 @@ def box_entry(x0, y0, dx, dy, lo_x, hi_x, lo_y, hi_y):
 
 
 def push_box(axis_a, sign_a, force_a, scale_a, axis_b, sign_b, force_b, scale_b, load):
-    """The box's move (mx, my) from this step's pushes; scale = 2^-E of a lone pusher; load =
-    the box's sliding friction as a share of one robot's stall thrust (box_load).
+    """The box's move (mx, my) from this step's pushes.
 
-    Both pushing: a joint push at full force; on the same face the larger push moves the box,
-    on different faces the pushes add. One pushing alone: its force times 2^-E. With a load,
-    each pusher is a linear force-speed actuator (stall thrust at rest, none at its free walk
-    F) against the box's Coulomb friction: a lone push moves the box F (1 - load) 2^-E; two on
-    one face share the friction, (2 - load) Fa Fb / (Fa + Fb) while both keep up with it;
-    on perpendicular faces each axis gets F (1 - load F / |(Fa, Fb)|), the friction taken along
-    the unloaded direction of the move; on opposite faces the net push times (1 - load).
+    axis, sign, force: each robot's box_entry (axis AXIS_NONE: it does not push); scale: 2^-E
+    of a lone pusher; load: the box's sliding friction as a share of one robot's stall thrust
+    (box_load, 0 <= load < 1; 0 = off). doc/model.md gives the rules: joint and lone pushes in
+    "Box contact, pushing and endurance", the box load's force-speed formulas in "Model
+    options" (`box_load`).
     """
     mx = 0.0
     my = 0.0
@@ -212,12 +209,10 @@ def contact_slide(x0, y0, dx, dy, x1, y1, axis, sign, force, pushing, mx, my, fr
     (dx, dy), its place (x1, y1) on the moved face, its depth `force` past the face and the
     box's move (mx, my).
 
-    The last force / dn of the walk (dn: its normal part) is in contact with the face. With
-    `held` (pusher_pace held), a pusher's stride in contact is held to its normal progress: its
-    sideways walk shrinks as its forward walk does. With `friction` mu, the robot's slip along
-    the face relative to the box is reduced by mu * force (Coulomb: the friction impulse is at
-    most mu times the normal one), so a small slip sticks and the robot moves with the face.
-    Returns (x1, y1) with the tangential coordinate replaced.
+    axis, sign: the face, as box_entry gives it; pushing: the robot pushed this step; friction:
+    face_friction mu (0 = off); held: > 0 for pusher_pace held (it applies to pushers only).
+    doc/model.md, "Model options" (`pusher_pace`, `face_friction`), gives the rules of the
+    slide. Returns (x1, y1) with the tangential coordinate replaced.
     """
     if axis == 0:
         n0, n1, t0, dn, dt, mt = x0, x1, y0, sign * dx, dy, my
@@ -354,11 +349,11 @@ def outside(x, y, size):
 
 
 def trial_fitness(box_x, box_y, stage, scorer, size, start_x, start_y):
-    """Fitness of the box's final centre, held to the arena in each axis.
+    """Fitness of the box's final centre (box_x, box_y), held to [0, size] in each axis.
 
-    Stage 1 (scorer 0 = robot A alone): the box's y if it moved in +y, else 0; robot B
-    (scorer 1) likewise with x. Stage 2: (x - x0)(y - y0) if the box moved toward the target
-    corner in both axes, else 0.
+    stage: STAGE_APPROACH scores one robot alone, scorer 0 (robot A) or 1 (robot B); any other
+    stage scores the team. (start_x, start_y): the box's start. doc/model.md, "Fitness", gives
+    the formulas.
     """
     cx = 0.0 if box_x < 0.0 else (size if box_x > size else box_x)
     cy = 0.0 if box_y < 0.0 else (size if box_y > size else box_y)
@@ -400,9 +395,9 @@ def noise_stream(seed, stream, generation, trial):
 
 
 def noise_draw(k1, k2, counter):
-    """Counter-based draw: 32 random bits for draw `counter` of the trial keyed (k1, k2). The
-    model draws once per robot and step (counter = 2 * step + robot): the low NOISE_BITS pick
-    the distance level, the next NOISE_BITS the turn level."""
+    """Counter-based draw: 32 random bits (0..2^32 - 1) for draw `counter` (>= 0) of the trial
+    keyed (k1, k2), noise_stream's keys. doc/model.md, "Noise, reproducibly", gives the counter
+    of each robot and step and the bits that pick its levels."""
     return mix32(k1 ^ mix32(k2 ^ counter))
 
 
