@@ -8,12 +8,11 @@ import shutil
 import subprocess
 import sys
 
+import deps  # tools/deps.py (tools/ is on pytest's pythonpath)
 import pytest
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT / 'tools'))
-import deps  # noqa: E402
 
 ROSDISTRO_MIRROR = pathlib.Path('/work/.mirror/ros+rosdistro/repo')
 

@@ -4,15 +4,13 @@ config` where a Docker CLI with compose exists (skipped here)."""
 import pathlib
 import shutil
 import subprocess
-import sys
 
+import launchfile  # tools/launchfile.py (tools/ is on pytest's pythonpath)
 import pytest
 import yaml
 
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 DOCKER = ROOT / 'docker'
-sys.path.insert(0, str(ROOT / 'tools'))
-import launchfile  # noqa: E402
 
 
 def compose():

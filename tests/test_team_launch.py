@@ -6,8 +6,8 @@ the lab's tracker and lab/place. The checker (tools/check_launch.py, tests/test_
 starts every installed file's nodes and checks the remaps against the real graph."""
 import pathlib
 import re
-import sys
 
+import launchfile  # tools/launchfile.py (tools/ is on pytest's pythonpath)
 import yaml
 
 from servobot_bridge import deploy_node
@@ -15,8 +15,6 @@ from servobot_bridge import deploy_node
 ROOT = pathlib.Path(__file__).resolve().parents[1]
 LAUNCH = ROOT / 'ros2_ws' / 'src' / 'servobot_bridge' / 'launch'
 LAB_LAUNCH = ROOT / 'ros2_ws' / 'src' / 'servobot_lab' / 'launch'
-sys.path.insert(0, str(ROOT / 'tools'))
-import launchfile  # noqa: E402
 
 
 def signature(spec):

@@ -1,15 +1,48 @@
 """Processes of a test: the lab and the bridge as their own programs, each logging to its own
-file, all stopped at the end (fixtures `processes` and `module_processes`)."""
+file, all stopped at the end (fixtures `processes` and `module_processes`); stop_process, the
+one way to end a child (Ctrl-C first); and helper programs of this package run as modules.
+"""
 import os
+import pathlib
 import signal
 import subprocess
 import sys
-import time
 
 import pytest
 
+from .waiting import wait_until
+
 LAB = [sys.executable, '-m', 'servobot_lab.lab_node']
 BRIDGE = [sys.executable, '-m', 'servobot_bridge.bridge_node']
+TESTING = pathlib.Path(__file__).resolve().parents[1]   # testing/: this package's folder
+
+
+def stop_process(proc, timeout=10.0):
+    """SIGINT (Ctrl-C, so it cleans up as a user's would), then a kill after `timeout` s;
+    its return code."""
+    if proc.poll() is None:
+        proc.send_signal(signal.SIGINT)
+        try:
+            proc.wait(timeout)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+    return proc.returncode
+
+
+def helper_env(env=None):
+    """`env` (default os.environ) with testing/ on PYTHONPATH: a child process can import
+    servobot_testing as the suite does (pytest's pythonpath is the suite's process only)."""
+    env = dict(os.environ if env is None else env)
+    paths = [str(TESTING)] + [p for p in env.get('PYTHONPATH', '').split(os.pathsep) if p]
+    env['PYTHONPATH'] = os.pathsep.join(paths)
+    return env
+
+
+def helper_command(module, *args):
+    """The command line of a helper program of this package: python -m servobot_testing.X
+    (run it with env=helper_env())."""
+    return [sys.executable, '-m', f'servobot_testing.{module}', *map(str, args)]
 
 
 class Processes:
@@ -35,22 +68,15 @@ class Processes:
         """virtual_lab with robot a on a pty, and a stamp_bridge process on that pty."""
         link = os.path.join(self.folder, 'stamp-a')
         lab = self.start(LAB + ['--link-a', link, *lab_args], 'lab')
-        deadline = time.monotonic() + 30
-        while not os.path.islink(link) and time.monotonic() < deadline and lab.poll() is None:
-            time.sleep(0.1)
+        wait_until(lambda: os.path.islink(link) or lab.poll() is not None, 30.0,
+                   f"the lab's pty {link}")
         assert os.path.islink(link), self.log('lab')
         self.start(BRIDGE + ['--port', link, '--robot', 'a'], 'bridge')
         return link
 
     def stop_all(self):
         for proc, log in reversed(self.running):
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGINT)
-                try:
-                    proc.wait(10)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                    proc.wait()
+            stop_process(proc)
             log.close()
         self.running = []
 

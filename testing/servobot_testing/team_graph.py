@@ -1,57 +1,50 @@
 """The test's side of a team-trial graph (deploy, the bridges, the lab): a RunTeam client, a
 tracker it can publish itself, /estop and deploy's stop. Its executor spins in a thread of its
-own, so the tracker keeps publishing while a test waits (test helper, not a test)."""
+own (graph.TestGraph.spin_in_background), so the tracker keeps publishing while a test waits
+(test helper, not a test)."""
 import math
 import threading
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray
 from geometry_msgs.msg import PoseStamped
-import rclpy
 from rclpy.action import ActionClient
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import QoSProfile
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from servobot_bridge.deploy_trial import STATUS_NAME
 from servobot_msgs.action import RunTeam
-from servobot_msgs.msg import Chromosome, Gene, Team
-from servobot_sim import ros_layer, team_trial
+from servobot_msgs.msg import Chromosome
+from servobot_sim import ros_layer, ros_names, team_trial
+
+from .genes import WALK, chromosome_msg, team_msg
+from .graph import TestGraph
+from .waiting import wait_until
 
 TRACKER_QOS = ros_layer.TRACKER   # a camera tracker's: best effort, volatile
 START_POSES = {'a': (0.10, 0.05, 0.0), 'b': (0.05, 0.10, math.pi / 2), 'box': (1.25, 1.25, 0.0)}
 
 
-def chromosome(robot, approach, push=((16, 31),)):
-    pad = [(0, 0)] * 9
-    msg = Chromosome(robot=robot, fitness=math.nan)
-    msg.approach_cycle = [Gene(turn=t, repetitions=r) for t, r in (list(approach) + pad)[:9]]
-    msg.push_cycle = [Gene(turn=t, repetitions=r) for t, r in (list(push) + pad)[:9]]
-    return msg
-
-
-def goal(max_steps=3, from_start_poses=False, approach_a=((16, 31),), approach_b=((16, 31),),
+def goal(max_steps=3, from_start_poses=False, approach_a=WALK, approach_b=WALK,
          robot_a=Chromosome.ROBOT_A):
-    team = Team(robot_a=chromosome(robot_a, approach_a),
-                robot_b=chromosome(Chromosome.ROBOT_B, approach_b), stage=Team.STAGE_TEAM,
-                fitness=math.nan)
+    """A RunTeam goal for deploy: both robots walk (approach, and push after a contact)."""
+    team = team_msg(chromosome_msg(approach_a, WALK, robot=robot_a),
+                    chromosome_msg(approach_b, WALK, robot=Chromosome.ROBOT_B))
     return RunTeam.Goal(team=team, max_steps=max_steps, from_start_poses=from_start_poses)
 
 
-class TeamGraph:
+class TeamGraph(TestGraph):
 
     def __init__(self, name='team_test', tracker=None, tracker_rate=40.0, namespace=None):
         """tracker: a topic prefix to publish poses on (e.g. 'tracker'), or None."""
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node(name, namespace=namespace, context=self.context)
-        self.action = ActionClient(self.node, RunTeam, ros_layer.RUN_TEAM_ACTIONS['robots'],
+        super().__init__(name, namespace)
+        self.action = ActionClient(self.node, RunTeam, ros_names.RUN_TEAM_ACTIONS['robots'],
                                    feedback_sub_qos_profile=QoSProfile(depth=1000))
-        self.lab_action = ActionClient(self.node, RunTeam, ros_layer.RUN_TEAM_ACTIONS['lab'],
+        self.lab_action = ActionClient(self.node, RunTeam, ros_names.RUN_TEAM_ACTIONS['lab'],
                                        feedback_sub_qos_profile=QoSProfile(depth=1000))
         self.stop_client = self.node.create_client(Trigger, 'stop')
-        self.estop = self.node.create_publisher(Bool, ros_layer.ESTOP_TOPIC, 10)
+        self.estop = self.node.create_publisher(Bool, ros_names.ESTOP_TOPIC, 10)
         self.lock = threading.Lock()
         self.poses = dict(START_POSES)   # metres, radians; what the tracker reports
         self.muted = set()
@@ -59,26 +52,14 @@ class TeamGraph:
         # (monotonic time, {key: value}) of the diagnostics of deploy in this namespace
         self.deploy_name = f'{(namespace or "").rstrip("/")}/deploy'
         self.deploy_status = []
-        self.node.create_subscription(DiagnosticArray, ros_layer.DIAGNOSTICS_TOPIC,
+        self.node.create_subscription(DiagnosticArray, ros_names.DIAGNOSTICS_TOPIC,
                                       self._on_diagnostics, 50)
         if tracker:
             self.pubs = {e: self.node.create_publisher(PoseStamped, f'{tracker}/{n}/pose',
                                                        TRACKER_QOS)
                          for e, n in (('a', 'robot_a'), ('b', 'robot_b'), ('box', 'box'))}
             self.node.create_timer(1.0 / tracker_rate, self._publish)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.thread = threading.Thread(target=self._spin, daemon=True)
-        self.thread.start()
-
-    def _spin(self):
-        while self.context.ok():
-            try:
-                self.executor.spin_once(timeout_sec=0.05)
-            except Exception:   # shutting down
-                if not self.context.ok():
-                    return
-                raise
+        self.spin_in_background()
 
     def _on_diagnostics(self, msg):
         for status in msg.status:
@@ -107,13 +88,9 @@ class TeamGraph:
             (self.muted.add if mute else self.muted.discard)(entity)
 
     @staticmethod
-    def wait(predicate, timeout, what='condition'):
-        end = time.monotonic() + timeout
-        while time.monotonic() < end:
-            if predicate():
-                return
-            time.sleep(0.02)
-        assert predicate(), f'timed out after {timeout} s waiting for {what}'
+    def wait(predicate, timeout, what):
+        """wait_until: the executor spins in its own thread meanwhile."""
+        return wait_until(predicate, timeout, what)
 
     def wait_for_bridges(self, timeout=60.0, since=None):
         """Until deploy itself (its diagnostics after monotonic time `since`) sees both bridges'
@@ -157,8 +134,3 @@ class TeamGraph:
         self.wait(future.done, 30.0, 'stop response')
         return future.result()
 
-    def close(self):
-        rclpy.try_shutdown(context=self.context)
-        self.thread.join(5.0)
-        self.executor.shutdown()
-        self.node.destroy_node()

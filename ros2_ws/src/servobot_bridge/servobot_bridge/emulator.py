@@ -26,7 +26,13 @@ What the hardware does and the emulator models:
   inverted) and the time.
 
 It records every frame it executed with monotonic timestamps (and, optionally, as JSON lines).
-No rclpy here.
+For a test that runs it as a process of its own (as a real Stamp is its own machine), `--record
+FILE` writes everything it does as JSON lines (the log's events and frames, every pulse with
+its pins, the counts whenever they change) and `--control` takes the test's hand on stdin, one
+command a line: unplug, replug, reset, bumper closed|open, send HEX, bounce DOWN_S (the
+Stamp's side of a bouncing adapter: gone for DOWN_S s). Each command is acknowledged in the
+record once done ({"event": "ack", "id": n}, n counting from 1). Times are CLOCK_MONOTONIC,
+which every process on the machine shares. No rclpy here.
 
     stamp_emulator --link /tmp/servobot-stamp     # then: stamp_bridge --port /tmp/servobot-stamp
 """
@@ -90,7 +96,7 @@ class StampEmulator:
                  lost_limit=protocol.LOST_LIMIT, pulse_phase=None, log_path=None,
                  realtime_priority=0, clock=time.monotonic, on_pulse=None, bumper=None,
                  instruction_s=protocol.STAMP_INSTRUCTION_S, dtr_reset=True,
-                 adapter_latency=LOW_LATENCY, servo_config=None):
+                 adapter_latency=LOW_LATENCY, servo_config=None, record_path=None):
         self.link = os.path.abspath(link) if link else None
         self.baud = protocol.check_baud(baud)
         if stand_still is None:
@@ -142,19 +148,24 @@ class StampEmulator:
         self._line_free = 0.0                # when the PC -> Stamp line is idle again
         self._pc_byte_time = protocol.byte_time(self.baud, 1)
         self._pc_garbled = False
-        self._bounces = 0
+        self._bouncer = BouncingOpen(lambda: self.slave_path, self._bounced)
         self._bounce_down = 0.05
         self._replug_at = None
-        self._real_tcflush = None
         self._requests = queue.Queue()
         self._stop = threading.Event()
         self._changed = threading.Condition()
         self._thread = None
         self._log = open(log_path, 'a', buffering=1) if log_path else None
+        # record_path: the log's lines, and every pulse and change of the counts (for a test)
+        self._rec = open(record_path, 'a', buffering=1) if record_path else None
+        self._rec_lock = threading.Lock()
+        self._rec_counts = None
 
     # --- control (any thread)
     def start(self):
         self._plug()
+        self._observe('start', baud=self.baud, stand_still=self.stand_still,
+                      pulse_period=self.pulse_period, path=self.slave_path)
         self._thread = threading.Thread(target=self._run, name='stamp_emulator', daemon=True)
         self._thread.start()
         return self
@@ -165,10 +176,14 @@ class StampEmulator:
             self._thread.join(2.0)
             self._thread = None
         self._unplug()
-        self._unpatch()
-        if self._log is not None:
-            self._log.close()
-            self._log = None
+        self._bouncer.disarm()
+        self._observe_counts()
+        self._observe('stopped', frames=len(self.frames))
+        with self._rec_lock:
+            for stream in (self._log, self._rec):
+                if stream is not None:
+                    stream.close()
+            self._log = self._rec = None
 
     def unplug(self):
         """Pull the cable: the pty closes (the bridge sees EIO) and the link path vanishes."""
@@ -190,10 +205,7 @@ class StampEmulator:
         if times < 1 or not 0 < down <= 5:
             raise ValueError('bounce needs times >= 1 and 0 < down <= 5 s')
         self._bounce_down = down
-        self._bounces += times
-        if self._real_tcflush is None:
-            self._real_tcflush = termios.tcflush
-            termios.tcflush = self._tcflush
+        self._bouncer.arm(times)
 
     def send_to_pc(self, data: bytes):
         """Put raw bytes on the Stamp-to-PC line (noise, for tests)."""
@@ -240,24 +252,10 @@ class StampEmulator:
             self._emit(what[1], self.clock())
 
     # --- the adapter's bounce
-    def _tcflush(self, fd, queue_selector):
-        try:
-            ours = self.slave_path is not None and os.ttyname(fd) == self.slave_path
-        except OSError:
-            ours = False
-        if ours and self._bounces > 0:
-            self._bounces -= 1
-            self.counts['bounces'] += 1
-            self._requests.put(('bounce', threading.Event()))
-            if self._bounces == 0:
-                self._unpatch()
-            raise termios.error(errno.EIO, 'Input/output error')
-        return self._real_tcflush(fd, queue_selector)
-
-    def _unpatch(self):
-        if self._real_tcflush is not None:
-            termios.tcflush = self._real_tcflush
-            self._real_tcflush = None
+    def _bounced(self):
+        """An open of the port bounced (BouncingOpen): the adapter is gone for a while."""
+        self.counts['bounces'] += 1
+        self._requests.put(('bounce', threading.Event()))
 
     # --- the pty
     def _plug(self):
@@ -311,6 +309,8 @@ class StampEmulator:
             return
         baud = SPEEDS.get(attrs[5], 0)
         stop_bits = 2 if attrs[2] & termios.CSTOPB else 1
+        if self.pc_line != (baud, stop_bits):
+            self._observe('pc_line', baud=baud, stop_bits=stop_bits)
         self.pc_line = (baud, stop_bits)
         self._pc_garbled = baud != self.baud
         self._pc_byte_time = protocol.byte_time(baud or self.baud, stop_bits)
@@ -443,7 +443,8 @@ class StampEmulator:
     # --- the firmware (emulator thread)
     def _run(self):
         if self.realtime_priority:
-            set_realtime(self.realtime_priority)
+            error = set_realtime(self.realtime_priority)
+            self._observe('realtime', priority=self.realtime_priority, error=error)
         reason = 'power-up'
         while not self._stop.is_set():
             try:
@@ -505,7 +506,7 @@ class StampEmulator:
                                         t_done, self.pins)
                     self.frames.append(executed)
                     self._changed.notify_all()
-                if self._log is not None:
+                if self._log is not None or self._rec is not None:
                     self._record('frame', **asdict(executed), bits=bits_of(frame.servos))
                 self._busy(self.times['accept'] if modelled else 0.0)
             lost = min(lost, self.lost_limit)
@@ -519,6 +520,9 @@ class StampEmulator:
                     self._record('stand_still', after_lost=lost)
             # Pulse: all twelve servo pulses start together
             self.counts['pulses'] += 1
+            if self._rec is not None:
+                self._observe('pulse', pins=self.pins, servos=self.servos)
+                self._observe_counts()
             if self.on_pulse is not None:
                 self._call(self.on_pulse, self.pins, self.clock())
             self._busy(self.times['pulse'] if modelled else self.pulse_phase)
@@ -547,9 +551,85 @@ class StampEmulator:
                 done.set()
 
     def _record(self, event, **fields):
-        if self._log is not None:
-            self._log.write(json.dumps({'t': round(self.clock(), 6), 'event': event, **fields})
-                            + '\n')
+        if self._log is None and self._rec is None:
+            return
+        if self._rec is not None:
+            self._observe_counts()   # the counts as of this event come before it
+        line = json.dumps({'t': round(self.clock(), 6), 'event': event, **fields}) + '\n'
+        with self._rec_lock:
+            for stream in (self._log, self._rec):
+                if stream is not None:
+                    stream.write(line)
+
+    def _observe(self, event, **fields):
+        """A line for the record only (pulses, counts, acks): the log stays as it was."""
+        if self._rec is None:
+            return
+        line = json.dumps({'t': self.clock(), 'event': event, **fields}) + '\n'
+        with self._rec_lock:
+            if self._rec is not None:
+                self._rec.write(line)
+
+    def _observe_counts(self):
+        counts = dict(self.counts)
+        if counts != self._rec_counts:
+            self._rec_counts = counts
+            self._observe('counts', counts=counts)
+
+    # --- a test's hand (--control): one command a line
+    def control(self, line, switch=None):
+        """Do one control command (module docstring); raises ValueError for a bad one."""
+        words = line.split()
+        command, args = (words[0], words[1:]) if words else ('', [])
+        if command in ('unplug', 'replug', 'reset') and not args:
+            getattr(self, command)()
+        elif command == 'bumper' and args in (['closed'], ['open']) and switch is not None:
+            switch[0] = args[0] == 'closed'
+        elif command == 'send' and len(args) == 1:
+            self.send_to_pc(bytes.fromhex(args[0]))
+        elif command == 'bounce' and len(args) == 1 and 0 < float(args[0]) <= 5:
+            self.counts['bounces'] += 1
+            self._bounce_down = float(args[0])
+            self._request('bounce')
+        else:
+            raise ValueError(f'unknown control command {line.strip()!r}')
+
+
+class BouncingOpen:
+    """The PC's side of a USB contact that bounces: the next opens of the pty that path() names
+    fail between pyserial's configuration and its flush with termios.error (EIO), as an
+    adapter's bounce makes them; on_bounce() is called at each (the adapter vanishes). It
+    patches termios.tcflush in this process while bounces remain, so the PC must run here."""
+
+    def __init__(self, path, on_bounce):
+        self.path, self.on_bounce = path, on_bounce
+        self.left = 0
+        self._real = None
+
+    def arm(self, times):
+        self.left += times
+        if self._real is None:
+            self._real = termios.tcflush
+            termios.tcflush = self._tcflush
+
+    def disarm(self):
+        if self._real is not None:
+            termios.tcflush = self._real
+            self._real = None
+
+    def _tcflush(self, fd, queue_selector):
+        real = self._real or termios.tcflush
+        try:
+            ours = self.path() is not None and os.ttyname(fd) == self.path()
+        except OSError:
+            ours = False
+        if ours and self.left > 0:
+            self.left -= 1
+            if self.left == 0:
+                self.disarm()
+            self.on_bounce()
+            raise termios.error(errno.EIO, 'Input/output error')
+        return real(fd, queue_selector)
 
 
 _libc = None
@@ -610,6 +690,19 @@ def main(argv=None):
                         help='the run cable has no DTR: opening the port does not reset the Stamp')
     parser.add_argument('--servo-config', metavar='FILE',
                         help='servo config YAML of the robot (invert mask, pulse widths)')
+    parser.add_argument('--record', metavar='FILE',
+                        help='write every event, frame, pulse and change of the counts as JSON '
+                             'lines (for a test that runs the Stamp as its own process)')
+    parser.add_argument('--control', action='store_true',
+                        help='take commands on stdin, one a line (unplug, replug, reset, '
+                             'bumper closed|open, send HEX, bounce DOWN_S), acknowledged in '
+                             'the --record file; exit at the end of stdin')
+    parser.add_argument('--listen-ms', type=int, default=protocol.LISTEN_MS, metavar='MS',
+                        help=f'SERIN timeout, 1..1000 ms (default {protocol.LISTEN_MS}, the '
+                             "firmware's)")
+    parser.add_argument('--pulse-phase', type=float, default=None, metavar='S',
+                        help='s from the end of SERIN to the next status, in place of the '
+                             "firmware's paths (a test widens the deaf time with it)")
     parser.add_argument('--realtime-priority', type=int, default=0, metavar='P',
                         help='run the emulated Stamp under SCHED_FIFO priority P (1..99) if '
                              "allowed, so its timing is not the host's load (default 0: off)")
@@ -621,6 +714,12 @@ def main(argv=None):
         if not 0 <= args.realtime_priority <= 99:
             raise ValueError(f'--realtime-priority = {args.realtime_priority} is out of range '
                              '0..99')
+        if not 1 <= args.listen_ms <= 1000:
+            raise ValueError(f'--listen-ms = {args.listen_ms} is out of range 1..1000')
+        if args.pulse_phase is not None and not 0 <= args.pulse_phase <= 5:
+            raise ValueError(f'--pulse-phase = {args.pulse_phase:g} is out of range 0..5 s')
+        if args.control and not args.record:
+            raise ValueError('--control needs --record (where its commands are acknowledged)')
         if not 0 <= args.adapter_latency_ms <= 255:
             raise ValueError(f'--adapter-latency-ms = {args.adapter_latency_ms:g} is out of '
                              'range 0..255')
@@ -628,10 +727,14 @@ def main(argv=None):
         if args.servo_config:
             from .servo_config import load_servo_config
             servo = load_servo_config(args.servo_config)
+        switch = [False]   # the bumper's contact switch (--control: bumper closed|open)
         emulator = StampEmulator(link=args.link, baud=args.baud, log_path=args.log,
                                  realtime_priority=args.realtime_priority,
                                  adapter_latency=args.adapter_latency_ms / 1000,
-                                 dtr_reset=not args.no_dtr_reset, servo_config=servo)
+                                 dtr_reset=not args.no_dtr_reset, servo_config=servo,
+                                 record_path=args.record, listen_ms=args.listen_ms,
+                                 pulse_phase=args.pulse_phase,
+                                 bumper=(lambda: switch[0]) if args.control else None)
         emulator.start()
     except (ValueError, OSError) as exc:
         print(f'stamp_emulator: {exc}', file=sys.stderr)
@@ -639,6 +742,9 @@ def main(argv=None):
     stop = threading.Event()
     for sig in (signal.SIGINT, signal.SIGTERM):
         signal.signal(sig, lambda *_: stop.set())
+    if args.control:
+        threading.Thread(target=_take_control, args=(emulator, switch, stop), daemon=True,
+                         name='stamp_control').start()
     port = args.link or emulator.slave_path
     print(f'stamp_emulator: Stamp on {emulator.slave_path}'
           + (f' (link {args.link})' if args.link else '')
@@ -653,6 +759,17 @@ def main(argv=None):
     counts = ' '.join(f'{k}={v}' for k, v in emulator.counts.items())
     print(f'stamp_emulator: executed {len(emulator.frames)} frames; {counts}', flush=True)
     return 0
+
+
+def _take_control(emulator, switch, stop):
+    """--control: each line of stdin is a command; acknowledged in the record once done."""
+    for n, line in enumerate(sys.stdin, start=1):
+        try:
+            emulator.control(line, switch)
+            emulator._observe('ack', id=n, command=line.strip())
+        except ValueError as exc:
+            emulator._observe('ack', id=n, command=line.strip(), error=str(exc))
+    stop.set()   # the controller is gone: so is its Stamp
 
 
 if __name__ == '__main__':

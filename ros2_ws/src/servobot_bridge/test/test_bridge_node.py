@@ -1,7 +1,8 @@
 """stamp_bridge as a process, driven over ROS, against the Stamp emulator on a pty.
 
 The emulator behaves like the hardware (instruction timing, 1 ms USB adapter, DTR reset at every
-open); tests marked "item N" are issue 11's, "bumper" issue 9's, "e-stop" issue 10's.
+open) and, like a Stamp, is a process of its own (the `stamp` fixtures); tests marked "item N"
+are issue 11's, "bumper" issue 9's, "e-stop" issue 10's.
 """
 import contextlib
 import math
@@ -10,27 +11,24 @@ import re
 import signal
 import subprocess
 import sys
-import threading
 import time
 
 from builtin_interfaces.msg import Time
 from diagnostic_msgs.msg import DiagnosticArray
 import pytest
-import rclpy
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.parameter_client import AsyncParameterClient
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
 from servobot_bridge import protocol
 from servobot_bridge.commands import ALIGN_TOLERANCE_PULSES
-from servobot_bridge.emulator import StampEmulator
 from servobot_bridge.frames import PULSES_PER_CYCLE, load_gait_table
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, GaitCycle, Gene, Team
 from servobot_msgs.srv import StartRun
-from servobot_sim import genes
+from servobot_testing.genes import chromosome_msg, team_msg
+from servobot_testing.graph import TestGraph, latched
+from servobot_testing.processes import stop_process
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of frames
 
@@ -38,6 +36,7 @@ BRIDGE = [sys.executable, '-m', 'servobot_bridge.bridge_node']
 TIMEOUT = 1.0   # the shared bridge's command_timeout, s
 MAX_STEPS = 4   # gait cycles of the shared bridge's team trial
 P = protocol.PULSE_PERIOD
+SHORT = ((16, 1),)   # a push cycle of one straight gait cycle
 
 
 @pytest.fixture(scope='module')
@@ -45,33 +44,20 @@ def table():
     return load_gait_table()
 
 
-def chromosome_msg(approach, push=((16, 1),), robot=Chromosome.ROBOT_A, ident=7):
-    pad = [(0, 0)] * genes.GENES_PER_CYCLE
-    msg = Chromosome(robot=robot, id=ident, fitness=math.nan)
-    msg.approach_cycle = [Gene(turn=t, repetitions=r) for t, r in (list(approach) + pad)[:9]]
-    msg.push_cycle = [Gene(turn=t, repetitions=r) for t, r in (list(push) + pad)[:9]]
-    return msg
+def chromosome(approach, push=SHORT, robot=Chromosome.ROBOT_A, ident=7):
+    """This file's chromosomes: robot A's, id 7, one straight gait cycle to push."""
+    return chromosome_msg(approach, push, robot=robot, ident=ident)
 
 
-def team_msg(robot_a, robot_b):
-    return Team(robot_a=robot_a, robot_b=robot_b, fitness=math.nan, stage=Team.STAGE_TEAM,
-                partner_scheme=Team.SCHEME_PAL)
+def team(robot_a, robot_b):
+    return team_msg(robot_a, robot_b, partner_scheme=Team.SCHEME_PAL)
 
 
-def latched():
-    return QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                      durability=DurabilityPolicy.TRANSIENT_LOCAL)
-
-
-class Harness:
+class Harness(TestGraph):
     """The test's side of the ROS graph: publishers, subscribers and clients, per namespace."""
 
     def __init__(self, name='bridge_test', namespaces=('',)):
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node(name, context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
+        super().__init__(name)
         self.ns = {}
         for ns in namespaces:
             p = f'{ns}/' if ns else ''
@@ -98,54 +84,37 @@ class Harness:
         self.node.create_subscription(DiagnosticArray, '/diagnostics',
                                       self.diagnostics.append, 10)
 
-    def spin_until(self, predicate, timeout):
-        end = time.monotonic() + timeout
-        while time.monotonic() < end:
-            if predicate():
-                return True
-            self.executor.spin_once(timeout_sec=0.05)
-        return predicate()
-
-    def spin_for(self, seconds, every=None, action=None):
-        end = time.monotonic() + seconds
-        next_at = 0.0
-        while time.monotonic() < end:
-            if action is not None and time.monotonic() >= next_at:
-                action()
-                next_at = time.monotonic() + every
-            self.executor.spin_once(timeout_sec=0.01)
-
     def connected(self, timeout=15.0, ns=''):
         side = self.ns[ns]
         pubs = (side['gait'], side['chromosome'], side['team'], side['box'])
-        return self.spin_until(lambda: all(p.get_subscription_count() > 0 for p in pubs)
-                               and side['frames'], timeout)
+        self.spin_until(lambda: all(p.get_subscription_count() > 0 for p in pubs)
+                        and side['frames'], timeout,
+                        f'the bridge{" in " + ns if ns else ""} to subscribe and send frames')
 
-    def call(self, client, request, timeout=10.0):
-        assert self.spin_until(client.service_is_ready, timeout), client.srv_name
-        future = client.call_async(request)
-        assert self.spin_until(future.done, timeout), f'no answer from {client.srv_name}'
-        return future.result()
+    def call(self, client, request, timeout=10.0, what=None):
+        return super().call(client, request, timeout, what)
 
     def start(self, ns='', **fields):
         return self.call(self.ns[ns]['start'], StartRun.Request(**fields))
 
-    def diagnostic(self, key):
+    def diagnostic(self, key, port=None):
+        """The newest value of `key` in a bridge's diagnostics (port: the bridge on that port;
+        a module's rig may be up beside a test's own bridges)."""
         for msg in reversed(self.diagnostics):
             for status in msg.status:
+                if port is not None and status.hardware_id != port:
+                    continue
                 for kv in status.values:
                     if kv.key == key:
                         return kv.value
         return None
 
+    def run_cycles(self, response, ns=''):
+        return [c for c in self.ns[ns]['cycles'] if c.run == response.run]
+
     def ros_time(self, seconds_ahead):
         t = self.node.get_clock().now().nanoseconds / 1e9 + seconds_ahead
         return Time(sec=int(t), nanosec=int((t % 1) * 1e9))
-
-    def close(self):
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.try_shutdown(context=self.context)
 
 
 def start_bridge(port, log, *args):
@@ -153,72 +122,58 @@ def start_bridge(port, log, *args):
                             env=dict(os.environ, PYTHONUNBUFFERED='1'))
 
 
-def stop(proc):
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(10)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-
-
 @contextlib.contextmanager
-def solo(tmp_path, table, name, team, *args):
-    """An emulator, a harness that latched `team` first, then a stamp_bridge with `args`."""
-    emulator = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still).start()
+def solo(stamp, tmp_path, name, team_, *args):
+    """An emulated Stamp, a harness that latched `team_` first, then a stamp_bridge with
+    `args`."""
+    emulator = stamp()
     harness = Harness(name)
     log = open(tmp_path / 'bridge.log', 'w')
     proc = None
     try:
-        harness.team.publish(team)     # before the bridge exists
+        harness.team.publish(team_)     # before the bridge exists
         proc = start_bridge(emulator.link, log, *args)
-        assert harness.connected()
+        harness.connected()
         yield emulator, harness, proc, tmp_path / 'bridge.log'
     finally:
         if proc is not None:
-            stop(proc)
+            stop_process(proc)
         log.close()
         harness.close()
-        emulator.stop()
-
-
-class Switch:
-    """The bumper's contact switch, for the emulator: closed or open."""
-    closed = False
-
-    def __call__(self):
-        return self.closed
 
 
 @pytest.fixture(scope='module')
-def rig(tmp_path_factory, table):
-    """One emulator (with a bumper), one stamp_bridge (robot a), one harness."""
+def rig(tmp_path_factory, module_stamp):
+    """One emulated Stamp (its bumper open), one stamp_bridge (robot a), one harness."""
     tmp = tmp_path_factory.mktemp('bridge')
-    switch = Switch()
-    emulator = StampEmulator(link=str(tmp / 'stamp'), stand_still=table.stand_still,
-                             bumper=switch).start()
+    emulator = module_stamp()
     log_path = tmp / 'bridge.log'
     log = open(log_path, 'w')
     proc = start_bridge(emulator.link, log, '--robot', 'a', '--command-timeout', str(TIMEOUT))
     harness = Harness()
-    harness.switch = switch
     try:
-        assert harness.connected(), 'the bridge came up and sends frames'
+        harness.connected()
         yield emulator, proc, harness, log_path
     finally:
         harness.close()
-        stop(proc)
+        stop_process(proc)
         log.close()
-        emulator.stop()
 
 
 def standing(harness, emulator, table):
     """Wait until the bridge stands still (the last test's command is over); frames so far."""
     harness.gait.publish(GaitCommand(turn=0, repetitions=0))
-    assert harness.spin_until(lambda: len(emulator.frames) > 5 and {
-        f.servos for f in emulator.frames[-5:]} == {table.stand_still}, 8.0)
+    harness.spin_until(lambda: len(emulator.frames) > 5 and {
+        f.servos for f in emulator.frames[-5:]} == {table.stand_still}, 8.0,
+        'the Stamp to stand still')
     return len(emulator.frames)
+
+
+def frames_after(emulator, t, count, harness, timeout=10.0):
+    """The first `count` frames the Stamp executed after monotonic time t (awaited)."""
+    harness.spin_until(lambda: sum(f.t_sync > t for f in emulator.frames) >= count, timeout,
+                       f'{count} frames of the Stamp')
+    return [f for f in emulator.frames if f.t_sync > t][:count]
 
 
 def run_from(emulator, start, table):
@@ -232,9 +187,10 @@ def assert_run_frames(harness, emulator, table, response, gaits, ns=''):
     """The run's frames as the bridge published them (ActivationFrame: gait, pulse) and as the
     Stamp executed them: each frame is its gait's frame for its pulse; the cycles ran `gaits` in
     order (the GaitCycle reports, skipped cycles standing); within a cycle only held frames (equal
-    to the two before) are missing, at most ALIGN_TOLERANCE_PULSES (commands._drop_frames), as a
-    run behind its schedule on a loaded host does; and what was published is what the Stamp
-    executed, in order."""
+    to the two before) are missing, at most ALIGN_TOLERANCE_PULSES (commands._drop_frames); and
+    what was published is what the Stamp executed, in order. The drops and skips are the
+    design's catch-up for a bridge behind its schedule: the bridge is a process of a busy host,
+    as a real PC is (the Stamp is a process of its own and does not fall behind)."""
     side = harness.ns[ns]
     run, start_time = response.run, response.start_time
     cycles = [c for c in side['cycles'] if c.run == run]
@@ -261,34 +217,46 @@ def assert_run_frames(harness, emulator, table, response, gaits, ns=''):
     assert ''.join(f' {f.servos}' for f in run) + ' ' in executed, 'published = executed'
 
 
-def wait_run_end(harness, emulator, response, ns=''):
+def wait_run_end(harness, emulator, response, table, ns=''):
     """Until the run's last gait cycle has been executed, and some standing after it (the
-    GaitCycle `last` comes as that cycle starts)."""
+    GaitCycle `last` comes as that cycle starts), and the bridge's frames of it have all
+    arrived here: the published frames end with 10 standing ones after the run's last walked
+    one, as the executed ones do."""
     side = harness.ns[ns]
-    assert harness.spin_until(lambda: any(c.last for c in side['cycles']
-                                          if c.run == response.run), 15.0)
+    harness.spin_until(lambda: any(c.last for c in side['cycles'] if c.run == response.run),
+                       15.0, f'the last gait cycle of run {response.run}')
     n = len(emulator.frames)
-    assert harness.spin_until(lambda: len(emulator.frames) >= n + PULSES_PER_CYCLE + 10, 10.0)
-    harness.spin_for(0.3)   # the last published frames arrive
+    harness.spin_until(lambda: len(emulator.frames) >= n + PULSES_PER_CYCLE + 10, 10.0,
+                       'the Stamp to run the last cycle and stand')
+    t0 = _seconds(response.start_time) - P / 2
+
+    def published_stand_after_the_run():
+        run = [f for f in side['frames'] if _seconds(f.header.stamp) >= t0]
+        walked = [k for k, f in enumerate(run) if f.gait != 0]
+        return walked and len(run) - walked[-1] > 10 and \
+            {f.servos for f in run[walked[-1] + 1:]} == {table.stand_still}
+    harness.spin_until(published_stand_after_the_run, 10.0,
+                       "the bridge's published frames of the run's end")
 
 
-def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(tmp_path, table):
+def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(stamp, tmp_path, table):
     """Item 8: a fresh bridge that finds an old elite team latched must not walk away with it."""
-    a = chromosome_msg([(26, 31)], robot=Chromosome.ROBOT_A)
-    b = chromosome_msg([(16, 2), (20, 1)], robot=Chromosome.ROBOT_B, ident=12)
-    with solo(tmp_path, table, 'bridge_test_latched', team_msg(a, b), '--robot', 'b') as (
+    a = chromosome([(26, 31)], robot=Chromosome.ROBOT_A)
+    b = chromosome([(16, 2), (20, 1)], robot=Chromosome.ROBOT_B, ident=12)
+    with solo(stamp, tmp_path, 'bridge_test_latched', team(a, b), '--robot', 'b') as (
             emulator, harness, proc, log_path):
-        harness.spin_for(2.0)
-        assert len(emulator.frames) > 40
-        assert {f.servos for f in emulator.frames} == {table.stand_still}, 'armed, standing'
-        assert harness.spin_until(lambda: 'trial 12' in (harness.diagnostic('command_armed')
-                                                          or ''), 3.0)
+        harness.spin_until(lambda: 'trial 12' in (harness.diagnostic('command_armed') or ''),
+                           5.0, 'the bridge to arm trial 12')
+        # armed, it does not walk: 40 frames of the Stamp after it said so all stand
+        assert {f.servos for f in frames_after(emulator, time.monotonic(), 40, harness)} == \
+            {table.stand_still}, 'armed, standing'
+        assert {f.servos for f in emulator.frames} == {table.stand_still}
         response = harness.start(max_steps=3)
         assert response.accepted, response.message
         assert (response.kind, response.max_steps, response.run) == ('trial', 3, 1)
         assert response.pulse_period == protocol.pulse_period(9600, 2)
         assert response.align_tolerance_pulses == ALIGN_TOLERANCE_PULSES
-        wait_run_end(harness, emulator, response)
+        wait_run_end(harness, emulator, response, table)
         # robot b ran its chromosome for 3 cycles, then the trial ended
         assert_run_frames(harness, emulator, table, response, [16, 16, 20])
         assert {f.servos for f in emulator.frames[-10:]} == {table.stand_still}
@@ -297,45 +265,48 @@ def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(tmp_path, table
         # Ctrl-C in mid walk leaves it standing
         harness.start()
         swing = table.cycle(16)[3]
-        assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
+        harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0, 'a swing frame')
         proc.send_signal(signal.SIGINT)
         assert proc.wait(10) == 0
-        assert emulator.frames[-1].servos == table.stand_still
-        assert 'sent a stand-still frame' in log_path.read_text()
+        assert 'sent a stand-still frame' in log_path.read_text(), 'the Stamp acknowledged it'
+        emulator.wait(lambda: emulator.frames[-1].servos == table.stand_still, 5.0,
+                      "the bridge's stand-still frame")
 
 
 def test_five_gene_chromosome_frame_for_frame(rig, table):
     emulator, proc, harness, _ = rig
     approach = [(16, 1), (20, 1), (5, 1), (31, 1), (1, 1)]
     standing(harness, emulator, table)
-    response = harness.start(chromosome=chromosome_msg(approach), max_steps=6)
+    response = harness.start(chromosome=chromosome(approach), max_steps=6)
     assert response.accepted, response.message
     assert response.kind == 'trial'
-    wait_run_end(harness, emulator, response)
+    wait_run_end(harness, emulator, response, table)
     assert_run_frames(harness, emulator, table, response, [16, 20, 5, 31, 1, 16])
     assert proc.poll() is None
 
 
 def test_team_runs_approach_then_push_after_box_contact(rig, table):
     emulator, _, harness, _ = rig
-    a = chromosome_msg([(16, 31)], push=[(31, 31)], robot=Chromosome.ROBOT_A, ident=21)
-    b = chromosome_msg([(1, 31)], push=[(2, 31)], robot=Chromosome.ROBOT_B)
+    a = chromosome([(16, 31)], push=[(31, 31)], robot=Chromosome.ROBOT_A, ident=21)
+    b = chromosome([(1, 31)], push=[(2, 31)], robot=Chromosome.ROBOT_B)
     standing(harness, emulator, table)
-    harness.team.publish(team_msg(a, b))
-    assert harness.spin_until(lambda: 'trial 21' in (harness.diagnostic('command_armed') or ''),
-                              5.0)
+    harness.team.publish(team(a, b))
+    harness.spin_until(lambda: 'trial 21' in (harness.diagnostic('command_armed') or ''), 5.0,
+                       'the bridge to arm trial 21')
     response = harness.start(max_steps=MAX_STEPS)
     assert response.accepted
-    harness.spin_for(1.2)
+    # the contact comes in the run's second gait cycle
+    harness.spin_until(lambda: any(c.step >= 1 for c in harness.run_cycles(response)), 10.0,
+                       "the run's second gait cycle")
     t_contact = harness.ros_time(0.0)
     harness.box.publish(Bool(data=True))
-    wait_run_end(harness, emulator, response)
-    cycles = [c for c in harness.cycles if c.run == response.run]
+    wait_run_end(harness, emulator, response, table)
+    cycles = harness.run_cycles(response)
     gaits = [c.gait for c in cycles]
     k = gaits.index(31) if 31 in gaits else len(gaits)
     assert 1 <= k < MAX_STEPS and gaits == [16] * k + [31] * (MAX_STEPS - k), gaits
-    # a loaded host may make the bridge skip a cycle to keep the schedule (it stands through
-    # it): the frames are those of the cycles it ran
+    # a bridge behind its schedule may skip a cycle to keep it (it stands through it): the
+    # frames are those of the cycles it ran
     assert_run_frames(harness, emulator, table, response,
                       [c.gait for c in cycles if not c.skipped])
     # the push cycle starts with the gait cycle after the contact (its delivery may lag)
@@ -348,26 +319,27 @@ def test_bumper_closes_publishes_and_starts_the_push_cycle(rig, table):
     """Bumper (issue 9): the firmware's status flag, on `bumper`, switches the CGA controller."""
     emulator, _, harness, _ = rig
     standing(harness, emulator, table)
-    assert harness.spin_until(lambda: harness.bumper and harness.bumper[-1].data is False, 3.0)
-    response = harness.start(chromosome=chromosome_msg([(16, 31)], push=[(31, 31)]),
-                             max_steps=5)
+    harness.spin_until(lambda: harness.bumper and harness.bumper[-1].data is False, 3.0,
+                       'bumper open on /bumper')
+    response = harness.start(chromosome=chromosome([(16, 31)], push=[(31, 31)]), max_steps=5)
     assert response.accepted
-    harness.spin_for(1.0)
+    harness.spin_until(lambda: any(c.step >= 1 for c in harness.run_cycles(response)), 10.0,
+                       "the run's second gait cycle")
     t_closed = harness.ros_time(0.0)
-    harness.switch.closed = True
-    assert harness.spin_until(lambda: harness.bumper[-1].data is True, 3.0)
-    assert harness.spin_until(lambda: any(c.gait == 31 for c in harness.cycles
-                                          if c.run == response.run), 5.0)
-    harness.switch.closed = False
-    assert harness.spin_until(lambda: harness.bumper[-1].data is False, 3.0)
-    wait_run_end(harness, emulator, response)
-    cycles = [c for c in harness.cycles if c.run == response.run]
+    emulator.set_bumper(True)
+    harness.spin_until(lambda: harness.bumper[-1].data is True, 3.0, 'bumper closed on /bumper')
+    harness.spin_until(lambda: any(c.gait == 31 for c in harness.run_cycles(response)), 5.0,
+                       'the push cycle')
+    emulator.set_bumper(False)
+    harness.spin_until(lambda: harness.bumper[-1].data is False, 3.0, 'bumper open again')
+    wait_run_end(harness, emulator, response, table)
+    cycles = harness.run_cycles(response)
     gaits = [c.gait for c in cycles]
     k = gaits.index(31)
     assert gaits == [16] * k + [31] * (5 - k), gaits
     assert [c.cycle for c in cycles] == [0] * k + [1] * (5 - k)
-    # a loaded host may make the bridge skip a cycle to keep the schedule (it stands through
-    # it): the frames are those of the cycles it ran
+    # a bridge behind its schedule may skip a cycle to keep it (it stands through it): the
+    # frames are those of the cycles it ran
     assert_run_frames(harness, emulator, table, response,
                       [c.gait for c in cycles if not c.skipped])
     # push from the next gait cycle: the one running when the switch closed (+ the debounce
@@ -383,41 +355,53 @@ def test_bumper_messages_renew_no_lease(rig, table):
     """A streamed chromosome stops when it is no longer streamed, bumper closed or not."""
     emulator, _, harness, _ = rig
     start = standing(harness, emulator, table)
-    harness.switch.closed = True
+    emulator.set_bumper(True)
     try:
-        harness.chromosome.publish(chromosome_msg([(24, 31)], push=[(24, 31)], ident=8))
-        assert harness.spin_until(lambda: 'stream 8' in (harness.diagnostic('command_armed')
-                                                          or ''), 5.0)
+        harness.chromosome.publish(chromosome([(24, 31)], push=[(24, 31)], ident=8))
+        harness.spin_until(lambda: 'stream 8' in (harness.diagnostic('command_armed') or ''),
+                           5.0, 'the bridge to arm stream 8')
         response = harness.start()
         assert response.accepted and response.kind == 'stream' and response.max_steps == 0
         t_start = time.monotonic()
-        harness.spin_for(TIMEOUT + 1.5)
+        # the lease (command_timeout) ends the stream TIMEOUT after its last message, here
+        # its only one: from TIMEOUT + 0.6 s on, every frame the Stamp runs stands
+        after = frames_after(emulator, t_start + TIMEOUT + 0.6, 12, harness)
     finally:
-        harness.switch.closed = False
+        emulator.set_bumper(False)
     frames = emulator.frames[start:]
     walking = [f for f in frames if f.servos != table.stand_still]
     assert walking, 'it walked first'
-    after = [f for f in frames if f.t_sync > t_start + TIMEOUT + 0.6]
-    assert len(after) > 10 and {f.servos for f in after} == {table.stand_still}
-    assert harness.spin_until(lambda: 'command timeout' in (harness.diagnostic('last_stop')
-                                                             or ''), 3.0)
+    assert {f.servos for f in after} == {table.stand_still}
+    harness.spin_until(lambda: 'command timeout' in (harness.diagnostic('last_stop') or ''),
+                       3.0, "the bridge's report of the command timeout")
 
 
 def test_a_streamed_chromosome_keeps_its_lease_while_it_is_streamed(rig, table):
     emulator, _, harness, _ = rig
     start = standing(harness, emulator, table)
-    msg = chromosome_msg([(18, 31)], ident=9)
+    msg = chromosome([(18, 31)], ident=9)
     harness.chromosome.publish(msg)
-    harness.spin_for(0.3)
+    harness.spin_until(lambda: 'stream 9' in (harness.diagnostic('command_armed') or ''), 5.0,
+                       'the bridge to arm stream 9')
     assert harness.start().kind == 'stream'
     harness.spin_for(TIMEOUT * 3, every=TIMEOUT / 4,
                      action=lambda: harness.chromosome.publish(msg))
+    last_sent = time.monotonic()
     frames = emulator.frames[start:]
     last = frames[-10:]
     assert {f.servos for f in last} <= set(table.cycle(18)), 'still running'
     assert not {f.servos for f in last} <= {table.stand_still}
-    harness.spin_for(TIMEOUT + 0.8)
-    assert {f.servos for f in emulator.frames[-10:]} == {table.stand_still}
+    # no more messages: the lease ends TIMEOUT after the last one
+    after = frames_after(emulator, last_sent + TIMEOUT + 0.6, 10, harness)
+    assert {f.servos for f in after} == {table.stand_still}
+
+
+def walk_end(servos, first, table):
+    """Where a walk that starts at `first` ends: the first gait cycle after it all standing."""
+    return next((first + 29 * m for m in range(1, 20)
+                 if len(servos) >= first + 29 * (m + 1)
+                 and set(servos[first + 29 * m:first + 29 * (m + 1)]) == {table.stand_still}),
+                None)
 
 
 def test_resent_gait_commands_keep_walking_and_their_log_lines_are_throttled(rig, table):
@@ -428,11 +412,11 @@ def test_resent_gait_commands_keep_walking_and_their_log_lines_are_throttled(rig
     harness.spin_for(3.0, every=0.1,
                      action=lambda: harness.gait.publish(GaitCommand(turn=19, repetitions=1)))
     last_sent = len(emulator.frames)
-    harness.spin_for(2.0)
+    harness.spin_until(lambda: walk_end(*run_from(emulator, start, table), table) is not None,
+                       5.0, 'the walk to end')
     servos, first = run_from(emulator, start, table)
     walk = list(table.cycle(19)) * 10
-    stop = next(first + 29 * m for m in range(1, 20)
-                if set(servos[first + 29 * m:first + 29 * (m + 1)]) == {table.stand_still})
+    stop = walk_end(servos, first, table)
     assert servos[first:stop] == walk[:stop - first], 'one unbroken walk, pulse by pulse'
     assert stop - first >= 29 * 3
     # the last command (gait 19, 1 cycle) arrived during a cycle: that cycle ends, then one more
@@ -447,39 +431,45 @@ def test_stop_service_and_estop_stand_the_robot_at_once(rig, table):
     standing(harness, emulator, table)
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
     swing = table.cycle(16)[3]
-    assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
+    harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0, 'a swing frame')
     assert harness.call(harness.ns['']['stop'], Trigger.Request()).success
     answered = time.monotonic()
     # the bridge stood before it answered: what the Stamp executes from the next pulse on (the
     # frame in flight may still run) stands, however long the answer took to come back
-    assert emulator.wait_frames(len(emulator.frames) + 6, 2.0)
-    after = [f.servos for f in emulator.frames if f.t_sync > answered + 2 * P]
-    assert after and set(after) == {table.stand_still}, 'from the next pulse on'
+    after = frames_after(emulator, answered + 2 * P, 6, harness)
+    assert set(f.servos for f in after) == {table.stand_still}, 'from the next pulse on'
     # the e-stop: stands, refuses commands and starts, until released
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
-    assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
+    harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0, 'a swing frame')
     harness.estop.publish(Bool(data=True))
     # a topic: its delivery time is the host's, not the bridge's; from the moment the bridge
     # logged it (the log line comes after the stand), what the Stamp executes stands
-    assert harness.spin_until(lambda: 'e-stop engaged (/estop)' in log_path.read_text(), 5.0)
+    harness.spin_until(lambda: 'e-stop engaged (/estop)' in log_path.read_text(), 5.0,
+                       "the bridge's log of the e-stop")
     engaged = time.monotonic()
-    assert emulator.wait_frames(len(emulator.frames) + 6, 2.0)
-    after = [f.servos for f in emulator.frames if f.t_sync > engaged + 2 * P]
-    assert after and set(after) == {table.stand_still}, 'from the next pulse on'
+    after = frames_after(emulator, engaged + 2 * P, 6, harness)
+    assert set(f.servos for f in after) == {table.stand_still}, 'from the next pulse on'
+    rejections = log_path.read_text().count('rejected gait_command, not sent: e-stop engaged')
     harness.gait.publish(GaitCommand(turn=16, repetitions=31))
-    response = harness.start(chromosome=chromosome_msg([(16, 3)]))
+    response = harness.start(chromosome=chromosome([(16, 3)]))
     assert not response.accepted and 'e-stop engaged' in response.message
-    harness.spin_for(1.0)
-    assert {f.servos for f in emulator.frames[-20:]} == {table.stand_still}
-    assert harness.spin_until(lambda: 'e-stop engaged' in _status_message(harness), 3.0)
+    # the bridge's report that the command arrived and was refused; then 20 frames that stand
+    harness.spin_until(lambda: log_path.read_text().count(
+        'rejected gait_command, not sent: e-stop engaged') > rejections, 5.0,
+        'the refused gait command in the log')
+    refused = time.monotonic()
+    assert {f.servos for f in frames_after(emulator, refused, 20, harness)} == \
+        {table.stand_still}
+    harness.spin_until(lambda: 'e-stop engaged' in _status_message(harness), 3.0,
+                       'the e-stop in the diagnostics')
     harness.estop.publish(Bool(data=False))
     # another topic than gait_command: no order between them, so wait for the release
-    assert harness.spin_until(lambda: 'e-stop released' in log_path.read_text(), 5.0)
+    harness.spin_until(lambda: 'e-stop released' in log_path.read_text(), 5.0,
+                       "the bridge's log of the release")
     harness.gait.publish(GaitCommand(turn=16, repetitions=1))
-    assert harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0)
+    harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0, 'a swing frame')
     log = log_path.read_text()
     assert 'e-stop engaged (/estop)' in log and 'e-stop released' in log
-    assert 'rejected gait_command, not sent: e-stop engaged' in log
     assert proc.poll() is None
 
 
@@ -496,29 +486,30 @@ def _status_message(harness):
 
 def test_bad_inputs_are_rejected_and_never_sent(rig, table):
     emulator, proc, harness, log_path = rig
-    harness.spin_until(lambda: harness.diagnostic('rejected_inputs') is not None, 3.0)
+    harness.spin_until(lambda: harness.diagnostic('rejected_inputs') is not None, 3.0,
+                       "the bridge's diagnostics")
     rejected_before = int(harness.diagnostic('rejected_inputs'))
     start = standing(harness, emulator, table)
     harness.gait.publish(GaitCommand(turn=40, repetitions=1))
     harness.gait.publish(GaitCommand(turn=16, repetitions=40))
-    long_cycle = chromosome_msg([(16, 1)])
+    long_cycle = chromosome([(16, 1)])
     long_cycle.approach_cycle = [Gene(turn=16, repetitions=1)] * 100
     harness.chromosome.publish(long_cycle)
-    harness.chromosome.publish(chromosome_msg([(16, 1)], robot=7))
-    harness.chromosome.publish(chromosome_msg([(16, 1)], robot=Chromosome.ROBOT_B))
-    bad_team = team_msg(chromosome_msg([(16, 1)], robot=Chromosome.ROBOT_B),
-                        chromosome_msg([(16, 1)], robot=Chromosome.ROBOT_B))
+    harness.chromosome.publish(chromosome([(16, 1)], robot=7))
+    harness.chromosome.publish(chromosome([(16, 1)], robot=Chromosome.ROBOT_B))
+    bad_team = team(chromosome([(16, 1)], robot=Chromosome.ROBOT_B),
+                    chromosome([(16, 1)], robot=Chromosome.ROBOT_B))
     harness.team.publish(bad_team)
-    turn_99 = chromosome_msg([(16, 1)])
+    turn_99 = chromosome([(16, 1)])
     turn_99.push_cycle[2] = Gene(turn=99, repetitions=1)
     harness.chromosome.publish(turn_99)
-    refused = [harness.start(chromosome=chromosome_msg([(16, 1)], robot=Chromosome.ROBOT_B)),
-               harness.start(chromosome=chromosome_msg([(16, 1)]),
+    refused = [harness.start(chromosome=chromosome([(16, 1)], robot=Chromosome.ROBOT_B)),
+               harness.start(chromosome=chromosome([(16, 1)]),
                              start_time=harness.ros_time(-2.0)),
-               harness.start(chromosome=chromosome_msg([(16, 1)]),
+               harness.start(chromosome=chromosome([(16, 1)]),
                              start_time=harness.ros_time(120.0))]
     soon = harness.ros_time(1.0)   # 1 s ahead, written with 3 s of nanoseconds: not a time
-    refused.append(harness.start(chromosome=chromosome_msg([(16, 1)]), start_time=Time(
+    refused.append(harness.start(chromosome=chromosome([(16, 1)]), start_time=Time(
         sec=soon.sec - 3, nanosec=soon.nanosec + 3 * 10 ** 9)))
     assert not any(r.accepted for r in refused)
     assert 'start_time.nanosec = ' in refused[3].message and '0..999999999' in refused[3].message
@@ -531,14 +522,17 @@ def test_bad_inputs_are_rejected_and_never_sent(rig, table):
                         ('command_timeout', math.inf), ('robot', 'c'), ('max_steps', 0),
                         ('stop_bits', 1)):
         future = client.set_parameters([Parameter(name, value=value)])
-        assert harness.spin_until(future.done, 5.0)
+        harness.spin_until(future.done, 5.0, f'the answer to setting {name}')
         results.append(future.result().results[0])
     assert not any(r.successful for r in results)
     assert all(r.reason for r in results)
     assert 'max_steps' in results[4].reason and 'range' in results[4].reason
-    assert harness.spin_until(
-        lambda: int(harness.diagnostic('rejected_inputs')) >= rejected_before + 10, 5.0)
-    harness.spin_for(0.5)
+    # the bridge's own count: all ten bad inputs arrived and were rejected; then 10 frames
+    # more of the Stamp, all standing
+    harness.spin_until(
+        lambda: int(harness.diagnostic('rejected_inputs')) >= rejected_before + 10, 5.0,
+        'the bridge to count the ten rejected inputs')
+    frames_after(emulator, time.monotonic(), 10, harness)
     assert {f.servos for f in emulator.frames[start:]} == {table.stand_still}, 'nothing sent'
     log = log_path.read_text()
     for reason in ('gait_command.turn = 40 is out of range 0..31',
@@ -551,19 +545,21 @@ def test_bad_inputs_are_rejected_and_never_sent(rig, table):
         assert reason in log, reason
     assert proc.poll() is None
     future = client.get_parameters(['command_timeout'])
-    assert harness.spin_until(future.done, 5.0)
+    harness.spin_until(future.done, 5.0, 'the value of command_timeout')
     assert future.result().values[0].double_value == TIMEOUT
 
 
 def test_unplug_and_replug_recovers_with_the_node(rig, table):
-    emulator, proc, harness, _ = rig
+    emulator, proc, harness, log_path = rig
     standing(harness, emulator, table)
     harness.gait.publish(GaitCommand(turn=18, repetitions=31))
-    assert harness.spin_until(lambda: harness.frames[-1].gait == 18, 5.0)
+    harness.spin_until(lambda: harness.frames[-1].gait == 18, 5.0, 'frames of gait 18')
     assert emulator.wait_frames(len(emulator.frames) + 20, 5.0)
+    lost = log_path.read_text().count('serial link lost')
     emulator.unplug()
     before = len(emulator.frames)
-    harness.spin_for(0.6)
+    harness.spin_until(lambda: log_path.read_text().count('serial link lost') > lost, 5.0,
+                       'the bridge to see the unplug')
     t_replug = time.monotonic()
     emulator.replug()
     assert emulator.wait_frames(before + 40, 5.0)
@@ -571,54 +567,60 @@ def test_unplug_and_replug_recovers_with_the_node(rig, table):
     assert {table.cycle(18)[0], table.cycle(18)[5]} & \
         {f.servos for f in emulator.frames[before:]}, 'the gait continues'
     assert proc.poll() is None, 'no crash, no restart'
-    assert harness.spin_until(lambda: int(harness.diagnostic('reconnects') or 0) >= 1
-                              and harness.diagnostic('link_state') == 'up', 3.0)
+    harness.spin_until(lambda: int(harness.diagnostic('reconnects') or 0) >= 1
+                       and harness.diagnostic('link_state') == 'up', 3.0,
+                       'diagnostics: reconnected and up')
     harness.gait.publish(GaitCommand(turn=18, repetitions=0))
 
 
-def test_two_bridges_given_one_start_time_start_and_stay_together(tmp_path, table):
+def test_two_bridges_given_one_start_time_start_and_stay_together(stamp, tmp_path, table):
     """Item 8: the same start time, the same pulse boundary; every gait cycle re-aligned."""
     emulators, procs, logs = {}, {}, []
     harness = Harness('bridge_test_pair', namespaces=('/robot_a', '/robot_b'))
     try:
         for name in 'ab':
-            emulators[name] = StampEmulator(link=str(tmp_path / f'stamp_{name}'),
-                                            stand_still=table.stand_still).start()
+            emulators[name] = stamp(f'stamp_{name}')
             logs.append(open(tmp_path / f'bridge_{name}.log', 'w'))
             procs[name] = start_bridge(emulators[name].link, logs[-1], '--robot', name,
                                        '--ros-args', '-r', f'__ns:=/robot_{name}')
         for ns in ('/robot_a', '/robot_b'):
-            assert harness.connected(ns=ns)
-        team = team_msg(chromosome_msg([(16, 3), (5, 3)], robot=Chromosome.ROBOT_A),
-                        chromosome_msg([(27, 6)], robot=Chromosome.ROBOT_B))
+            harness.connected(ns=ns)
+        pair = team(chromosome([(16, 3), (5, 3)], robot=Chromosome.ROBOT_A),
+                    chromosome([(27, 6)], robot=Chromosome.ROBOT_B))
         for ns in ('/robot_a', '/robot_b'):
-            harness.ns[ns]['team'].publish(team)
-        harness.spin_for(0.5)
+            harness.ns[ns]['team'].publish(pair)
+        harness.spin_until(lambda: all('trial 7' in (harness.diagnostic(
+            'command_armed', emulators[r].link) or '') for r in 'ab'), 5.0,
+                           'both bridges to arm the team')
         start_time = harness.ros_time(1.5)
         answers = [harness.start(ns, start_time=start_time, max_steps=6)
                    for ns in ('/robot_a', '/robot_b')]
         assert all(r.accepted for r in answers), [r.message for r in answers]
         assert answers[0].start_time == answers[1].start_time == start_time
         stall_b = emulators['b']   # one robot loses a window: a resend, a late frame
-        assert harness.spin_until(lambda: len(harness.ns['/robot_b']['cycles']) >= 3, 8.0)
+        harness.spin_until(lambda: len(harness.ns['/robot_b']['cycles']) >= 3, 8.0,
+                           "robot b's third gait cycle")
         stall_b.unplug()
-        harness.spin_for(0.15)
+        stall_b.wait_pulses(6)   # the cable out for 6 of the Stamp's pulses
         stall_b.replug()
-        assert harness.spin_until(lambda: all(any(c.last for c in harness.ns[ns]['cycles'])
-                                              for ns in ('/robot_a', '/robot_b')), 15.0)
+        harness.spin_until(lambda: all(any(c.last for c in harness.ns[ns]['cycles'])
+                                       for ns in ('/robot_a', '/robot_b')), 15.0,
+                           "both robots' last gait cycles")
         cycles = {ns: {c.step: c for c in harness.ns[ns]['cycles'] if not c.skipped}
                   for ns in ('/robot_a', '/robot_b')}
         first = [cycles[ns][0].header.stamp for ns in ('/robot_a', '/robot_b')]
         t = [s.sec + s.nanosec * 1e-9 for s in first]
         sched = start_time.sec + start_time.nanosec * 1e-9
         assert [cycles[ns][0].scheduled for ns in ('/robot_a', '/robot_b')] == [start_time] * 2
-        # a loaded host may start a robot's first cycle a few pulses late (commands.py's
-        # ALIGN_TOLERANCE_PULSES), never early; the offset is reported, and matches the stamp
+        # a bridge behind its schedule may start a robot's first cycle a few pulses late
+        # (commands.py's ALIGN_TOLERANCE_PULSES), never early; the offset is reported, and
+        # matches the stamp
         tol = (ALIGN_TOLERANCE_PULSES + 1) * P
         assert abs(t[0] - t[1]) <= tol, 'the first gait cycle within the align tolerance'
         for ns, ti in zip(('/robot_a', '/robot_b'), t):
             assert -P < ti - sched <= tol
             assert abs(ti - sched - cycles[ns][0].offset_pulses * P) < P
+        # after robot b's stall, its bridge re-aligns each cycle within the tolerance
         for step in set(cycles['/robot_a']) & set(cycles['/robot_b']):
             a, b = (cycles[ns][step] for ns in ('/robot_a', '/robot_b'))
             assert a.scheduled == b.scheduled
@@ -630,12 +632,10 @@ def test_two_bridges_given_one_start_time_start_and_stay_together(tmp_path, tabl
             assert procs[name].poll() is None
     finally:
         for proc in procs.values():
-            stop(proc)
+            stop_process(proc)
         for log in logs:
             log.close()
         harness.close()
-        for emulator in emulators.values():
-            emulator.stop()
 
 
 def run(args, timeout=30):
@@ -693,47 +693,47 @@ def test_a_bad_servo_config_names_the_field(tmp_path):
 def test_dry_run_one_command():
     proc = subprocess.Popen(BRIDGE + ['--dry-run', '--gait', '16', '--repetitions', '2'],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    lines = []
-    reader = threading.Thread(target=lambda: lines.extend(proc.stderr), daemon=True)
-    reader.start()
+    harness = Harness('bridge_test_dry_run')
+
+    def finished():
+        """The dry run's own diagnostics (its port is its emulator's pty: other bridges may be
+        up) in mode 'idle': its command, set before the node spins, is over (58 frames sent)."""
+        return any(status.hardware_id.startswith('/dev/pts/') and any(
+            kv.key == 'command_mode' and kv.value == 'idle' for kv in status.values)
+            for msg in harness.diagnostics for status in msg.status)
     try:
-        # a loaded machine may take seconds to start it: time the 2 cycles (1.45 s) from the
-        # link coming up, with room for late pulses
-        deadline = time.monotonic() + 60.0
-        while not any('link up' in line for line in lines) and time.monotonic() < deadline \
-                and proc.poll() is None:
-            time.sleep(0.05)
-        time.sleep(3.0)
+        harness.spin_until(lambda: proc.poll() is not None or finished(), 60.0,
+                           'the dry run to finish its gait command')
         proc.send_signal(signal.SIGINT)
-        proc.wait(timeout=10)
+        _, err = proc.communicate(timeout=10)
     finally:
+        harness.close()
         if proc.poll() is None:
             proc.kill()
             proc.wait()
-        reader.join(5.0)
-    err = ''.join(lines)
     assert proc.returncode == 0, err
     assert 'dry run: emulated Stamp on /dev/pts/' in err
     executed = int(err.split('the emulated Stamp executed ')[1].split()[0])
     assert executed >= 58
 
 
-def test_run_flag_runs_an_armed_team_as_a_trial(tmp_path, table):
+def test_run_flag_runs_an_armed_team_as_a_trial(stamp, tmp_path, table):
     """--run: the explicit act on the command line; still a bounded trial."""
-    team = team_msg(chromosome_msg([(16, 31)], ident=30),
-                    chromosome_msg([(1, 1)], robot=Chromosome.ROBOT_B))
-    with solo(tmp_path, table, 'bridge_test_run', team, '--robot', 'a', '--run',
+    pair = team(chromosome([(16, 31)], ident=30), chromosome([(1, 1)], robot=Chromosome.ROBOT_B))
+    with solo(stamp, tmp_path, 'bridge_test_run', pair, '--robot', 'a', '--run',
               '--max-steps', '2') as (emulator, harness, _, _):
         # the run may start before this harness matched the bridge's frame topic, so the
         # frames are checked frame for frame by the StartRun tests; here the bounded trial
-        assert harness.spin_until(lambda: (harness.diagnostic('last_finish') or '').startswith(
-            'run 1 finished: 2 gait cycles'), 15.0), harness.diagnostic('last_finish')
+        harness.spin_until(lambda: (harness.diagnostic('last_finish', emulator.link)
+                                    or '').startswith('run 1 finished: 2 gait cycles'), 15.0,
+                           "the bridge's report of run 1's end")
+        frames_after(emulator, time.monotonic(), 10, harness)   # and standing after it
         executed = [f.servos for f in emulator.frames]
         walked = [s for s in executed if s != table.stand_still]
         assert walked and set(walked) <= set(table.cycle(16))
         # the cycles it ran, less the held frames it dropped, as it reports them
         finish = re.match(r'run 1 finished: 2 gait cycles \((\d+) skipped, (\d+) pulses',
-                          harness.diagnostic('last_finish'))
+                          harness.diagnostic('last_finish', emulator.link))
         skipped, dropped = map(int, finish.groups())
         per_cycle = sum(s != table.stand_still for s in table.cycle(16))
         assert (2 - skipped) * per_cycle - dropped <= len(walked) <= (2 - skipped) * per_cycle

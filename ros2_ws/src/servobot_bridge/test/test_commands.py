@@ -12,18 +12,15 @@ from servobot_bridge.commands import (
 )
 from servobot_bridge.frames import PULSES_PER_CYCLE, load_gait_table
 from servobot_sim import gait_command, genes
+from servobot_testing.genes import chromosome
 
 P = 0.025
+SHORT = ((16, 1),)   # a push cycle of one straight gait cycle
 
 
 @pytest.fixture(scope='module')
 def table():
     return load_gait_table()
-
-
-def chromosome(approach, push=((16, 1),)):
-    pad = [(0, 0)] * genes.GENES_PER_CYCLE
-    return genes.genes_from_cycles((list(approach) + pad)[:9], (list(push) + pad)[:9])
 
 
 def take(commander, n, t0=0.0, skip=()):
@@ -143,7 +140,8 @@ def expected_frames(table, genome, cycles, contact_after=None):
 
 def test_a_team_on_the_topic_only_arms(table):
     """Item 8: an armed team never walks on its own; start() runs it as a bounded trial."""
-    genome = chromosome([(16, 1), (20, 2), (7, 0), (5, 1), (31, 1), (1, 1)])  # (7, 0) skipped
+    # (7, 0) is skipped
+    genome = chromosome([(16, 1), (20, 2), (7, 0), (5, 1), (31, 1), (1, 1)], SHORT)
     commander = Commander(table, command_timeout=60, max_steps=8)
     assert commander.arm(genome, 'trial', 3, 'team.robot_a', 0.0) == 'armed'
     assert commander.arm(genome, 'trial', 3, 'team.robot_a', 1.0) == 'same'
@@ -170,7 +168,7 @@ def test_start_refuses_nothing_armed_and_bad_times(table):
     commander = Commander(table)
     with pytest.raises(ValueError, match='nothing is armed'):
         commander.start(10.0)
-    commander.arm(chromosome([(16, 1)]), 'trial', 1, 'team', 10.0)
+    commander.arm(chromosome([(16, 1)], SHORT), 'trial', 1, 'team', 10.0)
     with pytest.raises(ValueError, match=r'1.000 s in the past; at most half a pulse \(12.5 ms\) '
                                          'past, or zero'):
         commander.start(10.0, 9.0)
@@ -183,7 +181,7 @@ def test_start_refuses_nothing_armed_and_bad_times(table):
 
 def test_streamed_chromosome_keeps_its_lease(table):
     commander = Commander(table, command_timeout=1.0)
-    genome = chromosome([(16, 31)])
+    genome = chromosome([(16, 31)], SHORT)
     assert commander.arm(genome, 'stream', 4, 'chromosome', 0.0) == 'armed'
     info = commander.start(0.0, 0.0)
     assert info['kind'] == 'stream' and info['max_steps'] == 0
@@ -231,7 +229,7 @@ def test_box_contact_switches_to_push_cycle_after_the_gait_cycle(table):
 
 def run_with_losses(table, lost, cycles=6, gait=16):
     commander = Commander(table, max_steps=cycles)
-    started(commander, chromosome([(gait, 31)]))
+    started(commander, chromosome([(gait, 31)], SHORT))
     frames, k = [], 0
     while k < (cycles + 1) * 29 + 40:
         if k not in lost:
@@ -285,7 +283,7 @@ def test_two_robots_given_one_start_stay_within_the_tolerance(table):
 
 def test_stop_estop_and_a_gait_command_end_a_run(table):
     commander = Commander(table)
-    started(commander, chromosome([(16, 31)]))
+    started(commander, chromosome([(16, 31)], SHORT))
     take(commander, 10)
     commander.stop('stop service')
     assert commander.next_frame(0.0).servos == table.stand_still, 'at the next pulse'

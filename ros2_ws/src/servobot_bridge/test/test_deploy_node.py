@@ -2,7 +2,8 @@
 this test publishes itself: a trial to its end, and every fault and refusal (issue 10's "Bad
 input and faults"): a wrong robot, a goal while running, cancel, stop, e-stop, leaving the
 arena, a silent tracker, an unplugged Stamp and a killed bridge. In each, both robots stand:
-every frame their Stamps execute after the result is the stand-still activation."""
+every frame their Stamps execute after the result is the stand-still activation. Each Stamp is
+an emulator in a process of its own (servobot_testing.stamp), as a real one is its own machine."""
 import math
 import os
 import re
@@ -14,9 +15,12 @@ import time
 from action_msgs.msg import GoalStatus
 import pytest
 
-from servobot_bridge.emulator import StampEmulator
+from servobot_bridge import deploy
+from servobot_bridge.deploy_trial import DIAG_WAIT
 from servobot_bridge.frames import load_gait_table
 from servobot_msgs.msg import Chromosome
+from servobot_testing.cli import assert_one_line_error
+from servobot_testing.processes import stop_process
 from servobot_testing.team_graph import START_POSES, TeamGraph, goal
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of real-time gait cycles
@@ -29,14 +33,13 @@ TRIAL = 120.0           # s a result may take on a loaded machine
 
 
 class Rig:
-    def __init__(self, folder):
+    def __init__(self, folder, stamps):
         self.folder = folder
         self.table = load_gait_table()
         self.stand = self.table.stand_still
         self.emulators, self.procs, self.logs = {}, {}, []
         for robot in 'ab':
-            self.emulators[robot] = StampEmulator(link=os.path.join(folder, f'stamp_{robot}'),
-                                                  stand_still=self.stand).start()
+            self.emulators[robot] = stamps(f'stamp_{robot}')
             self.start(f'bridge_{robot}', BRIDGE + [
                 '--port', self.emulators[robot].link, '--robot', robot, '--ros-args', '-r',
                 f'__ns:=/robot_{robot}'])
@@ -78,22 +81,14 @@ class Rig:
     def close(self):
         self.graph.close()
         for proc in self.procs.values():
-            if proc.poll() is None:
-                proc.send_signal(signal.SIGINT)
-                try:
-                    proc.wait(15)
-                except subprocess.TimeoutExpired:
-                    proc.kill()
-                    proc.wait()
+            stop_process(proc, 15.0)
         for log in self.logs:
             log.close()
-        for emulator in self.emulators.values():
-            emulator.stop()
 
 
 @pytest.fixture(scope='module')
-def rig(tmp_path_factory):
-    rig = Rig(str(tmp_path_factory.mktemp('deploy')))
+def rig(tmp_path_factory, module_stamp):
+    rig = Rig(str(tmp_path_factory.mktemp('deploy')), module_stamp)
     try:
         yield rig
     finally:
@@ -117,8 +112,9 @@ def test_a_trial_runs_its_gait_cycles_from_one_start_time(rig):
     assert status == GoalStatus.STATUS_SUCCEEDED, result.message
     assert result.success and result.end_reason == 'max_steps' and result.steps == 3
     assert len(result.robot_a_path) == len(result.box_path) == 4
-    # a loaded host may make a bridge skip a cycle to keep the schedule (it stands through it,
-    # gait 0, and says so); every cycle it ran is the team's gait
+    # a bridge behind its schedule (a process of a busy host, as a real PC is) may skip a
+    # cycle to keep it (it stands through it, gait 0, and says so); every cycle it ran is the
+    # team's gait
     skipped = re.search(r'skipped to keep the schedule: robot_a (\d+), robot_b (\d+)',
                         result.message)
     assert skipped, result.message
@@ -232,6 +228,7 @@ def test_a_silent_tracker_aborts_the_trial_and_both_stand(rig):
 def test_on_hardware_it_prompts_and_waits_for_the_start_poses(rig):
     rig.graph.set_pose('box', (1.05, 1.25, 0.0))   # 20 cm off
     feedback = []
+    sent = time.monotonic()
     handle = rig.graph.send(goal(max_steps=40, from_start_poses=True), feedback)
     try:
         rig.graph.wait(lambda: 'place the robots and the box at their start poses'
@@ -239,8 +236,16 @@ def test_on_hardware_it_prompts_and_waits_for_the_start_poses(rig):
         prompt = rig.log('deploy')
         assert 'box at (1.250, 1.250) m' in prompt
         assert 'Now: box at (1.050, 1.250) m: 0.200 m and 0 deg off' in prompt
-        time.sleep(1.0)
-        assert not feedback and not rig.walking('a', time.monotonic() - 1.0)   # it waits
+        # it waits: a deploy that did not would have both walking within PLACEMENT_HOLD and
+        # start_delay of the prompt; each Stamp runs that long and a half second more standing
+        prompted = time.monotonic()
+        wait = deploy.PLACEMENT_HOLD + deploy.PARAMETERS['start_delay'][0] + 0.5
+        for robot in 'ab':
+            emulator = rig.emulators[robot]
+            rig.graph.wait(lambda e=emulator: any(f.t_sync > prompted + wait for f in e.frames),
+                           30.0, f'{wait:g} s of frames of robot {robot} after the prompt')
+            assert not rig.walking(robot, sent), robot
+        assert not feedback
     finally:
         rig.graph.set_pose('box', START_POSES['box'])
     rig.graph.wait(lambda: feedback, 30.0, 'the trial to start once placed')
@@ -294,8 +299,10 @@ def test_a_killed_bridge_aborts_the_trial_and_the_other_robot_stands(rig):
     assert 'robot_b did not answer stop' in result.message
     rig.stand_after(t, 'a')
     # the next trial is refused, saying why: once its diagnostics are older than deploy allows
-    # (DDS keeps a killed process's services in the graph for a while, its diagnostics stop)
-    time.sleep(max(0.0, t_kill + 3.5 - time.monotonic()))
+    # (DDS keeps a killed process's services in the graph for a while, its diagnostics stop).
+    # That is a time, DIAG_WAIT after the last diagnostics deploy got (before the kill): no
+    # state of deploy's shows it, so the test lets that time pass, with 0.5 s for delivery
+    time.sleep(max(0.0, t_kill + DIAG_WAIT + 0.5 - time.monotonic()))
     t0 = time.monotonic()
     status, result, _ = rig.run(goal())
     assert result.end_reason == 'rejected', result.message
@@ -327,8 +334,7 @@ def test_a_deploy_without_bridges_says_so_and_refuses_a_goal_naming_the_robot(tm
         assert result.message == 'cancelled by the client, before the trial started'
     finally:
         graph.close()
-        proc.send_signal(signal.SIGINT)
-        assert proc.wait(30) == 0
+        assert stop_process(proc, 30.0) == 0
         log.close()
     assert 'Traceback' not in (tmp_path / 'deploy.log').read_text()
 
@@ -343,9 +349,7 @@ def test_a_deploy_without_bridges_says_so_and_refuses_a_goal_naming_the_robot(tm
 def test_bad_parameters_exit_2_with_one_line(args, words):
     proc = subprocess.run(DEPLOY + ['--ros-args', *args], capture_output=True, text=True,
                           timeout=60)
-    assert proc.returncode == 2, proc.stdout + proc.stderr
-    assert words in proc.stderr and 'Traceback' not in proc.stderr
-    assert len(proc.stderr.strip().splitlines()) == 1, proc.stderr
+    assert_one_line_error(proc, words)
 
 
 def test_help_needs_no_ros_graph():

@@ -13,8 +13,10 @@ import types
 import pytest
 
 from servobot_bridge import deploy, deploy_trial
-from servobot_msgs.msg import Chromosome, Gene, Team
+from servobot_msgs.msg import Chromosome, Team
 from servobot_sim.units import to_metres
+from servobot_testing.fake_log import FakeLog
+from servobot_testing.genes import WALK, chromosome_msg, team_msg
 
 CONFIG, TABLE = deploy.load_model('', '')
 PERIOD = 0.025
@@ -165,23 +167,6 @@ class FakeLab:
         return types.SimpleNamespace(success=True, message='')
 
 
-class FakeLog:
-    def __init__(self):
-        self.lines = []
-
-    def info(self, text):
-        self.lines.append(('info', text))
-
-    def warning(self, text):
-        self.lines.append(('warning', text))
-
-    def error(self, text):
-        self.lines.append(('error', text))
-
-    def text(self, level):
-        return [t for lvl, t in self.lines if lvl == level]
-
-
 class World:
     """A runner with its fakes: the tracker publishes every pose at 40 Hz (but the muted)."""
 
@@ -224,15 +209,10 @@ class World:
         return self.bridges.starts[k][1]['a'][1]
 
 
-def chromosome(robot):
-    genes = [Gene(turn=16, repetitions=31)] + [Gene(turn=0, repetitions=0)] * 8
-    return Chromosome(robot=robot, approach_cycle=genes, push_cycle=list(genes),
-                      fitness=math.nan)
-
-
 def goal(max_steps=3, from_start_poses=False, robot_a=Chromosome.ROBOT_A, stage=Team.STAGE_TEAM):
-    team = Team(robot_a=chromosome(robot_a), robot_b=chromosome(Chromosome.ROBOT_B),
-                stage=stage, fitness=math.nan)
+    """Both robots walk straight, approach and push."""
+    team = team_msg(chromosome_msg(WALK, WALK, robot=robot_a),
+                    chromosome_msg(WALK, WALK, robot=Chromosome.ROBOT_B), stage=stage)
     return types.SimpleNamespace(team=team, max_steps=max_steps,
                                  from_start_poses=from_start_poses)
 

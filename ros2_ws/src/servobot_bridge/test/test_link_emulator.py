@@ -2,8 +2,12 @@
 
 The emulator behaves like the hardware: the firmware's instruction timing, bytes on the line at
 the PC's baud and stop bits, a 1 ms USB adapter (16 ms where a test says so), DTR resetting the
-Stamp at every open. Tests marked "item N" are issue 11's.
+Stamp at every open. Each emulated Stamp runs in a process of its own (the `stamp` fixture,
+servobot_testing.stamp), as a real Stamp is its own machine: what this process does (the link
+under test, the test's own waiting) cannot delay it. So the bounds here are the design's, not a
+loaded host's. Tests marked "item N" are issue 11's.
 """
+import errno
 import os
 import select
 import statistics
@@ -18,9 +22,11 @@ import pytest
 from servobot_bridge import link as link_module
 from servobot_bridge import protocol
 from servobot_bridge.commands import Commander
-from servobot_bridge.emulator import StampEmulator
+from servobot_bridge.emulator import BouncingOpen
 from servobot_bridge.frames import load_gait_table
 from servobot_bridge.link import StampLink, diagnostic_level
+from servobot_testing.cli import assert_one_line_error
+from servobot_testing.waiting import wait_until
 
 
 @pytest.fixture(scope='module')
@@ -29,12 +35,8 @@ def table():
 
 
 @pytest.fixture()
-def emulator(tmp_path, table):
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
-                        log_path=str(tmp_path / 'stamp.jsonl'))
-    emu.start()
-    yield emu
-    emu.stop()
+def emulator(stamp):
+    return stamp()
 
 
 class RawPc:
@@ -82,10 +84,9 @@ def is_ready(b):
     return b & ~protocol.READY_FLAGS == protocol.READY
 
 
-def test_emulator_listens_after_ready_echoes_and_acks(tmp_path, table):
-    # a wide listen window, so a slow test thread never lets it time out between steps
-    emulator = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
-                             listen_ms=500).start()
+def test_emulator_listens_after_ready_echoes_and_acks(stamp, table):
+    # a wide listen window, so this test's steps never let it time out between them
+    emulator = stamp(listen_ms=500)
     pc = RawPc(emulator.link)
     try:
         boot = pc.wait_for(is_ready)
@@ -109,26 +110,24 @@ def test_emulator_listens_after_ready_echoes_and_acks(tmp_path, table):
             protocol.READY_MISSED | protocol.READY_REJECTED)))
         pc.write(protocol.encode_frame(9, 0x0F0))   # a resend of seq 9 is not a new frame
         assert pc.wait_for(is_ready, timeout=3.0)[-2] == protocol.ack_byte(9)
-        time.sleep(0.05)
+        # the Stamp's own count of the resend it did not run (as of the pulse before that
+        # status): a frame it ran would be in its record before it
+        emulator.wait(lambda: emulator.counts['repeats'] == 1, 5.0, 'the resend counted')
         assert len(emulator.frames) == 1, 'neither the corrupted frame nor the resend ran'
-        assert emulator.counts['rejected'] == 1 and emulator.counts['repeats'] == 1
+        assert emulator.counts['rejected'] == 1
         assert emulator.servos == 0b001000000000, 'the Stamp holds the last good activation'
     finally:
         pc.close()
-        emulator.stop()
 
 
-def test_bytes_outside_the_listen_window_are_lost(tmp_path, table):
+def test_bytes_outside_the_listen_window_are_lost(stamp, table):
     # a long servo phase makes the Stamp's deaf time wide enough to hit deterministically
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
-                        pulse_phase=0.4)
-    emu.start()
+    emu = stamp(pulse_phase=0.4)
     pc = RawPc(emu.link)
     try:
         pc.wait_for(is_ready)
-        deadline = time.monotonic() + 5.0
-        while emu.counts['timeouts'] == 0 and time.monotonic() < deadline:
-            time.sleep(0.002)   # until its SERIN has timed out: it is pulsing for 0.4 s
+        # until its SERIN has timed out: then it is pulsing for 0.4 s
+        emu.wait(lambda: emu.counts['timeouts'] > 0, 5.0, 'a listen window to time out')
         pc.write(protocol.encode_frame(1, 0x0F0))
         status = pc.wait_for(is_ready)
         assert status[-1] & protocol.READY_MISSED
@@ -140,7 +139,6 @@ def test_bytes_outside_the_listen_window_are_lost(tmp_path, table):
         assert emu.counts['lost_bytes'] == protocol.FRAME_BYTES
     finally:
         pc.close()
-        emu.stop()
 
 
 def test_emulator_stands_still_when_the_link_goes_quiet(emulator, table):
@@ -149,12 +147,17 @@ def test_emulator_stands_still_when_the_link_goes_quiet(emulator, table):
         pc.wait_for(is_ready)
         pc.write(protocol.encode_frame(0, 0b110000111100))
         assert emulator.wait_frames(1, 1.0)
-        assert emulator.servos == 0b110000111100
-        deadline = time.monotonic() + 2.0
-        while emulator.servos != table.stand_still and time.monotonic() < deadline:
-            pc.read(0.05)
-        assert emulator.servos == table.stand_still
+
+        def since_the_frame():
+            return [p.servos for p in emulator.pulses if p.t > emulator.frames[0].t_done]
+        emulator.wait(lambda: table.stand_still in since_the_frame(), 2.0,
+                      'the Stamp to stand still on its own')
         assert emulator.counts['stand_stills'] == 1
+        # exactly as the firmware says: the frame's pulse and LOST_LIMIT - 1 windows missed
+        # hold the activation, the LOST_LIMIT-th stands
+        held = since_the_frame()
+        assert held[:protocol.LOST_LIMIT] == [0b110000111100] * protocol.LOST_LIMIT
+        assert held[protocol.LOST_LIMIT] == table.stand_still
     finally:
         pc.close()
 
@@ -201,25 +204,51 @@ def test_stop_sends_a_stand_still_frame(emulator, table):
     link, _ = run_link(emulator, table, commander)
     swing = table.cycle(16)[2]    # pulses 2..11: far from the cycle's rest pose
     assert emulator.wait_frames(35, 30.0)
-    deadline = time.monotonic() + 5.0
-    while emulator.frames[-1].servos != swing and time.monotonic() < deadline:
-        time.sleep(0.002)
+    emulator.wait(lambda: emulator.frames[-1].servos == swing, 5.0, 'a swing frame')
     link.stop()
-    # stop() has written the frame; the emulated Stamp's thread may not have read it yet:
-    # wait until no frame has come for 0.3 s (12 pulses)
-    deadline, count, since = time.monotonic() + 10.0, -1, time.monotonic()
-    while time.monotonic() < deadline and time.monotonic() - since < 0.3:
-        if len(emulator.frames) != count:
-            count, since = len(emulator.frames), time.monotonic()
-        time.sleep(0.002)
+    # stop() returns once the Stamp acknowledged the stand-still, which it does in the status
+    # after it ran it: the frame itself, awaited in the Stamp's record
+    assert link.final_stand_still_sent, 'the Stamp acknowledged the stand-still frame'
+    emulator.wait(lambda: emulator.frames[-1].servos == table.stand_still, 5.0,
+                  "stop()'s stand-still frame")
     n = len(emulator.frames)
     servos = servos_of(emulator)
     walk = (list(table.cycle(16)) * 31)[:n]
     assert servos[:-1] == walk[:-1], 'it was walking until stop()'
-    # the last frame stands; where the walk's own next frame would not have, it is stop()'s
-    assert servos[-1] == table.stand_still and link.final_stand_still_sent
-    time.sleep(0.1)
+    # nothing after stop(): the port is closed, so the Stamp's next windows all time out; 12 of
+    # them (its own count) hold no frame, and by the 8th it stands on its own anyway
+    timeouts = emulator.counts['timeouts']
+    emulator.wait(lambda: emulator.counts['timeouts'] >= timeouts + 12, 5.0,
+                  '12 listen windows after stop()')
     assert len(emulator.frames) == n, 'nothing is sent after stop()'
+
+
+def test_stop_stands_still_even_when_the_link_thread_was_held_up(emulator, table):
+    """A host that holds the link thread up past the stand-still's time budget (GIL, load)
+    must not cost it its tries: the READYs that came meanwhile wait in the port for it."""
+    commander = Commander(table)
+    commander.run_gait(16, 31, time.monotonic())
+    offset, in_final = [0.0], [False]
+    link = StampLink(emulator.link, 9600, commander.next_frame, table.stand_still,
+                     clock=lambda: time.monotonic() + offset[0])
+    final, take_ready = link._final_stand_still, link._take_ready
+
+    def final_stand_still():
+        in_final[0] = True
+        final()
+
+    def held_up_once(timeout):
+        if in_final[0] and not offset[0]:
+            offset[0] = 1.0   # the thread runs again 1 s later than it meant to: its clock says
+        return take_ready(timeout)
+    link._final_stand_still, link._take_ready = final_stand_still, held_up_once
+    link.start()
+    assert emulator.wait_frames(20, 30.0)
+    link.stop()
+    assert offset[0] == 1.0, 'the hold-up happened in the final stand-still'
+    assert link.final_stand_still_sent, 'the held-up link gave up without trying'
+    emulator.wait(lambda: emulator.frames[-1].servos == table.stand_still, 5.0,
+                  "stop()'s stand-still frame")
 
 
 @pytest.mark.slow
@@ -245,8 +274,8 @@ def test_a_late_frame_does_not_leave_the_link_a_status_behind(emulator, table):
     periods = [b.t_sync - a.t_sync for a, b in zip(emulator.frames[60:149],
                                                     emulator.frames[61:150])]
     slow = [p for p in periods if p > 1.5 * protocol.PULSE_PERIOD]
-    # a link left one status behind makes every pulse two long; a busy host only a few
-    assert len(slow) < len(periods) / 3, f'{len(slow)} of {len(periods)} pulses were slow'
+    # a link left one status behind makes every pulse two long: after the one stall, none is
+    assert slow == [], f'{len(slow)} of {len(periods)} pulses were slow: {slow}'
 
 
 @pytest.mark.slow
@@ -258,10 +287,10 @@ def test_link_survives_garbage_on_both_lines(emulator, table):
     link, _ = run_link(emulator, table, commander)
     try:
         assert emulator.wait_frames(10, 30.0)
-        for _ in range(5):
+        for _ in range(5):   # noise every 4 pulses of the Stamp
             emulator.send_to_pc(bytes((0xD5, 0xFF, 0xC7, protocol.ack_byte(63), 0xE0)))
             noise.write(bytes((protocol.SYNC, 0x01, 0xFF, 0x7E, 0x00, 0x42)))
-            time.sleep(0.1)
+            emulator.wait_pulses(4)
         assert emulator.wait_frames(29 * 4 + 5, 10.0)
     finally:
         noise.close()
@@ -285,8 +314,8 @@ def test_unplug_and_replug_recovers_within_2_s(emulator, table):
         emulator.unplug()
         assert not os.path.exists(emulator.link)
         before = len(emulator.frames)
-        time.sleep(0.6)
-        assert link.stats()['link_state'] == 'disconnected'
+        wait_until(lambda: link.stats()['link_state'] == 'disconnected', 5.0,
+                   'the link to see the unplug')
         t_replug = time.monotonic()
         emulator.replug()
         assert emulator.wait_frames(before + 40, 5.0), 'frames continue after the replug'
@@ -321,13 +350,26 @@ def test_a_failing_callback_does_not_stop_the_clock(emulator, table, capfd):
     assert 'callback broken failed' in capfd.readouterr().err
 
 
+def tries_counted(link, method='_open'):
+    """Count the link's calls of `method` (each a try to open the port)."""
+    calls = []
+    real = getattr(link, method)
+
+    def counted(*args):
+        calls.append(time.monotonic())
+        return real(*args)
+    setattr(link, method, counted)
+    return calls
+
+
 def test_missing_port_is_retried_not_fatal(tmp_path, table):
     events = []
     link = StampLink(str(tmp_path / 'nothing-here'), 9600, Commander(table).next_frame,
                      table.stand_still, on_event=lambda level, msg: events.append(msg),
                      backoff_max=0.1)
+    opens = tries_counted(link)
     link.start()
-    time.sleep(0.5)
+    wait_until(lambda: len(opens) >= 4, 10.0, 'four tries to open the port')
     link.stop()
     assert link.stats()['link_state'] == 'stopped'
     cannot_open = [m for m in events if 'cannot open' in m]
@@ -345,10 +387,12 @@ def test_a_second_link_never_opens_a_port_in_use(emulator, table):
         events = []
         second = StampLink(emulator.link, 9600, Commander(table).next_frame, table.stand_still,
                            on_event=lambda level, msg: events.append(msg), backoff_max=0.1)
+        tries = tries_counted(second, '_lock_port')
         second.start()
-        time.sleep(0.6)   # several retries
+        wait_until(lambda: len(tries) >= 4, 10.0, "four of the second link's tries")
         state = second.stats()['link_state']
         second.stop()
+        emulator.wait_pulses(2)   # an open would be in the Stamp's counts by its next pulse
         assert emulator.counts['pc_opens'] == opens, 'the second link never opened the port'
         assert emulator.counts['dtr_resets'] == resets, 'so the Stamp was never reset'
         assert state == 'busy' and second.stats()['frames_sent'] == 0
@@ -365,8 +409,12 @@ def test_emulator_cli_help_and_bad_args():
     out = subprocess.run(run + ['--help'], capture_output=True, text=True, timeout=30)
     assert out.returncode == 0 and '--link' in out.stdout
     out = subprocess.run(run + ['--baud', '2400'], capture_output=True, text=True, timeout=30)
-    assert out.returncode == 2
-    assert out.stderr.strip().count('\n') == 0 and 'baud must be one of' in out.stderr
+    assert_one_line_error(out, 'baud must be one of')
+    for args, words in ((['--control'], '--control needs --record'),
+                        (['--listen-ms', '0'], '--listen-ms = 0 is out of range 1..1000'),
+                        (['--pulse-phase', '9'], '--pulse-phase = 9 is out of range 0..5 s')):
+        out = subprocess.run(run + args, capture_output=True, text=True, timeout=30)
+        assert_one_line_error(out, words, ' '.join(args))
 
 
 def test_emulator_cli_runs_and_logs(tmp_path, table):
@@ -436,6 +484,29 @@ def test_a_bouncing_adapter_does_not_kill_the_link_thread(emulator, table):
     assert servos_of(emulator)[:40] == walk_of(table)[:40]
 
 
+def test_a_bouncing_open_fails_the_flush_of_that_port_only_and_as_often_as_armed():
+    """emulator.BouncingOpen, the PC's side of a bounce (the stamp helper's and the in-process
+    emulator's): tcflush of that pty raises EIO `times` times, then termios is as it was."""
+    real = termios.tcflush
+    master, slave = os.openpty()
+    other_master, other = os.openpty()
+    bounced = []
+    try:
+        bouncer = BouncingOpen(lambda: os.ttyname(slave), lambda: bounced.append(1))
+        bouncer.arm(2)
+        termios.tcflush(other, termios.TCIFLUSH)   # another port: untouched
+        for _ in range(2):
+            with pytest.raises(termios.error) as raised:
+                termios.tcflush(slave, termios.TCIFLUSH)
+            assert raised.value.args[0] == errno.EIO
+        assert bounced == [1, 1] and termios.tcflush is real, 'disarmed after the last'
+        termios.tcflush(slave, termios.TCIFLUSH)
+    finally:
+        termios.tcflush = real
+        for fd in (master, slave, other_master, other):
+            os.close(fd)
+
+
 def test_an_unexpected_exception_is_a_fault_reported_and_the_thread_restarts(emulator, table):
     """Item 1: any other exception in the link thread: ERROR, restart with backoff, not silent."""
     commander = Commander(table)
@@ -452,9 +523,7 @@ def test_an_unexpected_exception_is_a_fault_reported_and_the_thread_restarts(emu
                      on_event=lambda level, msg: events.append((level, msg)))
     link.start()
     try:
-        deadline = time.monotonic() + 5
-        while calls[0] < 15 and time.monotonic() < deadline:
-            time.sleep(0.005)
+        wait_until(lambda: calls[0] >= 15, 5.0, 'the faulty 15th frame')
         n = len(emulator.frames)
         assert emulator.wait_frames(n + 30, 5.0), \
             f'no frames after the exception; link_state {link.stats()["link_state"]!r}'
@@ -476,10 +545,9 @@ def test_diagnostics_never_read_ok_for_a_dead_thread():
     assert diagnostic_level(dict(stats, link_state='busy'))[0] == 'error'
 
 
-def test_the_link_sends_8n2_and_keeps_the_period_4800_baud_really_has(tmp_path, table):
+def test_the_link_sends_8n2_and_keeps_the_period_4800_baud_really_has(stamp, table):
     """Items 4 and 5: 2 stop bits and 4800 baud first-class; 4800 8N2 keeps 25.7 ms, not 25."""
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), baud=4800, stand_still=table.stand_still)
-    emu.start()
+    emu = stamp(baud=4800)
     commander = Commander(table, period=protocol.pulse_period(4800, 2))
     commander.run_gait(16, 31, time.monotonic())
     link = StampLink(emu.link, 4800, commander.next_frame, table.stand_still, stop_bits=2)
@@ -488,42 +556,44 @@ def test_the_link_sends_8n2_and_keeps_the_period_4800_baud_really_has(tmp_path, 
         assert emu.wait_frames(80, 10.0)
     finally:
         link.stop()
-        emu.stop()
     assert emu.pc_line == (4800, 2), 'the Stamp saw the PC send 4800 8N2'
     assert link.period == protocol.pulse_period(4800, 2) > protocol.PULSE_PERIOD
     assert servos_of(emu)[:80] == walk_of(table)[:80]
     periods = [b.t_sync - a.t_sync for a, b in zip(emu.frames[20:79], emu.frames[21:80])]
-    # no pulse is shorter than the Stamp's own loop at 4800 8N2 (a lower bound: load only adds)
+    # no pulse is shorter than the Stamp's own loop at 4800 8N2 (a lower bound: a late PC
+    # only lengthens one)
     assert min(periods) >= protocol.stamp_loop(4800, 2, bumper_closed=False) - 0.001
 
 
-def test_a_pc_at_another_baud_gets_garbage_and_drives_nothing(tmp_path, table):
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), baud=4800, stand_still=table.stand_still)
-    emu.start()
+def test_a_pc_at_another_baud_gets_garbage_and_drives_nothing(stamp, table):
+    emu = stamp(baud=4800)
     commander = Commander(table)
     commander.run_gait(16, 31, time.monotonic())
     link = StampLink(emu.link, 9600, commander.next_frame, table.stand_still)
     link.start()
     try:
-        time.sleep(1.0)
+        # the link's own verdict: READY_TIMEOUT without a READY it could read
+        wait_until(lambda: link.stats()['link_state'] == 'stamp_silent'
+                   and link.stats()['garbage_bytes'] > 0, 10.0, 'the link to call it silent')
+        # a link that never read a READY never sends a frame (it waits for the Stamp to lead)
+        assert link.stats()['frames_sent'] == 0
+        # ...and what it sends anyway is garbled on the Stamp's side; 20 of its pulses more
+        emu.wait_pulses(20)
         stats = link.stats()
     finally:
         link.stop()
-        emu.stop()
     assert emu.frames == [] and emu.counts['garbled_bytes'] > 0
     assert stats['garbage_bytes'] > 0 and stats['link_state'] == 'stamp_silent'
 
 
-def test_the_emulator_keeps_the_firmware_instruction_timing(tmp_path, table):
+def test_the_emulator_keeps_the_firmware_instruction_timing(stamp, table):
     """Item 5: a PC that answers every status at once cannot pulse faster than the firmware."""
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
-                        adapter_latency=0.0)
-    emu.start()
+    emu = stamp(adapter_latency=0.0)
     pc = RawPc(emu.link)
     try:
         pc.wait_for(is_ready)
-        # a loaded host may delay this thread past a window (the frame is then missed, not
-        # executed): write on until 40 frames ran, and time only frames that followed each other
+        # this test is the PC: should the host delay it past a window, the frame is missed, not
+        # executed; so write on until 40 frames ran, and time only frames that followed each other
         seq = 0
         while len(emu.frames) < 40 and seq < 400:
             pc.write(protocol.encode_frame(seq % 60, 0x0F0 + seq % 0x100))
@@ -532,15 +602,15 @@ def test_the_emulator_keeps_the_firmware_instruction_timing(tmp_path, table):
         assert emu.wait_frames(40, 1.0)
     finally:
         pc.close()
-        emu.stop()
     periods = [b.t_sync - a.t_sync for a, b in zip(emu.frames[5:39], emu.frames[6:40])
                if (b.seq - a.seq) % 60 == 1]
-    assert len(periods) >= 10, 'most frames followed each other'
+    assert len(periods) >= 30, 'most frames followed each other'
     loop = protocol.stamp_loop(9600, 2, bumper_closed=False)
     assert loop > 0.015   # 20 instructions at 0.33 ms, the servo pulse, 7 bytes on the line
     assert min(periods) >= loop - 0.0005
-    # and it is not slower than the firmware by much: a loaded host's thread wake-ups only add
-    assert statistics.median(periods) < loop + protocol.LISTEN_DELAY_S + 0.02
+    # and no slower than the firmware plus this PC's answer (RawPc.write waits LISTEN_DELAY_S
+    # + 1 ms) and its wake-ups (a few ms)
+    assert statistics.median(periods) < loop + protocol.LISTEN_DELAY_S + 0.001 + 0.005
 
 
 def test_every_open_resets_the_stamp_and_only_the_frame_in_flight_repeats(emulator, table):
@@ -557,7 +627,8 @@ def test_every_open_resets_the_stamp_and_only_the_frame_in_flight_repeats(emulat
             emulator.reset()                      # a glitch with the port open
             assert emulator.wait_frames(len(emulator.frames) + 12, 5.0)
         emulator.unplug()
-        time.sleep(0.3)
+        wait_until(lambda: link.stats()['link_state'] == 'disconnected', 5.0,
+                   'the link to close the port it lost')
         emulator.replug()                         # the reopen raises DTR again
         assert emulator.wait_frames(len(emulator.frames) + 30, 5.0)
     finally:
@@ -569,9 +640,8 @@ def test_every_open_resets_the_stamp_and_only_the_frame_in_flight_repeats(emulat
     assert sum('restarted while the port was open' in m for m in events) >= 1
 
 
-def test_the_cable_without_dtr_never_resets(tmp_path, table):
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
-                        dtr_reset=False).start()
+def test_the_cable_without_dtr_never_resets(stamp, table):
+    emu = stamp(dtr_reset=False)
     commander = Commander(table)
     link = StampLink(emu.link, 9600, commander.next_frame, table.stand_still)
     link.start()
@@ -579,7 +649,6 @@ def test_the_cable_without_dtr_never_resets(tmp_path, table):
         assert emu.wait_frames(10, 30.0)
     finally:
         link.stop()
-        emu.stop()
     assert emu.counts['dtr_resets'] == 0 and emu.counts['boots'] == 1
 
 
@@ -601,12 +670,11 @@ def test_a_failed_low_latency_setting_is_reported(emulator, table, monkeypatch):
 
 
 @pytest.mark.slow
-def test_with_a_16ms_adapter_the_link_degrades_as_the_readme_says(tmp_path, table, monkeypatch):
+def test_with_a_16ms_adapter_the_link_degrades_as_the_readme_says(stamp, table, monkeypatch):
     """Item 7: FTDI's default latency: every frame once, in order, no window missed; pulses
     stretch when a status waits in the adapter (README, "USB latency")."""
     monkeypatch.setattr(link_module, 'is_pty', lambda port: False)
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
-                        adapter_latency=0.016).start()
+    emu = stamp(adapter_latency=0.016)
     commander = Commander(table)
     commander.run_gait(16, 31, time.monotonic())
     link = StampLink(emu.link, 9600, commander.next_frame, table.stand_still)
@@ -615,12 +683,9 @@ def test_with_a_16ms_adapter_the_link_degrades_as_the_readme_says(tmp_path, tabl
         assert emu.wait_frames(200, 15.0)
     finally:
         link.stop()
-        emu.stop()
     stats = link.stats()
     assert servos_of(emu)[:200] == walk_of(table)[:200]
-    # by design none; a loaded host that starves the emulated Stamp's thread (it shares this
-    # process) makes it count a few windows missed: at most 1 in 20
-    assert stats['missed'] <= 10, 'the link does not send into closed windows'
+    assert stats['missed'] == 0, 'the link does not send into closed windows'
     assert stats['late_frames'] > 0, 'statuses wait for the adapter: some frames go late'
     periods = [b.t_sync - a.t_sync for a, b in zip(emu.frames[20:199], emu.frames[21:200])]
     assert statistics.median(periods) > protocol.PULSE_PERIOD   # a lower bound: load only adds

@@ -9,7 +9,6 @@ import pytest
 
 from servobot_bridge import protocol
 from servobot_bridge.commands import Commander
-from servobot_bridge.emulator import StampEmulator
 from servobot_bridge.frames import HORIZONTAL, LEFT_LEGS, legs_mask, load_gait_table
 from servobot_bridge.link import StampLink
 from servobot_bridge.servo_config import (
@@ -105,14 +104,10 @@ def test_stamp_firmware_cli(tmp_path):
         '13, 14 (P0..P11 drive the servos, P15 times the pulse)'
 
 
-def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_bits(tmp_path):
+def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_bits(stamp):
     """The PC sends the logical activation; the Stamp's pins get servos ^ invert."""
     table = load_gait_table()
-    config = ServoConfig(invert=LEFT_HORIZONTAL)
-    pulses = []
-    emu = StampEmulator(link=str(tmp_path / 'stamp'), stand_still=table.stand_still,
-                        servo_config=config, on_pulse=lambda pins, t: pulses.append(pins))
-    emu.start()
+    emu = stamp(servo_config={'invert': format(LEFT_HORIZONTAL, '012b')})
     commander = Commander(table)
     commander.run_gait(16, 2, time.monotonic())
     link = StampLink(emu.link, 9600, commander.next_frame, table.stand_still)
@@ -120,17 +115,13 @@ def test_the_emulated_pins_get_the_mirror_image_and_the_bridge_sends_the_paper_b
     mirrored_stand_still = table.stand_still ^ LEFT_HORIZONTAL
     try:
         assert emu.wait_frames(40, 30.0)
-        link.stop()
-        # the link has sent its stand-still frame; let the emulated Stamp pulse it
-        deadline = time.monotonic() + 5.0
-        while pulses[-1] != mirrored_stand_still and time.monotonic() < deadline:
-            time.sleep(0.002)
     finally:
         link.stop()
-        emu.stop()
+    # the link has sent its stand-still frame (stop() waits for its ACK): the Stamp pulses it
+    emu.wait(lambda: emu.pulses[-1].pins == mirrored_stand_still, 5.0,
+             'a pulse of the mirrored stand-still')
     walk = list(table.cycle(16)) * 2
     assert [f.servos for f in emu.frames[:40]] == walk[:40], 'the wire carries the paper bits'
     assert [f.pins for f in emu.frames[:40]] == [s ^ LEFT_HORIZONTAL for s in walk[:40]]
-    assert set(pulses) >= {s ^ LEFT_HORIZONTAL for s in walk[:40]}
-    assert pulses[-1] == mirrored_stand_still, 'stand-still, mirrored too'
+    assert {p.pins for p in emu.pulses} >= {s ^ LEFT_HORIZONTAL for s in walk[:40]}
     assert emu.pulse_period == protocol.pulse_period()

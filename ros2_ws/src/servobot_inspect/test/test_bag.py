@@ -1,7 +1,6 @@
 """BagWriter without a ROS graph: split files, merges, metadata.yaml, and crash states."""
 import pathlib
 import shutil
-import sys
 
 from mcap.reader import make_reader
 from mcap_ros2.decoder import DecoderFactory
@@ -22,9 +21,7 @@ import yaml
 from servobot_inspect.bag import BagError, BagWriter, Topic
 from servobot_inspect.msgdefs import DefinitionStore
 from servobot_inspect.msgyaml import to_plain
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from inspect_samples import KINDS, make, same  # noqa: E402
+from servobot_testing.inspect_samples import KINDS, make, same
 
 INFINITE = QosTime(9223372036, 854775807)
 LATCHED = Qos(QosHistory.UNKNOWN, 0, QosReliability.RELIABLE, QosDurability.TRANSIENT_LOCAL,

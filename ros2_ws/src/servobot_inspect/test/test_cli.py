@@ -1,12 +1,10 @@
 """The command line: --help without a graph; bad input is one line on stderr and exit 2."""
-import pathlib
 import subprocess
-import sys
 
 import pytest
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from inspect_samples import INSPECT  # noqa: E402
+from servobot_testing.cli import assert_one_line_error
+from servobot_testing.inspect_samples import INSPECT
 
 
 def run(*args, timeout=60):
@@ -57,11 +55,7 @@ def test_bad_input_is_one_line_and_exit_2(tmp_path):
     for args, message in bad_input(tmp_path):
         proc = run(*args)
         where = f'inspect {" ".join(map(str, args))}'
-        assert proc.returncode == 2, f'{where}: rc {proc.returncode}, {proc.stderr}'
-        assert 'Traceback' not in proc.stderr, where
-        lines = proc.stderr.strip().splitlines()
-        assert len(lines) == 1, f'{where}: {proc.stderr}'
-        assert message in lines[0], f'{where}: {lines[0]}'
+        assert_one_line_error(proc, message, where)
         assert proc.stdout == ''
     assert not (tmp_path / 'new').exists()
 

@@ -7,23 +7,18 @@ runs the evolver's best team (team_topic:=best_team) at 4x real time.
 """
 import importlib.util
 import json
-import pathlib
 import signal
-import sys
 import time
 
 import pytest
-import rclpy
-from rclpy.executors import SingleThreadedExecutor
-from rclpy.node import Node
 from rclpy.serialization import deserialize_message
 from rosbags.highlevel import AnyReader
+from rosbags.rosbag2 import Reader
 
 from servobot_inspect.graph import message_class, subscription_qos
 from servobot_inspect.msgyaml import to_plain
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from inspect_samples import INSPECT, INSTALL, Proc, same  # noqa: E402
+from servobot_testing.graph import TestGraph
+from servobot_testing.inspect_samples import INSPECT, INSTALL, Proc, same
 
 MISSING = [m for m in ('pal_evolver.evolve_node', 'servobot_sim.sim_node')
            if importlib.util.find_spec(m) is None]
@@ -45,28 +40,42 @@ EXPECTED = {
 }
 
 
-class Witness:
+class Witness(TestGraph):
     """Subscribes (raw) to each expected topic once it has a publisher; keeps every message."""
 
-    def __init__(self, context):
-        self.node = Node('inspect_integration_witness', context=context)
-        self.executor = SingleThreadedExecutor(context=context)
-        self.executor.add_node(self.node)
+    def __init__(self):
+        super().__init__('inspect_integration_witness')
         self.got = {topic: [] for topic in EXPECTED}
         self.subscriptions = {}
 
+    def discover(self):
+        for topic in EXPECTED:
+            if topic not in self.subscriptions:
+                infos = self.node.get_publishers_info_by_topic(topic)
+                if infos:
+                    self.subscriptions[topic] = self.node.create_subscription(
+                        message_class(infos[0].topic_type), topic,
+                        lambda raw, t=topic: self.got[t].append(bytes(raw)),
+                        subscription_qos(infos, depth=1000), raw=True)
+
     def spin(self, seconds):
+        """Follow the topics for `seconds` (while the publishers run)."""
         deadline = time.monotonic() + seconds
         while time.monotonic() < deadline:
-            for topic in EXPECTED:
-                if topic not in self.subscriptions:
-                    infos = self.node.get_publishers_info_by_topic(topic)
-                    if infos:
-                        self.subscriptions[topic] = self.node.create_subscription(
-                            message_class(infos[0].topic_type), topic,
-                            lambda raw, t=topic: self.got[t].append(bytes(raw)),
-                            subscription_qos(infos, depth=1000), raw=True)
+            self.discover()
             self.executor.spin_once(timeout_sec=0.05)
+
+
+def newest_in_bag(bag):
+    """{topic: raw bytes of its newest message} in the bag's closed files, as they stand now
+    (metadata.yaml names only complete files: readable while it records)."""
+    if not (bag / 'metadata.yaml').exists():
+        return {}
+    newest = {}
+    with Reader(bag) as reader:
+        for connection, _, raw in reader.messages():
+            newest[connection.topic] = bytes(raw)
+    return newest
 
 
 def is_suffix(short, long):
@@ -74,12 +83,11 @@ def is_suffix(short, long):
 
 
 def test_bag_of_evolver_and_sim_equals_what_they_published(tmp_path):
-    context = rclpy.Context()
-    rclpy.init(context=context)
     bag = tmp_path / 'run'
     started = []
+    witness = None
     try:
-        witness = Witness(context)
+        witness = Witness()
         recorder = Proc([str(INSPECT), 'record', '-o', str(bag), '--all',
                          '--exclude', '^/(rosout|parameter_events)$'])
         started.append(recorder)
@@ -100,14 +108,19 @@ def test_bag_of_evolver_and_sim_equals_what_they_published(tmp_path):
         for proc in (evolver, sim):
             proc.popen.send_signal(signal.SIGINT)
             proc.finish(60)
-        witness.spin(1.5)  # what was in flight arrives at both
+        # what was in flight arrives at both: until the bag (as flushed) and this subscriber
+        # hold the same newest message on every topic
+        witness.spin_until(lambda: (lambda newest: all(
+            witness.got[t] and newest.get(t) == witness.got[t][-1] for t in EXPECTED))(
+            newest_in_bag(bag)), 60.0, "the bag and the subscriber to end on the publishers' "
+            'last message of every topic')
         recorder.popen.send_signal(signal.SIGINT)
         assert recorder.finish(120) == 0, recorder.err
-        witness.node.destroy_node()
     finally:
         for proc in started:
             proc.stop()
-        rclpy.try_shutdown(context=context)
+        if witness is not None:
+            witness.close()
 
     in_bag = {}
     with AnyReader([bag]) as reader:  # embedded definitions only

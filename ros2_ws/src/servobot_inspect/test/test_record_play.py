@@ -5,6 +5,7 @@ transient-local Team and a best-effort PoseStamped, logging each message it publ
 tests rebuild those messages (inspect_samples.make) and compare them with the bag, with what
 `play` delivers, and with what `echo` prints.
 """
+import collections
 import json
 import os
 import pathlib
@@ -25,11 +26,8 @@ from rosbags.rosbag2 import Reader
 import yaml
 
 from servobot_inspect.msgyaml import to_plain
-
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from inspect_samples import (  # noqa: E402
+from servobot_testing.inspect_samples import (
     BEST_EFFORT,
-    HERE,
     INSPECT,
     KINDS,
     LATCHED,
@@ -39,9 +37,12 @@ from inspect_samples import (  # noqa: E402
     same,
     workspace_free_env,
 )
+from servobot_testing.processes import helper_command, helper_env
+from servobot_testing.waiting import wait_until
 
 pytestmark = pytest.mark.slow
-PUBLISHER = [sys.executable, str(HERE / 'inspect_publisher.py')]
+HERE = pathlib.Path(__file__).resolve().parent
+PUBLISHER = helper_command('inspect_publisher')   # run with env=helper_env()
 EXACT = ('stats', 'arena', 'team')  # reliable topics: every message must arrive
 
 
@@ -50,6 +51,7 @@ def procs():
     started = []
 
     def start(cmd, **kwargs):
+        kwargs.setdefault('env', helper_env())   # the test publisher imports servobot_testing
         started.append(Proc(cmd, **kwargs))
         return started[-1]
 
@@ -66,6 +68,25 @@ def published(proc):
             _, kind, index, stamp = line.split()
             out.append((kind, int(index), float(stamp)))
     return out
+
+
+def bag_counts(bag):
+    """{topic: message count} as the bag's metadata.yaml has it now (closed files only)."""
+    try:
+        info = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    except FileNotFoundError:
+        return {}
+    return {t['topic_metadata']['name']: t['message_count']
+            for t in info['topics_with_message_count']}
+
+
+def bag_files(bag):
+    """The files the bag's metadata.yaml names now."""
+    try:
+        info = yaml.safe_load((bag / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    except FileNotFoundError:
+        return []
+    return [pathlib.Path(name).name for name in info['relative_file_paths']]
 
 
 def bag_messages(path):
@@ -106,10 +127,16 @@ def recorded(tmp_path_factory):
     try:
         recorder.wait_for(recorder.err, 'writing', 60)
         publisher = Proc(PUBLISHER + ['--ticks', '40', '--period', '0.05',
-                                      '--wait-subscribers', '--linger', '0'])
+                                      '--wait-subscribers', '--linger', '30'], env=helper_env())
         publisher.wait_for(publisher.out, 'DONE', 90)
-        time.sleep(2.0)  # the last messages cross DDS (a loaded host is slower) and are flushed
+        # the last messages cross DDS (a loaded host is slower) and are flushed: until the
+        # recorder's own count in the bag's metadata.yaml (rewritten at every flush) holds
+        # every reliable message the publisher logged
+        sent = collections.Counter(KINDS[k][0] for k, _, _ in published(publisher))
+        wait_until(lambda: all(bag_counts(bag).get(KINDS[k][0], 0) >= sent[KINDS[k][0]]
+                               for k in EXACT), 60.0, 'every reliable message in the bag')
         recorder.popen.send_signal(signal.SIGINT)
+        publisher.popen.send_signal(signal.SIGINT)
         assert recorder.finish(60) == 0, recorder.err
         publisher.finish(30)
         yield bag, published(publisher), recorder
@@ -314,11 +341,18 @@ def test_kill_9_keeps_every_message_older_than_one_second(procs, tmp_path):
                       '--exclude', '^/(rosout|parameter_events)$'])
     for kind in KINDS:
         recorder.wait_for(recorder.err, f'recording {KINDS[kind][0]} ', 60)
-    time.sleep(4.0)
+    # the kill lands while it records, after a merge of its 1 s segments has run and with
+    # enough on disk: the bag's metadata names a merged segment (<bag>_<k>.mcap) and more
+    # than 100 ArenaStates (2 s of them)
+    wait_until(lambda: any('-' not in name for name in bag_files(bag))
+               and bag_counts(bag).get('/arena_state', 0) > 100, 60.0,
+               'a merged segment and 2 s of messages in the bag')
     killed_at = time.monotonic()
     os.kill(recorder.popen.pid, signal.SIGKILL)
     recorder.finish(30)
-    time.sleep(0.5)
+    # the publisher's log up to the kill: until it logged a message published after it
+    wait_until(lambda: any(t > killed_at for _, _, t in published(publisher)), 30.0,
+               "the publisher's log past the kill")
     log = published(publisher)
     messages = bag_messages(bag)  # readable: metadata.yaml names only complete files
     losses = []

@@ -9,7 +9,6 @@ import math
 import os
 import pathlib
 import re
-import signal
 import struct
 import subprocess
 import sys
@@ -20,6 +19,8 @@ from mcap_ros2._dynamic import generate_dynamic
 import pytest
 from websockets.sync.client import connect
 import yaml
+
+from servobot_testing.processes import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 INSTALL = ROOT / 'ros2_ws' / 'install'
@@ -54,14 +55,7 @@ class Lines:
         raise AssertionError(f'{pattern!r} not seen: ' + '\n'.join(self.lines[-20:]))
 
     def stop(self):
-        if self.popen.poll() is None:
-            self.popen.send_signal(signal.SIGINT)
-            try:
-                self.popen.wait(timeout=60)
-            except subprocess.TimeoutExpired:
-                self.popen.kill()
-                self.popen.wait()
-        return self.popen.returncode
+        return stop_process(self.popen, 60.0)
 
 
 class Client:

@@ -43,20 +43,6 @@ def evaluator(config, table):
     return ev
 
 
-def chromosome(approach, push=()):
-    """A (2, 9, 2) chromosome from lists of (turn, repetitions); missing genes are (0, 0)."""
-    cycles = []
-    for cycle in (approach, push):
-        cycle = list(cycle) + [(0, 0)] * (genes.GENES_PER_CYCLE - len(cycle))
-        cycles.append(cycle)
-    return genes.genes_from_cycles(*cycles)
-
-
-@pytest.fixture
-def make_chromosome():
-    return chromosome
-
-
 @pytest.fixture
 def rng():
     return np.random.default_rng(20240611)

@@ -14,6 +14,7 @@ import pytest
 
 from servobot_sim import arena_config, batch, bench, gait_tables, genes, kernel_helpers, model
 from servobot_sim.batch import BatchEvaluator, reference_state
+from servobot_testing.genes import chromosome
 
 DATA = pathlib.Path(__file__).resolve().parent / 'data'
 CLASSIC = arena_config.ArenaConfig(**arena_config.preset_options('classic'))
@@ -203,12 +204,12 @@ def test_kernel_equals_reference_with_another_arena_and_table(rng):
     ('straight', (125.0, 116.0, math.pi / 2), (116.0, 125.0, 0.0)),
     ('joined', (125.0, 116.0, math.radians(110)), (96.0, 134.0, 0.0)),
 ])
-def test_kernel_equals_reference_where_pushers_meet(table, make_chromosome, case, start_a,
+def test_kernel_equals_reference_where_pushers_meet(table, case, start_a,
                                                     start_b):
     """Trials judged on the pushers' final places, not on their walked ends: joint pushes all
     the way to the corner, every joint push cancelled, a partner joining a lone pusher."""
     config = dataclasses.replace(CLASSIC, start_a=start_a, start_b=start_b)
-    straight = make_chromosome([(genes.TURN_STRAIGHT, 31)], [(genes.TURN_STRAIGHT, 31)])
+    straight = chromosome([(genes.TURN_STRAIGHT, 31)], [(genes.TURN_STRAIGHT, 31)])
     result = assert_equal_to_reference(BatchEvaluator(config, table), straight[np.newaxis],
                                        straight[np.newaxis], 2)
     joints, pushes = result.field('joint_pushes')[0], result.field('a_pushes')[0]
@@ -284,18 +285,18 @@ def test_expanded_cycles_follow_the_cycle_controller(rng):
             assert controller.next_gait() == expected
 
 
-def test_kernel_pins_the_papers_facts(evaluator, make_chromosome):
+def test_kernel_pins_the_papers_facts(evaluator):
     zero = np.zeros(genes.GENOME_SHAPE, np.uint8)
     result = evaluator.run(zero, zero)
     assert result.steps[0] == 200 and result.fitness[0] == 0.0
-    straight = make_chromosome([(genes.TURN_STRAIGHT, 10)])
+    straight = chromosome([(genes.TURN_STRAIGHT, 10)])
     result = evaluator.run(straight, None, stage=1)
     # A walks straight along y = 5 from x = 10 and leaves the arena at x > 250: step 49
     assert result.steps[0] == 49
     assert result.field('a_x')[0] == 10.0 + 49 * 5.0 and result.field('a_y')[0] == 5.0
 
 
-def test_bad_input_is_refused_naming_the_field(evaluator, make_chromosome):
+def test_bad_input_is_refused_naming_the_field(evaluator):
     pop = np.zeros((6,) + genes.GENOME_SHAPE, np.uint8)
     bad = pop.copy()
     bad[4, genes.APPROACH, 0, genes.TURN] = 40

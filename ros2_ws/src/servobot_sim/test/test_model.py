@@ -9,6 +9,7 @@ from servobot_sim import arena_config, gait_tables, genes
 from servobot_sim.arena_config import ArenaConfig
 from servobot_sim.kernel_helpers import trial_fitness
 from servobot_sim.model import ArenaModel, run_trial
+from servobot_testing.genes import chromosome
 
 STRAIGHT = genes.TURN_STRAIGHT
 UP, RIGHT, LEFT = math.pi / 2, 0.0, math.pi
@@ -44,9 +45,9 @@ def test_start_poses_are_the_papers(config, table):
 
 
 @pytest.mark.parametrize('n', [1, 7, 20])
-def test_walking_straight_ends_where_the_table_says(table, make_chromosome, n):
+def test_walking_straight_ends_where_the_table_says(table, n):
     d = table.distance[STRAIGHT]
-    straight = make_chromosome([(STRAIGHT, 10)])
+    straight = chromosome([(STRAIGHT, 10)])
     m = ArenaModel(classic(), table, straight, straight)
     for _ in range(n):
         m.step()
@@ -193,9 +194,9 @@ def test_a_robot_the_box_is_pushed_onto_goes_to_the_nearest_face():
 
 # ---------------------------------------------------------------- controller
 
-def test_cycle_switches_to_push_at_the_next_gait_cycle_after_contact(table, make_chromosome):
+def test_cycle_switches_to_push_at_the_next_gait_cycle_after_contact(table):
     config = classic(start_a=(125.0, 100.0, UP))
-    a = make_chromosome([(STRAIGHT, 31)], [(1, 31)])
+    a = chromosome([(STRAIGHT, 31)], [(1, 31)])
     result = run_trial(a, None, stage=1, config=config, table=table, record=True)
     path = result.trajectory.robots['a']
     # y = 100, 105, 110, 115, 120: the 4th gait cycle crosses the face at y = 116
@@ -215,16 +216,16 @@ def test_all_zero_repetitions_stand_still_and_never_hang(table):
     assert set(result.trajectory.robots['b'].gait.tolist()) == {0}
 
 
-def test_zero_repetition_genes_are_skipped(table, make_chromosome):
-    a = make_chromosome([(5, 0), (STRAIGHT, 2), (9, 0), (20, 1)])
+def test_zero_repetition_genes_are_skipped(table):
+    a = chromosome([(5, 0), (STRAIGHT, 2), (9, 0), (20, 1)])
     result = run_trial(a, None, stage=1, config=classic(), table=table, record=True)
     assert result.trajectory.robots['a'].gait[1:9].tolist() == [16, 16, 20] * 2 + [16, 16]
 
 
 # ---------------------------------------------------------------- trial end
 
-def test_trial_ends_at_max_steps(table, make_chromosome):
-    circle = make_chromosome([(1, 1)])   # tight circles: never leaves the arena
+def test_trial_ends_at_max_steps(table):
+    circle = chromosome([(1, 1)])   # tight circles: never leaves the arena
     config = classic(start_b=(100.0, 100.0, 0.0))
     result = run_trial(circle, circle, config=config, table=table)
     assert result.steps == 200 and result.final.finished
@@ -233,8 +234,8 @@ def test_trial_ends_at_max_steps(table, make_chromosome):
     assert short.steps == 17
 
 
-def test_trial_ends_when_a_robot_leaves_the_arena(table, make_chromosome):
-    straight = make_chromosome([(STRAIGHT, 31)])
+def test_trial_ends_when_a_robot_leaves_the_arena(table):
+    straight = chromosome([(STRAIGHT, 31)])
     config = classic(start_a=(10.0, 5.0, -UP))
     result = run_trial(straight, straight, config=config, table=table, record=True)
     # y = 5 -> 0 (still inside: the arena is closed) -> -5, out: the trial ends after step 2
@@ -319,8 +320,8 @@ def test_robots_walking_into_each_other_both_stay_but_still_turn(table):
     assert m.b.heading == pytest.approx(math.pi + math.radians(table.turn[17]), abs=1e-12)
 
 
-def test_walking_into_a_standing_robot_is_blocked_but_an_absent_one_is_not(make_chromosome):
-    straight = make_chromosome([(STRAIGHT, 31)])
+def test_walking_into_a_standing_robot_is_blocked_but_an_absent_one_is_not():
+    straight = chromosome([(STRAIGHT, 31)])
     config = classic(start_b=(20.0, 5.0, 0.0))
     zero = np.zeros(genes.GENOME_SHAPE, np.uint8)
     team = ArenaModel(config, IDEAL, straight, zero)
@@ -421,8 +422,8 @@ def test_a_step_whose_final_places_would_overlap_is_cancelled():
 
 # ---------------------------------------------------------------- API and bad input
 
-def test_gait_commands_only_for_robots_without_genes(make_chromosome):
-    m = ArenaModel(classic(), IDEAL, make_chromosome([(STRAIGHT, 1)]), None, stage=2)
+def test_gait_commands_only_for_robots_without_genes():
+    m = ArenaModel(classic(), IDEAL, chromosome([(STRAIGHT, 1)]), None, stage=2)
     with pytest.raises(ValueError, match=r'gaits\[a\]'):
         m.step({'a': STRAIGHT})
     with pytest.raises(ValueError, match=r'gaits\[b\].*0\.\.31'):
@@ -431,8 +432,8 @@ def test_gait_commands_only_for_robots_without_genes(make_chromosome):
     assert m.b.y == 15.0 and m.a.x == 15.0
 
 
-def test_step_after_the_end_is_refused(make_chromosome):
-    m = ArenaModel(ArenaConfig(max_steps=1), None, make_chromosome([]), make_chromosome([]))
+def test_step_after_the_end_is_refused():
+    m = ArenaModel(ArenaConfig(max_steps=1), None, chromosome([]), chromosome([]))
     m.step()
     with pytest.raises(RuntimeError):
         m.step()
@@ -440,11 +441,11 @@ def test_step_after_the_end_is_refused(make_chromosome):
     assert m.steps == 0 and not m.finished
 
 
-def test_a_gene_turn_of_40_is_refused_naming_the_field(make_chromosome):
-    bad = make_chromosome([(STRAIGHT, 3)])
+def test_a_gene_turn_of_40_is_refused_naming_the_field():
+    bad = chromosome([(STRAIGHT, 3)])
     bad[genes.PUSH, 2, genes.TURN] = 40
     with pytest.raises(ValueError, match=r'genes_b\[push\]\[2\]\.turn = 40 is out of range'):
-        run_trial(make_chromosome([]), bad)
+        run_trial(chromosome([]), bad)
 
 
 def test_nan_start_pose_is_refused_naming_the_field():
@@ -475,8 +476,8 @@ def test_arena_config_from_dict_refuses_unknown_keys():
         ArenaConfig.from_dict({'box_colour': 'brown'})
 
 
-def test_stage_rules_are_enforced(make_chromosome):
-    c = make_chromosome([])
+def test_stage_rules_are_enforced():
+    c = chromosome([])
     with pytest.raises(ValueError, match='stage 1 runs exactly one robot'):
         ArenaModel(None, None, c, c, stage=1)
     with pytest.raises(ValueError, match='stage 2 needs both'):
@@ -485,8 +486,8 @@ def test_stage_rules_are_enforced(make_chromosome):
         ArenaModel(None, None, c, c, stage=3)
 
 
-def test_record_gives_the_per_step_trajectory(make_chromosome):
-    a = make_chromosome([(STRAIGHT, 3), (1, 2)])
+def test_record_gives_the_per_step_trajectory():
+    a = chromosome([(STRAIGHT, 3), (1, 2)])
     result = run_trial(a, a, record=True)
     tr = result.trajectory
     assert tr.steps == result.steps > 2

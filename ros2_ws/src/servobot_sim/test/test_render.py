@@ -13,6 +13,8 @@ import pytest
 from servobot_msgs.msg import Gene
 from servobot_sim import arena_config, gait_tables, model, render, team_io
 from servobot_sim.genes import GENOME_SHAPE
+from servobot_testing.cli import assert_one_line_error
+from servobot_testing.genes import chromosome
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 RENDER = ROOT / 'ros2_ws' / 'install' / 'servobot_sim' / 'lib' / 'servobot_sim' / 'render'
@@ -22,11 +24,6 @@ def render_command(*args):
     if RENDER.exists():
         return [str(RENDER), *args]
     return [sys.executable, '-m', 'servobot_sim.render', *args]
-
-
-def chromosome(approach, push):
-    pad = [(0, 0)] * 9
-    return np.array([(list(approach) + pad)[:9], (list(push) + pad)[:9]], dtype=np.uint8)
 
 
 # Robot A walks under the box, turns left and pushes its lower face up; robot B mirrors it on
@@ -256,10 +253,7 @@ def test_cli_bad_input_is_one_line_and_exit_2(tmp_path, content, args, word):
     args = [str(table) if a == 'TABLE30' else a for a in args]
     proc = subprocess.run(render_command(str(team), '--png', str(tmp_path / 'o.png'), *args),
                           capture_output=True, text=True, timeout=300, cwd=tmp_path)
-    assert proc.returncode == 2, proc.stdout + proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and word in lines[0], proc.stderr
-    assert 'Traceback' not in proc.stderr
+    assert_one_line_error(proc, word)
 
 
 def test_cli_help():

@@ -9,23 +9,10 @@ import pytest
 from servobot_sim import arena_config, genes, model, sim_live, team_io
 from servobot_sim.sim_clock import CYCLE_SECONDS, MAX_STEPS_PER_TICK
 from servobot_sim.sim_settings import DEFAULTS, build_settings
+from servobot_testing.fake_log import FakeLog
 
 STRAIGHT = genes.TURN_STRAIGHT
 STAND = genes.TURN_STAND_STILL
-
-
-class Log:
-    def __init__(self):
-        self.lines = []
-
-    def info(self, text):
-        self.lines.append(('info', text))
-
-    def warning(self, text):
-        self.lines.append(('warning', text))
-
-    def count(self, words):
-        return sum(words in text for _, text in self.lines)
 
 
 class Live:
@@ -34,7 +21,7 @@ class Live:
     def __init__(self, settings, team=None):
         self.settings = settings
         self.t = 1000.0
-        self.log = Log()
+        self.log = FakeLog()
         self.states, self.scenes = [], []
         self.arena = sim_live.LiveArena(self.log, self.states.append, self.scenes.append,
                                         lambda: self.t)

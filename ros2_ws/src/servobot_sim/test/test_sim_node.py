@@ -6,7 +6,6 @@ import functools
 import math
 import os
 import pathlib
-import signal
 import subprocess
 import sys
 import tempfile
@@ -17,7 +16,6 @@ import numpy as np
 import pytest
 from rcl_interfaces.srv import SetParameters, SetParametersAtomically
 import rclpy
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
@@ -29,7 +27,11 @@ from servobot_msgs.srv import RunTrial
 from servobot_sim import arena_config, gait_tables, model, sim_clock, sim_node, team_io
 from servobot_sim import genes as genes_mod
 from servobot_sim.resources import config_file
+from servobot_sim.sim_clock import CYCLE_SECONDS
 from servobot_sim.sim_settings import DEFAULTS, build_settings
+from servobot_testing.cli import assert_one_line_error
+from servobot_testing.graph import TestGraph
+from servobot_testing.processes import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 SIM = ROOT / 'ros2_ws' / 'install' / 'servobot_sim' / 'lib' / 'servobot_sim' / 'sim'
@@ -84,15 +86,11 @@ def good_teams(count, seed, stage=arena_config.STAGE_TEAM, robot='a'):
     raise AssertionError(f'no {count} teams that move the box in 10 short runs')
 
 
-class Peer:
+class Peer(TestGraph):
     """The test's side: a node on its own context that talks to the sim process."""
 
     def __init__(self, namespace=''):
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node('sim_test_peer', namespace=namespace, context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
+        super().__init__('sim_test_peer', namespace=namespace)
         self.states = []
         self.last = {}
         node = self.node
@@ -117,24 +115,9 @@ class Peer:
         self.states.append(msg)
         self.last['arena_state'] = msg
 
-    def spin_until(self, predicate, timeout=DEADLINE, what='condition'):
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if predicate():
-                return
-            self.executor.spin_once(timeout_sec=0.05)
-        assert predicate(), f'timed out after {timeout} s waiting for {what}'
-
-    def spin_for(self, seconds):
-        end = time.monotonic() + seconds
-        while time.monotonic() < end:
-            self.executor.spin_once(timeout_sec=0.02)
-
-    def call(self, client, request, timeout=DEADLINE):
+    def call(self, client, request, timeout=DEADLINE, what=None):
         self.spin_until(client.service_is_ready, STARTUP, f'service {client.srv_name}')
-        future = client.call_async(request)
-        self.spin_until(future.done, timeout, f'response of {client.srv_name}')
-        return future.result()
+        return super().call(client, request, timeout, what)
 
     def trigger(self, client):
         return self.call(client, Trigger.Request())
@@ -162,18 +145,13 @@ class Peer:
         for _ in range(5):
             self.states.clear()
             assert self.trigger(self.clear_team).success
-            deadline = time.monotonic() + DEADLINE / 5
-            while time.monotonic() < deadline and not (self.states and
-                                                       self.states[-1].step == 0):
-                self.executor.spin_once(timeout_sec=0.05)
-            if self.states and self.states[-1].step == 0:
+            try:
+                self.spin_until(lambda: self.states and self.states[-1].step == 0,
+                                DEADLINE / 5, 'the reset state')
                 return
+            except AssertionError:
+                continue
         raise AssertionError('no reset state on arena_state after 5 clear_team calls')
-
-    def close(self):
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.try_shutdown(context=self.context)
 
 
 @contextlib.contextmanager
@@ -195,14 +173,7 @@ def start_sim(log, *args):
 
 
 def stop(proc):
-    if proc.poll() is None:
-        proc.send_signal(signal.SIGINT)
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
-    return proc.returncode
+    return stop_process(proc, 15.0)
 
 
 @pytest.fixture(scope='module')
@@ -317,10 +288,7 @@ def test_bad_startup_parameters_exit_2_naming_the_parameter(args, word, table_30
     args = [a.replace('TABLE30', str(table_30_rows)) for a in args]
     proc = subprocess.run(sim_command('--ros-args', *args), capture_output=True, text=True,
                           timeout=STARTUP)
-    assert proc.returncode == 2, proc.stdout + proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1 and word in lines[0], proc.stderr
-    assert 'Traceback' not in proc.stderr
+    assert_one_line_error(proc, word)
 
 
 def test_a_node_that_fails_in_its_constructor_is_destroyed():
@@ -346,8 +314,7 @@ def test_bad_team_file_exits_2(tmp_path):
     path.write_text('stage: 2\nrobot_a: {approach_cycle: [[40, 1]]}\n')
     proc = subprocess.run(sim_command('--team', str(path)), capture_output=True, text=True,
                           timeout=STARTUP)
-    assert proc.returncode == 2
-    assert len(proc.stderr.strip().splitlines()) == 1 and 'robot_a' in proc.stderr
+    assert_one_line_error(proc, 'robot_a')
 
 
 # ------------------------------------------------------------------------------------------
@@ -356,7 +323,8 @@ def test_bad_team_file_exits_2(tmp_path):
 def test_publishes_poses_state_and_markers_at_the_start(sim):
     sim.restart()
     sim.spin_until(lambda: all(t in sim.last for t in (
-        'robot_a/pose', 'robot_b/pose', 'box/pose', 'arena_markers')), what='poses and markers')
+        'robot_a/pose', 'robot_b/pose', 'box/pose', 'arena_markers')), DEADLINE,
+        'poses and markers')
     config = arena_config.ArenaConfig()
     for topic, (x, y, heading) in (('robot_a/pose', config.start_a),
                                    ('robot_b/pose', config.start_b)):
@@ -412,8 +380,10 @@ def test_gait_command_runs_exactly_its_repetitions(sim):
         try:
             sim.command('a', genes_mod.TURN_STRAIGHT, 3)
             sim.command('b', 1, 2)   # sharpest left, twice
-            sim.spin_until(lambda: sim.states[-1].step >= 3, what='three steps')
-            sim.spin_for(0.6)        # 4 more gait cycles' time: nothing more may happen
+            sim.spin_until(lambda: sim.states[-1].step >= 3, DEADLINE, 'three steps')
+            # nothing more may happen: the sim steps every CYCLE_SECONDS / rate while it has a
+            # command and publishes no state while idle, so 4 more of its cycles' time
+            sim.spin_for(4 * CYCLE_SECONDS / 5.0)
         finally:
             assert all(r.successful for r in sim.set(rate=200.0))
     state = sim.states[-1]
@@ -435,30 +405,37 @@ def test_gait_command_runs_exactly_its_repetitions(sim):
 
 
 def test_robot_stands_after_the_command_timeout(sim):
-    sim.restart()
-    assert all(r.successful for r in sim.set(command_timeout=0.3, rate=20.0))
-    try:
-        sim.command('a', genes_mod.TURN_STRAIGHT, 31)   # 31 cycles = 1.1 s at rate 20
-        sim.spin_until(lambda: sim.states[-1].step >= 1, what='the first step')
-        sim.spin_for(1.8)
-        steps = sim.states[-1].step
-        x = sim.states[-1].robot_a.x
-        assert 1 <= steps < 31, f'{steps} steps: the 0.3 s timeout did not stop the command'
-        sim.spin_for(0.5)
-        assert sim.states[-1].step == steps and sim.states[-1].robot_a.x == x
-    finally:
-        assert all(r.successful for r in sim.set(command_timeout=25.0, rate=200.0))
+    # on the ideal table, whose straight gait keeps robot A in the arena for 48 gait cycles: on
+    # the node's own it leaves the arena in a few, and that trial's end is no timeout
+    with on_table(sim, 'ideal'):
+        assert all(r.successful for r in sim.set(command_timeout=0.3, rate=20.0))
+        try:
+            sim.command('a', genes_mod.TURN_STRAIGHT, 31)   # 31 cycles = 1.1 s at rate 20
+            sim.spin_until(lambda: sim.states[-1].step >= 1, DEADLINE, 'the first step')
+            sim.spin_until(lambda: 'robot_a: gait command timed out after 0.3 s; standing'
+                           in _tail(sim.log, 100000), DEADLINE, "the sim's report of the timeout")
+            steps = sim.states[-1].step
+            x = sim.states[-1].robot_a.x
+            assert not sim.states[-1].finished
+            assert 1 <= steps < 31, f'{steps} steps: the 0.3 s timeout did not stop the command'
+            sim.spin_for(14 * CYCLE_SECONDS / 20.0)   # 14 of its cycles at rate 20: no step
+            assert sim.states[-1].step == steps and sim.states[-1].robot_a.x == x
+        finally:
+            assert all(r.successful for r in sim.set(command_timeout=25.0, rate=200.0))
 
 
 def test_zero_repetitions_cancel_and_bad_commands_are_ignored(sim):
     sim.restart()
     sim.command('a', 40, 3)           # turn out of range: ignored, logged
     sim.command('b', 16, 0)           # nothing to cancel: stands
-    sim.spin_for(0.3)
+    sim.spin_until(lambda: 'robot_a/gait_command turn = 40 is out of range 0..31'
+                   in _tail(sim.log, 100000), DEADLINE, "the sim's report of the bad command")
     assert sim.states[-1].step == 0
     sim.command('a', 16, 2)
-    sim.spin_until(lambda: sim.states[-1].step == 2, what='two steps')
-    assert 'robot_a/gait_command turn = 40 is out of range 0..31' in _tail(sim.log, 100000)
+    sim.spin_until(lambda: sim.states[-1].step == 2, DEADLINE, 'two steps')
+    # b's (16, 0) cancelled nothing and started nothing: it stood through a's two steps
+    assert all(s.robot_b.turn == 0 for s in sim.states if s.step > 0)
+    assert (sim.states[-1].robot_b.x, sim.states[-1].robot_b.y) == (5.0, 10.0)
 
 
 def test_resent_gait_commands_keep_walking_and_their_log_lines_are_throttled(sim):
@@ -474,7 +451,8 @@ def test_resent_gait_commands_keep_walking_and_their_log_lines_are_throttled(sim
                 sim.command('b', 41, 1)
                 sim.spin_for(0.05)
             walked = sim.states[-1].step
-            sim.spin_for(1.0)                  # 7 gait cycles' time after the last resend
+            # the last command ends within 2 of its cycles: 7 cycles' time after the last resend
+            sim.spin_for(7 * CYCLE_SECONDS / 5.0)
         finally:
             assert all(r.successful for r in sim.set(rate=200.0))
     # resent every 50 ms, a cycle that restarted would never end: any steps at all show the
@@ -489,17 +467,17 @@ def test_reset_returns_to_the_start_poses(sim):
     sim.restart()
     sim.command('a', 12, 5)   # gentle left and right: both stay in the arena
     sim.command('b', 20, 5)
-    sim.spin_until(lambda: sim.states[-1].step >= 5, what='five steps')
+    sim.spin_until(lambda: sim.states[-1].step >= 5, DEADLINE, 'five steps')
     assert sim.states[-1].robot_a.x != 10.0
     response = sim.trigger(sim.reset)
     assert response.success
-    sim.spin_until(lambda: sim.states[-1].step == 0, what='the reset state')
+    sim.spin_until(lambda: sim.states[-1].step == 0, DEADLINE, 'the reset state')
     state = sim.states[-1]
     assert (state.robot_a.x, state.robot_a.y, state.robot_a.heading) == (10.0, 5.0, 0.0)
     assert (state.robot_b.x, state.robot_b.y) == (5.0, 10.0)
     assert (state.box_x, state.box_y) == (125.0, 125.0)
     sim.spin_until(lambda: sim.last['robot_a/pose'].pose.position.x == 10.0 * M,
-                   what='start pose')
+                   DEADLINE, 'start pose')
 
 
 def test_team_from_the_topic_runs_like_the_evaluator(sim):
@@ -539,11 +517,11 @@ def test_invalid_team_on_the_topic_is_refused_and_the_node_lives(sim):
     bad = team_msg(*good_teams(1, seed=2)[0])
     bad.robot_a.push_cycle[4] = Gene(turn=40, repetitions=1)
     sim.team_pub.publish(bad)
-    sim.spin_for(0.5)
-    assert 'team rejected: team.robot_a.push_cycle[4].turn = 40' in _tail(sim.log, 100000)
+    sim.spin_until(lambda: 'team rejected: team.robot_a.push_cycle[4].turn = 40'
+                   in _tail(sim.log, 100000), DEADLINE, "the sim's report of the bad team")
     assert sim.states[-1].step == 0       # nothing runs: gait-command mode stays
     sim.command('a', 16, 1)
-    sim.spin_until(lambda: sim.states[-1].step == 1, what='a step after the bad team')
+    sim.spin_until(lambda: sim.states[-1].step == 1, DEADLINE, 'a step after the bad team')
 
 
 def test_gait_commands_wait_for_clear_team(sim):
@@ -553,13 +531,14 @@ def test_gait_commands_wait_for_clear_team(sim):
     sim.team_pub.publish(team_msg(genes[0], genes[1]))
     finished_run(sim)
     sim.command('a', 16, 3)
-    sim.spin_for(0.3)
+    sim.spin_until(lambda: 'robot_a/gait_command ignored: a team is running' in
+                   _tail(sim.log, 100000), DEADLINE, "the sim's report of the ignored command")
     assert sim.states[-1].finished      # ignored while a team is loaded
     response = sim.trigger(sim.clear_team)
     assert response.success and 'gait-command' in response.message
     sim.command('a', 16, 3)
     sim.spin_until(lambda: sim.states[-1].step == 3 and not sim.states[-1].finished,
-                   what='commands after clear_team')
+                   DEADLINE, 'commands after clear_team')
 
 
 def test_rate_change_at_runtime_takes_effect_at_once(sim):
@@ -567,6 +546,7 @@ def test_rate_change_at_runtime_takes_effect_at_once(sim):
         assert all(r.successful for r in sim.set(rate=0.05))   # one gait cycle per 14.5 s
         try:
             sim.command('a', 16, 5)
+            # its first step is due CYCLE_SECONDS / 0.05 = 14.5 s after the command: not in 1 s
             sim.spin_for(1.0)
             assert sim.states[-1].step == 0
             assert all(r.successful for r in sim.set(rate=1000.0))
@@ -690,7 +670,7 @@ def test_team_file_at_start_in_a_namespace_and_clean_sigint(tmp_path):
         try:
             peer = Peer(namespace='/second')
             _wait_first_state(peer, proc, log)
-            peer.spin_for(0.5)
+            peer.spin_for(0.5)   # its first step is due 36 s after the start: not in 0.5 s
             assert all(s.step == 0 for s in peer.states)
             assert peer.set(rate=1000.0)[0].successful
             state = finished_run(peer)

@@ -7,13 +7,10 @@ import pathlib
 import subprocess
 import sys
 import tempfile
-import time
 
 from action_msgs.msg import GoalStatus
 import pytest
-import rclpy
 from rclpy.action import ActionClient
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import QoSProfile
 from std_srvs.srv import Trigger
 
@@ -21,6 +18,8 @@ from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import Chromosome, Gene
 from servobot_msgs.srv import RunTrial
 from servobot_sim import team_io
+from servobot_testing.graph import TestGraph
+from servobot_testing.processes import stop_process
 
 pytestmark = pytest.mark.slow   # a process and DDS discovery
 
@@ -31,54 +30,32 @@ STARTUP = 60.0
 DEADLINE = 60.0
 
 
-class Client:
+class Client(TestGraph):
     def __init__(self):
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node('run_team_test', context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
+        super().__init__('run_team_test')
         self.action = ActionClient(self.node, RunTeam, 'sim/run_team',
                                    feedback_sub_qos_profile=QoSProfile(depth=1000))
         self.run_trial = self.node.create_client(RunTrial, 'run_trial')
         self.clear_team = self.node.create_client(Trigger, 'clear_team')
 
-    def spin_until(self, predicate, timeout=DEADLINE):
-        end = time.monotonic() + timeout
-        while time.monotonic() < end and not predicate():
-            self.executor.spin_once(timeout_sec=0.02)
-        assert predicate(), f'timed out after {timeout} s'
-
-    def spin_for(self, seconds):
-        end = time.monotonic() + seconds
-        while time.monotonic() < end:
-            self.executor.spin_once(timeout_sec=0.02)
-
     def send(self, goal, feedback=None):
-        self.spin_until(self.action.server_is_ready, STARTUP)
+        self.spin_until(self.action.server_is_ready, STARTUP, 'the sim/run_team server')
         future = self.action.send_goal_async(
             goal, feedback_callback=None if feedback is None else
             (lambda msg: feedback.append(msg.feedback)))
-        self.spin_until(future.done)
+        self.spin_until(future.done, DEADLINE, 'the goal response')
         handle = future.result()
         assert handle.accepted   # refusals come as results with a reason
         return handle
 
     def result(self, handle, timeout=DEADLINE):
         future = handle.get_result_async()
-        self.spin_until(future.done, timeout)
+        self.spin_until(future.done, timeout, 'the result')
         return future.result().status, future.result().result
 
     def call(self, client, request):
-        self.spin_until(client.service_is_ready, STARTUP)
-        future = client.call_async(request)
-        self.spin_until(future.done)
-        return future.result()
-
-    def close(self):
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.try_shutdown(context=self.context)
+        self.spin_until(client.service_is_ready, STARTUP, f'service {client.srv_name}')
+        return super().call(client, request, DEADLINE)
 
 
 @pytest.fixture(scope='module')
@@ -92,12 +69,7 @@ def sim():
         yield client
     finally:
         client.close()
-        proc.send_signal(2)
-        try:
-            proc.wait(15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+        stop_process(proc, 15.0)
         log.seek(0)
         text = log.read()
         log.close()
@@ -133,7 +105,7 @@ def test_a_trial_equals_run_trial_with_one_feedback_per_gait_cycle(sim):
 
 def test_the_robots_action_name_is_left_to_the_robots(sim):
     # `run_team` is deploy's (two ServoBots): a simulation answering it would pass for robots
-    sim.spin_until(sim.action.server_is_ready, STARTUP)
+    sim.spin_until(sim.action.server_is_ready, STARTUP, 'the sim/run_team server')
     names = dict(sim.node.get_service_names_and_types())
     assert '/sim/run_team/_action/send_goal' in names
     assert '/run_team/_action/send_goal' not in names
@@ -164,12 +136,12 @@ def test_one_trial_at_a_time_and_cancel_between_gait_cycles(sim):
         chromosome.approach_cycle = [Gene(turn=0, repetitions=1)] * 9
     feedback = []
     first = sim.send(standing, feedback)
-    sim.spin_until(lambda: feedback, 20.0)
+    sim.spin_until(lambda: feedback, 20.0, 'feedback of the first trial')
     status, result = sim.result(sim.send(goal()))
     assert status == GoalStatus.STATUS_ABORTED and result.end_reason == 'rejected'
     assert 'a run_team trial is running' in result.message
     cancel = first.cancel_goal_async()
-    sim.spin_until(cancel.done)
+    sim.spin_until(cancel.done, DEADLINE, 'the cancel response')
     status, result = sim.result(first)
     assert status == GoalStatus.STATUS_CANCELED and result.end_reason == 'cancelled'
     assert 0 < result.steps < 100000 and len(result.box_path) == result.steps + 1

@@ -10,20 +10,14 @@ import pytest
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import Chromosome, Gene, Team
 from servobot_sim import arena_config, genes, model, poses, team_io, team_trial
+from servobot_testing.genes import WALK, chromosome_msg, team_msg
 
 
-def chromosome(robot, approach, push=()):
-    pad = [Gene(turn=0, repetitions=0)] * 9
-    msg = Chromosome(robot=robot, fitness=math.nan)
-    msg.approach_cycle = ([Gene(turn=t, repetitions=r) for t, r in approach] + pad)[:9]
-    msg.push_cycle = ([Gene(turn=t, repetitions=r) for t, r in push] + pad)[:9]
-    return msg
-
-
-def goal(a=((16, 31),), b=((16, 31),), robot_a=Chromosome.ROBOT_A, robot_b=Chromosome.ROBOT_B,
+def goal(a=WALK, b=WALK, robot_a=Chromosome.ROBOT_A, robot_b=Chromosome.ROBOT_B,
          max_steps=0, stage=Team.STAGE_TEAM):
-    team = Team(robot_a=chromosome(robot_a, a, [(16, 31)]),
-                robot_b=chromosome(robot_b, b, [(16, 31)]), stage=stage, fitness=math.nan)
+    """A RunTeam goal from the start poses: both walk straight, and push straight."""
+    team = team_msg(chromosome_msg(a, WALK, robot=robot_a),
+                    chromosome_msg(b, WALK, robot=robot_b), stage=stage)
     return RunTeam.Goal(team=team, max_steps=max_steps, from_start_poses=True)
 
 

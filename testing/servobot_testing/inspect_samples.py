@@ -1,7 +1,10 @@
-"""Deterministic test messages: message i of each kind is a pure function of i.
+"""Deterministic test messages for servobot_inspect's tests: message i of each kind is a pure
+function of i.
 
-The test publisher process publishes them and logs what it published; the tests rebuild the
-same messages from the logged indices and compare them with what a bag or a subscriber holds.
+The test publisher process (inspect_publisher) publishes them and logs what it published; the
+tests rebuild the same messages from the logged indices and compare them with what a bag or a
+subscriber holds. Also: the inspect executable's path, a child process whose output lines are
+collected (Proc), and an environment without the workspace.
 """
 import math
 import os
@@ -15,8 +18,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from servobot_msgs.msg import ArenaState, Chromosome, Gene, GenerationStats, RobotState, Team
 
-HERE = pathlib.Path(__file__).resolve().parent
-ROOT = HERE.parents[3]  # the checkout (this is ros2_ws/src/servobot_inspect/test)
+ROOT = pathlib.Path(__file__).resolve().parents[2]  # the checkout (testing/servobot_testing)
 INSTALL = ROOT / 'ros2_ws' / 'install'
 INSPECT = INSTALL / 'servobot_inspect' / 'lib' / 'servobot_inspect' / 'inspect'
 
@@ -177,13 +179,18 @@ class Proc:
             lines.append(line.rstrip('\n'))
 
     def wait_for(self, lines, text, timeout):
+        """Until one of `lines` (self.out or self.err) holds `text`; fails once the process
+        has exited without printing it (all its output read) or at the deadline."""
+        def seen():
+            return any(text in line for line in list(lines))
         deadline = time.monotonic() + timeout
         while time.monotonic() < deadline:
-            if any(text in line for line in list(lines)):
+            if seen():
                 return
             if self.popen.poll() is not None:
-                time.sleep(0.2)
-                if any(text in line for line in list(lines)):
+                for thread in self._threads:   # its last lines: read to the end of its pipes
+                    thread.join(5)
+                if seen():
                     return
                 break
             time.sleep(0.05)

@@ -1,4 +1,5 @@
-"""The far side of the interface round trip: run as its own OS process by test_interfaces.py.
+"""The far side of the interface round trip: run as its own OS process by tests/test_interfaces.py
+(python -m servobot_testing.interface_peer SECONDS, with processes.helper_env()).
 
 Subscribes to one topic per servobot_msgs message type and serves RunTrial; compares what
 arrives, field by field, with the values both sides derive from the same seed. Prints one line
@@ -7,9 +8,10 @@ per type and exits 0 once every type matched, 1 on a mismatch, 3 on timeout.
 import sys
 import time
 
-from interface_values import SERVED, differences, fill, message_classes
 import rclpy
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+
+from servobot_testing.interface_values import SERVED, differences, fill, message_classes
 
 SEED = 7
 QOS = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,

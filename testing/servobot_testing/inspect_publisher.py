@@ -1,21 +1,20 @@
 """Test publisher process: publishes inspect_samples' messages and logs each one on stdout.
 
-    python inspect_publisher.py [--ticks N] [--period S] [--wait-subscribers] [--kinds a,b]
+    python -m servobot_testing.inspect_publisher [--ticks N] [--period S] [--wait-subscribers]
+        [--kinds a,b] [--linger S]       (with processes.helper_env(): testing/ on PYTHONPATH)
 
 Each publication prints `PUB <kind> <index> <CLOCK_MONOTONIC seconds>` after publish()
-returned; `READY` once the publishers exist (and, with --wait-subscribers, are matched).
+returned; `READY` once the publishers exist (and, with --wait-subscribers, are matched);
+`DONE` after the last tick.
 """
 import argparse
-import pathlib
-import sys
 import time
 
 import rclpy
 from rclpy.executors import ExternalShutdownException
 from rclpy.node import Node
 
-sys.path.insert(0, str(pathlib.Path(__file__).resolve().parent))
-from inspect_samples import KINDS, make  # noqa: E402
+from servobot_testing.inspect_samples import KINDS, make
 
 
 def main():
