@@ -56,8 +56,9 @@ import time
 import tty
 
 from . import protocol
-from .frames import bits_of
+from .frames import bits_of, load_gait_table
 from .link import set_realtime
+from .servo_config import ServoConfig, load_servo_config
 
 DTR_PULSE = 0.020        # s DTR stays raised at an open on Linux (pyserial issue #729)
 LOW_LATENCY = 0.001      # s: an FTDI adapter in low-latency mode
@@ -100,13 +101,11 @@ class StampEmulator:
         self.link = os.path.abspath(link) if link else None
         self.baud = protocol.check_baud(baud)
         if stand_still is None:
-            from .frames import load_gait_table
             stand_still = load_gait_table().stand_still
         self.stand_still = stand_still
         self.listen = listen_ms / 1000
         self.lost_limit = lost_limit
         if servo_config is None:
-            from .servo_config import ServoConfig
             servo_config = ServoConfig()
         self.servo_config = servo_config
         if not 0.0 <= instruction_s <= 0.01:
@@ -725,7 +724,6 @@ def main(argv=None):
                              'range 0..255')
         servo = None
         if args.servo_config:
-            from .servo_config import load_servo_config
             servo = load_servo_config(args.servo_config)
         switch = [False]   # the bumper's contact switch (--control: bumper closed|open)
         emulator = StampEmulator(link=args.link, baud=args.baud, log_path=args.log,

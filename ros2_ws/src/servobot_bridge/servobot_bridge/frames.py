@@ -10,6 +10,7 @@ import math
 import pathlib
 
 from servobot_sim import genes, yaml_files
+from servobot_sim.resources import config_file
 
 SERVOS = 12
 LEGS = 6
@@ -214,7 +215,6 @@ def gait_table_from_dict(data, source: str = GAIT_FILE) -> GaitTable:
 def load_gait_table(path=None) -> GaitTable:
     """Load and validate config/tripod_gait.yaml (or `path`)."""
     if path is None:
-        from servobot_sim.resources import config_file
         path = config_file('servobot_bridge', GAIT_FILE)
     path = pathlib.Path(path)
     data = yaml_files.load_file(path)

@@ -21,6 +21,7 @@ import sys
 import yaml
 
 from servobot_sim import yaml_files
+from servobot_sim.resources import config_file
 
 from . import protocol
 from .frames import bits_of, frame_from_bits, load_gait_table
@@ -99,7 +100,6 @@ def servo_config_from_dict(data, source: str = 'servo config') -> ServoConfig:
 
 
 def robot_config_file(robot: str) -> pathlib.Path:
-    from servobot_sim.resources import config_file
     return pathlib.Path(config_file('servobot_bridge', f'servos_robot_{robot}.yaml'))
 
 
@@ -120,7 +120,6 @@ def load_servo_config(path=None, robot: str = 'a') -> ServoConfig:
 # --- the firmware of one robot
 
 def firmware_template() -> str:
-    from servobot_sim.resources import config_file
     share = pathlib.Path(config_file('servobot_bridge', 'tripod_gait.yaml')).parent.parent
     for candidate in (share / 'firmware' / FIRMWARE_FILE,
                       pathlib.Path(__file__).resolve().parent.parent / 'firmware' / FIRMWARE_FILE):

@@ -164,6 +164,9 @@ def build_parser():
     return parser
 
 
+# Each verb's module is imported when the verb runs: they load rclpy (and rosbags, the
+# Foxglove SDK), which --help and the other verbs need not.
+
 def _run_list(args, ros_args):
     from servobot_inspect.verbs import run_list
     return run_list(args, ros_args)

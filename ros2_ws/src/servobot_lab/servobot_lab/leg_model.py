@@ -18,6 +18,7 @@ import numpy as np
 
 from servobot_bridge import frames
 from servobot_sim import yaml_files
+from servobot_sim.resources import config_file
 
 GRAVITY = 9.81
 CONFIG_FILE = 'servobot_robot.yaml'
@@ -142,7 +143,6 @@ class ModelConfig:
 def load_model_config(path=None) -> ModelConfig:
     """Load and validate config/servobot_robot.yaml (or `path`); ValueError names the key."""
     if path is None:
-        from servobot_sim.resources import config_file
         path = config_file('servobot_lab', CONFIG_FILE)
     path = pathlib.Path(path)
     data = yaml_files.load_file(path)

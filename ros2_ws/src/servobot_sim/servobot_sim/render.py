@@ -14,6 +14,9 @@ from typing import Optional
 import numpy as np
 import yaml
 
+from servobot_sim import arena_config, gait_tables, model
+from servobot_sim.team_io import TeamSpec, load_team_yaml
+
 ROBOT_COLOURS = {'a': '#1f5fbf', 'b': '#c8371e'}
 BOX_COLOUR = '#8c6d3f'
 ROBOT_LABELS = {'a': 'robot A', 'b': 'robot B'}
@@ -44,9 +47,6 @@ class Track:
 
 def track_of(team_or_result, config=None, table=None) -> Track:
     """A Track from a TeamSpec (simulated here), a recorded run_trial result, or a Track."""
-    from servobot_sim import model
-    from servobot_sim.team_io import TeamSpec
-
     if isinstance(team_or_result, Track):
         return team_or_result
     if isinstance(team_or_result, TeamSpec):
@@ -59,8 +59,6 @@ def track_of(team_or_result, config=None, table=None) -> Track:
 
 
 def _track_from_result(result, config):
-    from servobot_sim import arena_config
-
     trajectory = getattr(result, 'trajectory', None)
     if trajectory is None:
         raise ValueError('the trial result has no trajectory: run it with record=True')
@@ -107,7 +105,7 @@ def _default_title(track):
 
 
 def _robot_artists(ax, name, pose, diameter):
-    from matplotlib.patches import Circle
+    from matplotlib.patches import Circle  # lazy: matplotlib is heavy, only a picture needs it
     colour = ROBOT_COLOURS[name]
     body = Circle(pose[:2], diameter / 2, fc=colour, ec='black', lw=0.6, zorder=6)
     ax.add_patch(body)
@@ -127,7 +125,7 @@ def _legend(ax):
 
 def draw_png(track: Track, path, title: Optional[str] = None) -> pathlib.Path:
     """The whole trial on one picture: start and final box, every path, start markers."""
-    from matplotlib.patches import Rectangle
+    from matplotlib.patches import Rectangle  # lazy: matplotlib is heavy
 
     fig, ax = _figure(track, title)
     half = track.box_size / 2
@@ -153,6 +151,7 @@ def draw_png(track: Track, path, title: Optional[str] = None) -> pathlib.Path:
 def draw_gif(track: Track, path, fps: float = 20.0, title: Optional[str] = None,
              every: int = 1) -> pathlib.Path:
     """An animation of the trial, one frame per `every` steps, ending on the final step."""
+    # lazy: matplotlib is heavy, only a picture needs it
     from matplotlib.animation import FuncAnimation, PillowWriter
     from matplotlib.patches import Rectangle
 
@@ -254,7 +253,6 @@ def _check_options(args):
 def main(argv=None):
     args = build_parser().parse_args(sys.argv[1:] if argv is None else argv)
     try:
-        from servobot_sim.team_io import load_team_yaml
 
         _check_options(args)
         team = load_team_yaml(args.team)
@@ -283,7 +281,6 @@ def _model(args):
     """(ArenaConfig, (table_a, table_b), description) to re-simulate the team on: the flags,
     else the model recorded in the evolve run folder that holds the team file, else the
     defaults."""
-    from servobot_sim import arena_config, gait_tables
     run = _run_model(args.team)
     if args.arena is not None:
         config = arena_config.ArenaConfig(**arena_config.arena_options(args.arena, '--arena'))
@@ -317,7 +314,6 @@ def _model(args):
 def _run_model(team_path):
     """(ArenaConfig, tables, config.yaml path, record) of the model an evolve run folder
     records beside the team file (config.yaml's `resolved` section), or None."""
-    from servobot_sim import model
     path = pathlib.Path(team_path).parent / 'config.yaml'
     if not path.is_file():
         return None
@@ -334,7 +330,6 @@ def _run_model(team_path):
 
 
 def _table(spec, option):
-    from servobot_sim import gait_tables
     try:
         return gait_tables.load_gait_table(gait_tables.gait_table_path(spec, option))
     except OSError as error:

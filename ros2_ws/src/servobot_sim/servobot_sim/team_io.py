@@ -231,6 +231,7 @@ def team_from_msg(msg, field: str = 'team') -> TeamSpec:
 
 def team_to_msg(team: TeamSpec):
     """A servobot_msgs/Team of `team`; an absent robot gets empty cycles (imports the msgs)."""
+    # lazy: the messages need a ROS install, the rest of this module does not
     from servobot_msgs.msg import Chromosome, Gene, Team
 
     msg = Team()

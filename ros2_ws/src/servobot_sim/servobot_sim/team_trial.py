@@ -95,7 +95,7 @@ def reality_gap(measured, predicted) -> float:
 
 def time_msg(seconds):
     """builtin_interfaces/Time of `seconds` (ROS time, float)."""
-    from builtin_interfaces.msg import Time
+    from builtin_interfaces.msg import Time  # lazy: messages need a ROS install
     sec = math.floor(seconds)
     nanosec = min(int(round((seconds - sec) * 1e9)), 999_999_999)
     return Time(sec=int(sec), nanosec=nanosec)
@@ -108,7 +108,7 @@ def seconds_of(stamp) -> float:
 def pose_msg(pose, stamp):
     """geometry_msgs/PoseStamped in frame 'arena': (x, y[, heading]) in arena units and radians
     become metres and a rotation about z. stamp: a builtin_interfaces/Time or seconds."""
-    from geometry_msgs.msg import PoseStamped
+    from geometry_msgs.msg import PoseStamped  # lazy: messages need a ROS install
     x, y = float(pose[0]), float(pose[1])
     heading = float(pose[2]) if len(pose) > 2 else 0.0
     msg = PoseStamped()
