@@ -12,6 +12,7 @@ from servobot_testing import genes
 from servobot_testing.cli import assert_one_line_error
 from servobot_testing.fake_log import FakeLog
 from servobot_testing.fake_ray import FakeRay, FakeRayError
+from servobot_testing.graph import destroyed_when_construction_fails
 from servobot_testing.waiting import wait_until
 
 
@@ -69,8 +70,26 @@ def test_fake_log_and_the_one_line_error_rule():
     proc = subprocess.run([sys.executable, '-c', 'import sys; print("prog: x = 1 is bad", '
                            'file=sys.stderr); sys.exit(2)'], capture_output=True, text=True)
     assert assert_one_line_error(proc, 'x = 1') == 'prog: x = 1 is bad'
+    assert assert_one_line_error(proc, ['prog:', 'is bad']) == 'prog: x = 1 is bad'
     with pytest.raises(AssertionError, match='not in'):
         assert_one_line_error(proc, 'y = 2')
+    with pytest.raises(AssertionError, match="'y = 2' not in"):
+        assert_one_line_error(proc, ('x = 1', 'y = 2'))
+
+
+def test_a_failed_constructor_is_seen_to_destroy_its_node_or_not():
+    from rclpy.node import Node
+
+    class Fails(Node):
+        def __init__(self, destroy, **kwargs):
+            super().__init__('fails', **kwargs)
+            if destroy:
+                self.destroy_node()
+            raise ValueError('x = 1 is bad')
+    assert destroyed_when_construction_fails(Fails, ValueError, True, match='x = 1') == 1
+    assert destroyed_when_construction_fails(Fails, ValueError, False) == 0
+    with pytest.raises(pytest.fail.Exception, match='DID NOT RAISE'):
+        destroyed_when_construction_fails(Node, ValueError, 'fine')
 
 
 def test_a_stamp_is_a_process_that_records_what_it_did_and_takes_commands(stamp):

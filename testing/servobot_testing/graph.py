@@ -10,10 +10,14 @@ spin_until spins the executor until predicate() is true and returns its value, o
 a message that names what was awaited; a test never spins for a fixed time and then asserts.
 After spin_in_background() the executor spins in a thread of its own (a timer of the test's
 keeps publishing while the test waits) and spin_until only waits.
+
+Also latched(), the QoS of a last-value topic, and destroyed_when_construction_fails(), for the
+rule that a node whose constructor fails destroys what it half built.
 """
 import threading
 import time
 
+import pytest
 import rclpy
 from rclpy.executors import SingleThreadedExecutor
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
@@ -27,6 +31,26 @@ def latched(depth=1):
     """Reliable, transient-local: the QoS of a last-value topic (a team, a bumper state)."""
     return QoSProfile(depth=depth, reliability=ReliabilityPolicy.RELIABLE,
                       durability=DurabilityPolicy.TRANSIENT_LOCAL)
+
+
+def destroyed_when_construction_fails(node_class, expected, *args, match=None, **kwargs):
+    """Build node_class(*args, context=<a context of its own>, **kwargs), which must raise
+    `expected` (matching `match`, as pytest.raises does); return how many times the half-built
+    node called its destroy_node (a node that fails in its constructor destroys itself, once)."""
+    calls = []
+
+    class Recording(node_class):
+        def destroy_node(self):
+            calls.append(True)
+            return super().destroy_node()
+    context = rclpy.Context()
+    rclpy.init(context=context)
+    try:
+        with pytest.raises(expected, match=match):
+            Recording(*args, context=context, **kwargs)
+    finally:
+        rclpy.try_shutdown(context=context)
+    return len(calls)
 
 
 class TestGraph:

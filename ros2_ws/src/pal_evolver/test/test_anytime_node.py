@@ -3,21 +3,20 @@ no server (the run pauses, exit 75, and resumes), and with a server whose trial 
 a lost link (pauses, resumes without repeating a robot trial)."""
 import math
 import pathlib
-import signal
 import subprocess
-import threading
 
 import pytest
 import rclpy
 from rclpy.action import ActionClient, ActionServer
-from rclpy.executors import SingleThreadedExecutor
 import yaml
 
 from pal_evolver import anytime, config
 from servobot_lab import lab_robots
 from servobot_msgs.action import RunTeam
 from servobot_sim import team_io, team_trial
+from servobot_testing.cli import assert_one_line_error
 from servobot_testing.graph import TestGraph
+from servobot_testing.processes import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 INSTALL = ROOT / 'ros2_ws' / 'install'
@@ -45,13 +44,7 @@ class VirtualLab:
                                      stderr=open(tmp_path / 'lab.log', 'w'))
 
     def stop(self):
-        if self.proc.poll() is None:
-            self.proc.send_signal(signal.SIGINT)
-            try:
-                self.proc.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                self.proc.kill()
-                self.proc.wait()
+        stop_process(self.proc, 20.0)
 
 
 @pytest.fixture
@@ -111,14 +104,13 @@ def test_no_server_pauses_with_a_clear_message_and_the_run_resumes(tmp_path):
     assert len(log_entries(out)) == TESTS
 
 
-class FlakyServer:
+class FlakyServer(TestGraph):
     """A RunTeam server in this process: runs the in-process lab, and aborts the goals from
-    `fail_from` on with link_lost, as deploy does when a bridge's link goes down."""
+    `fail_from` on with link_lost, as deploy does when a bridge's link goes down. Its executor
+    spins in a thread of its own while evolve, another process, sends it goals."""
 
     def __init__(self, fail_from):
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node('flaky_lab', context=self.context)
+        super().__init__('flaky_lab')
         self.robots = lab_robots.LabRobots((1, 2))
         self.goals, self.fail_from = 0, fail_from
 
@@ -132,22 +124,13 @@ class FlakyServer:
             trial = self.robots.run_team(team.genes_a, team.genes_b, 200, (0, self.goals, 0))
             return team_trial.finish_goal(handle, trial, RunTeam.Result)
         self.server = ActionServer(self.node, RunTeam, 'lab/run_team', execute)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
-        self.running = True
-        self.thread = threading.Thread(target=self._spin, daemon=True)
-        self.thread.start()
+        self.spin_in_background()
 
-    def _spin(self):
-        while self.running and self.context.ok():
-            self.executor.spin_once(timeout_sec=0.05)
-
-    def stop(self):
-        self.running = False
-        self.thread.join(timeout=5)
-        self.server.destroy()
-        self.node.destroy_node()
-        self.context.try_shutdown()
+    def close(self):
+        rclpy.try_shutdown(context=self.context)   # the spin thread ends
+        self.thread.join(5.0)
+        self.server.destroy()   # a node does not destroy its action servers
+        super().close()
 
 
 def test_an_aborted_trial_pauses_and_resume_never_repeats_a_robot_trial(tmp_path):
@@ -157,7 +140,7 @@ def test_an_aborted_trial_pauses_and_resume_never_repeats_a_robot_trial(tmp_path
         paused = evolve('--anytime', 'lab', '--config', write_config(tmp_path / 'c.yaml'),
                         '--output', str(out))
     finally:
-        flaky.stop()
+        flaky.close()
     assert paused.returncode == 75, paused.stderr
     assert 'ended link_lost: robot_b: serial link lost' in paused.stderr
     kept = log_entries(out)
@@ -172,9 +155,8 @@ def test_an_aborted_trial_pauses_and_resume_never_repeats_a_robot_trial(tmp_path
 def test_anytime_needs_ros_and_refuses_no_ros(tmp_path):
     done = evolve('--no-ros', '--anytime', 'lab', '--config',
                   write_config(tmp_path / 'c.yaml'), '--output', str(tmp_path / 'run'))
-    assert done.returncode == 2
-    assert 'needs ROS' in done.stderr and 'lab/run_team' in done.stderr
+    assert_one_line_error(done, ['needs ROS', 'lab/run_team'])
     assert not (tmp_path / 'run').exists()
     bad = evolve('--anytime', 'lab', '--set', 'anytime.action=not a name', '--output',
                  str(tmp_path / 'bad'))
-    assert bad.returncode == 2 and 'anytime.action' in bad.stderr
+    assert_one_line_error(bad, 'anytime.action')

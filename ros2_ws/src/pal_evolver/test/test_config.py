@@ -8,6 +8,7 @@ import pytest
 import yaml
 
 from pal_evolver import config
+from servobot_testing.cli import assert_one_line_error
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 EVOLVE = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver' / 'evolve'
@@ -85,9 +86,7 @@ def test_cli_bad_config_exits_2_with_one_line(tmp_path, text, key, mode):
     path.write_text(text)
     out = tmp_path / 'out'
     result = _run([*mode, '--config', str(path), '--output', str(out), '--quiet'])
-    assert result.returncode == 2, result.stderr
-    lines = result.stderr.strip().splitlines()
-    assert len(lines) == 1 and key in lines[0] and 'Traceback' not in result.stderr
+    assert_one_line_error(result, key)
     assert not (out / 'generations.csv').exists()
 
 
@@ -100,9 +99,7 @@ def test_cli_bad_config_exits_2_with_one_line(tmp_path, text, key, mode):
 def test_cli_bad_flags_and_parameters_exit_2(tmp_path, args, key):
     result = _run([*args, '--output', str(tmp_path / 'o')] if '--ros-args' not in args
                   else ['--output', str(tmp_path / 'o'), *args])
-    assert result.returncode == 2, result.stderr
-    assert key in result.stderr and 'Traceback' not in result.stderr
-    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+    assert_one_line_error(result, key)
 
 
 def test_help_needs_no_ros_graph():
@@ -115,9 +112,9 @@ def test_help_needs_no_ros_graph():
 
 def test_resume_refuses_config_flags(tmp_path):
     result = _run(['--no-ros', '--resume', str(tmp_path), '--seed', '3'])
-    assert result.returncode == 2 and '--seed' in result.stderr
+    assert_one_line_error(result, '--seed cannot be given with it')
     result = _run(['--no-ros', '--resume', str(tmp_path / 'none')])
-    assert result.returncode == 2 and 'nothing to resume' in result.stderr
+    assert_one_line_error(result, 'nothing to resume')
 
 
 if __name__ == '__main__':

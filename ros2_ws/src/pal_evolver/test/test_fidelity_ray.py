@@ -6,12 +6,12 @@ results against the same grid run on the local cores.
 """
 import socket
 import sys
-import types
 
 import pytest
 import yaml
 
 from pal_evolver import fidelity, runner
+from servobot_testing.fake_ray import FakeRay
 
 GRID = """\
 description: fidelity --ray bookkeeping
@@ -33,60 +33,6 @@ cells:
 # jobs 0..2 are classic's runs, 3..5 loaded's: loaded finishes first, the cells interleave
 # and each cell's runs come back out of order
 ORDER = [4, 1, 5, 3, 2, 0]
-
-
-class FakeRayError(Exception):
-    pass
-
-
-class _Ref:
-    def __init__(self, index, job, function):
-        self.index, self.job, self.function = index, job, function
-
-
-class FakeRay(types.ModuleType):
-    """Stands in for the ray package: wait() hands back the tasks in `order` (job indices);
-    get() runs one then. interrupt_after: Ctrl-C in wait() after that many results; fail: the
-    job index whose task fails."""
-
-    def __init__(self, results_dir, order=ORDER, interrupt_after=None, fail=None):
-        super().__init__('ray')
-        self.exceptions = types.SimpleNamespace(RayError=FakeRayError)
-        self.results_dir, self.order = results_dir, order
-        self.interrupt_after, self.fail = interrupt_after, fail
-        self.address, self.submitted, self.returned, self.cancelled = None, [], [], []
-        self.files_at_get = {}
-
-    def init(self, address=None, **kwargs):
-        self.address = address
-
-    def remote(self, num_cpus=1):
-        def wrap(function):
-            fake = self
-
-            class Task:
-                @staticmethod
-                def remote(job):
-                    fake.submitted.append(job)
-                    return _Ref(len(fake.submitted) - 1, job, function)
-            return Task
-        return wrap
-
-    def wait(self, pending, num_returns=1):
-        if self.interrupt_after is not None and len(self.returned) >= self.interrupt_after:
-            raise KeyboardInterrupt
-        ranked = sorted(pending, key=lambda r: self.order.index(r.index))
-        return ranked[:num_returns], [r for r in pending if r not in ranked[:num_returns]]
-
-    def get(self, ref):
-        self.files_at_get[ref.index] = sorted(p.stem for p in self.results_dir.glob('*.yaml'))
-        if ref.index == self.fail:
-            raise FakeRayError(f'ray::_ray_job() (pid=1)\nValueError: run {ref.index} broke')
-        self.returned.append(ref.index)
-        return ref.function(ref.job)
-
-    def cancel(self, ref, force=False):
-        self.cancelled.append(ref.index)
 
 
 def _results(out):
@@ -116,9 +62,11 @@ def grid(tmp_path, monkeypatch):
     return tmp_path / 'grid.yaml'
 
 
-def _fake(monkeypatch, out, **kwargs):
+def _fake(monkeypatch, out, order=ORDER, **kwargs):
+    """A fake ray module, installed, returning runs in `order`; it notes the cells written
+    under `out` at each result."""
     (out / 'results').mkdir(parents=True, exist_ok=True)
-    fake = FakeRay(out / 'results', **kwargs)
+    fake = FakeRay(order=order, results_dir=out / 'results', **kwargs)
     monkeypatch.setitem(sys.modules, 'ray', fake)
     return fake
 

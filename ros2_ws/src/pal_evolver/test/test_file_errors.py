@@ -9,7 +9,6 @@ import subprocess
 
 import numpy as np
 import pytest
-import rclpy
 import yaml
 
 from pal_evolver import cli, config, replicate
@@ -17,6 +16,8 @@ from pal_evolver.errors import RunError
 from pal_evolver.evaluator import make_evaluator
 from pal_evolver.evolution import Evolution
 from servobot_sim.resources import config_file
+from servobot_testing.cli import assert_one_line_error
+from servobot_testing.graph import destroyed_when_construction_fails
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 LIB = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver'
@@ -28,15 +29,6 @@ MODES = [['--no-ros'], []]
 def run_tool(exe, *args, cwd=None, timeout=120):
     return subprocess.run([str(LIB / exe), *args], capture_output=True, text=True,
                           timeout=timeout, env=os.environ.copy(), cwd=cwd)
-
-
-def assert_one_line_exit_2(proc, *words):
-    assert proc.returncode == 2, proc.stderr
-    assert 'Traceback' not in proc.stderr, proc.stderr
-    lines = proc.stderr.strip().splitlines()
-    assert len(lines) == 1, proc.stderr
-    for word in words:
-        assert word in lines[0], proc.stderr
 
 
 def small():
@@ -90,7 +82,7 @@ def test_evolve_file_errors_are_one_line_exit_2(tmp_path, checkpointed, mode, ca
         args, words = ['--resume', str(folder)], ['checkpoint.npz', 'not a readable']
     flags = ['--quiet'] if '--resume' in args else TINY   # --resume refuses config flags
     proc = run_tool('evolve', *mode, *flags, *args)
-    assert_one_line_exit_2(proc, *words)
+    assert_one_line_error(proc, words)
     assert not (tmp_path / 'out').exists()
 
 
@@ -100,7 +92,7 @@ def test_a_file_that_is_not_utf8_is_named(tmp_path, flag):
     bad.write_bytes(b'\x00\x01\xff\xfe')
     proc = run_tool('evolve', '--no-ros', *TINY, flag, str(bad), '--output',
                     str(tmp_path / 'out'))
-    assert_one_line_exit_2(proc, 'garbled.yaml', 'not valid YAML')
+    assert_one_line_error(proc, ['garbled.yaml', 'not valid YAML'])
 
 
 def _edited_folder(tmp_path, checkpointed, edit):
@@ -171,7 +163,7 @@ def test_resume_of_an_unedited_copy_is_accepted(tmp_path, checkpointed):
 def test_evolve_hand_edited_checkpoint_is_one_line_exit_2(tmp_path, checkpointed, mode):
     folder = _edited_folder(tmp_path, checkpointed, _set('generation', 'a'))
     proc = run_tool('evolve', *mode, '--quiet', '--resume', str(folder))
-    assert_one_line_exit_2(proc, 'checkpoint.npz', "generation = 'a'")
+    assert_one_line_error(proc, ['checkpoint.npz', "generation = 'a'"])
 
 
 @pytest.mark.parametrize('param, words', [
@@ -181,7 +173,7 @@ def test_evolve_hand_edited_checkpoint_is_one_line_exit_2(tmp_path, checkpointed
 def test_evolve_refuses_an_undeclared_ros_parameter(tmp_path, param, words):
     out = tmp_path / 'out'
     proc = run_tool('evolve', *TINY, '--output', str(out), '--ros-args', '-p', param)
-    assert_one_line_exit_2(proc, *words)
+    assert_one_line_error(proc, words)
     assert not out.exists()
 
 
@@ -193,7 +185,7 @@ def test_evolve_refuses_an_undeclared_ros_parameter(tmp_path, param, words):
 def test_evolve_checks_a_ros_parameter_a_flag_overrides(tmp_path, param, words):
     out = tmp_path / 'out'
     proc = run_tool('evolve', *TINY, '--output', str(out), '--ros-args', '-p', param)
-    assert_one_line_exit_2(proc, *words)
+    assert_one_line_error(proc, words)
     assert not out.exists()
 
 
@@ -287,31 +279,18 @@ def test_resume_refusal_is_shared_with_evolve():
 def test_worker_errors_are_one_line_exit_2(tmp_path, exe, extra):
     proc = run_tool(exe, *TINY, *extra, '--set', f'evaluator.gait_table={tmp_path}/none.yaml',
                     '--output', str(tmp_path / 'out'))
-    assert_one_line_exit_2(proc, 'evaluator.gait_table', 'No such file')
+    assert_one_line_error(proc, ['evaluator.gait_table', 'No such file'])
 
 
 @pytest.mark.parametrize('exe', ['replicate', 'compare'])
 def test_output_naming_a_file_is_one_line_exit_2(tmp_path, exe):
     (tmp_path / 'file').write_text('')
     proc = run_tool(exe, *TINY, '--output', str(tmp_path / 'file'))
-    assert_one_line_exit_2(proc, '--output', 'File exists')
+    assert_one_line_error(proc, ['--output', 'File exists'])
 
 
 def test_a_node_that_fails_in_its_constructor_is_destroyed(tmp_path):
     from pal_evolver.evolve_node import ConfigError, EvolveNode
     (tmp_path / 'file').write_text('')
-    destroyed = []
-
-    class Recording(EvolveNode):
-        def destroy_node(self):
-            destroyed.append(True)
-            return super().destroy_node()
-    context = rclpy.Context()
-    rclpy.init(context=context)
-    try:
-        args = cli.evolve_parser().parse_args([*TINY, '--output', str(tmp_path / 'file')])
-        with pytest.raises(ConfigError):
-            Recording(args, context=context)
-        assert destroyed == [True]
-    finally:
-        context.try_shutdown()
+    args = cli.evolve_parser().parse_args([*TINY, '--output', str(tmp_path / 'file')])
+    assert destroyed_when_construction_fails(EvolveNode, ConfigError, args) == 1

@@ -4,39 +4,27 @@ import os
 import pathlib
 import signal
 import subprocess
-import time
 
 import pytest
-import rclpy
-from rclpy.executors import SingleThreadedExecutor
 from rclpy.parameter import Parameter
-from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 import yaml
 
 from pal_evolver import cli, config
 from pal_evolver.run_files import read_csv, team_genes
 from servobot_msgs.msg import GenerationStats, Team
+from servobot_testing.graph import TestGraph, latched
+from servobot_testing.processes import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 EVOLVE = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver' / 'evolve'
-LATCHED = QoSProfile(history=HistoryPolicy.KEEP_LAST, depth=1,
-                     reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
 
 
 @pytest.fixture
-def context():
-    ctx = rclpy.Context()
-    rclpy.init(context=ctx)
-    yield ctx
-    ctx.try_shutdown()
-
-
-def spin_until(executor, done, timeout=30.0):
-    deadline = time.monotonic() + timeout
-    while not done() and time.monotonic() < deadline:
-        executor.spin_once(timeout_sec=0.05)
-    return done()
+def graph():
+    """The test's node, 'listener', on a context of its own."""
+    graph = TestGraph('listener')
+    yield graph
+    graph.close()
 
 
 def write_config(path, **values):
@@ -44,20 +32,17 @@ def write_config(path, **values):
     return str(path)
 
 
-def test_node_publishes_stats_and_a_latched_best_team(tmp_path, context):
+def test_node_publishes_stats_and_a_latched_best_team(tmp_path, graph):
     from pal_evolver.evolve_node import EvolveNode
     cfg = write_config(tmp_path / 'cfg.yaml', **{
         'population_size': 8, 'stage1.generations': 3, 'stage2.generations': 20,
         'pal.period': 5})
     args = cli.evolve_parser().parse_args(['--config', cfg, '--output',
                                            str(tmp_path / 'out'), '--quiet', '--seed', '5'])
-    node = EvolveNode(args, context=context)
-    listener = rclpy.create_node('listener', context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(node)
-    executor.add_node(listener)
+    node = EvolveNode(args, context=graph.context)
+    graph.executor.add_node(node)
     stats = []
-    listener.create_subscription(GenerationStats, 'generation_stats', stats.append, 100)
+    graph.node.create_subscription(GenerationStats, 'generation_stats', stats.append, 100)
     try:
         assert node.get_parameter('seed').value == 5             # the flag reached the param
         assert node.get_parameter('population_size').value == 8
@@ -65,11 +50,13 @@ def test_node_publishes_stats_and_a_latched_best_team(tmp_path, context):
         assert descriptor.integer_range[0].from_value == 1 and descriptor.description
         assert descriptor.read_only   # every set after start is refused: the descriptor says so
         # wait until the subscription is matched, so no generation is missed
-        assert spin_until(executor, lambda: node.stats_pub.get_subscription_count() > 0)
+        graph.spin_until(lambda: node.stats_pub.get_subscription_count() > 0, 30.0,
+                         'generation_stats matched to the listener')
         node.start()
         result = node.set_parameters([Parameter('population_size', value=16)])[0]
         assert not result.successful and 'read-only' in result.reason
-        assert spin_until(executor, lambda: not node.worker.is_alive() and len(stats) == 25)
+        graph.spin_until(lambda: not node.worker.is_alive() and len(stats) >= 25, 30.0,
+                         'the run to end and its 25 GenerationStats')
         assert node.error is None and node.evolution.finished
         assert [(s.stage, s.generation) for s in stats] == \
             [(1, g) for g in range(4)] + [(2, g) for g in range(21)]
@@ -80,8 +67,8 @@ def test_node_publishes_stats_and_a_latched_best_team(tmp_path, context):
             assert s.partner_scheme == ('pal' if s.stage == 2 else '')
         # A subscriber that joins after the run still gets the best team.
         late = []
-        listener.create_subscription(Team, 'best_team', late.append, LATCHED)
-        assert spin_until(executor, lambda: late)
+        graph.node.create_subscription(Team, 'best_team', late.append, latched())
+        graph.spin_until(lambda: late, 30.0, 'the latched best_team')
         team = late[-1]
         best = node.evolution.best_team
         assert team.fitness == best['fitness'] == stats[-1].best_so_far_team_fitness
@@ -94,12 +81,11 @@ def test_node_publishes_stats_and_a_latched_best_team(tmp_path, context):
         assert team.stage == 2 and team.partner_scheme == 'pal'
     finally:
         node.stop()
-        executor.shutdown()
+        graph.executor.remove_node(node)
         node.destroy_node()
-        listener.destroy_node()
 
 
-def test_ctrl_c_stops_the_ros_node_and_it_resumes(tmp_path, context):
+def test_ctrl_c_stops_the_ros_node_and_it_resumes(tmp_path, graph):
     cfg = write_config(tmp_path / 'cfg.yaml', **{
         'population_size': 16, 'stage1.generations': 5, 'stage2.generations': 200000,
         'output.checkpoint_every': 50})
@@ -107,24 +93,17 @@ def test_ctrl_c_stops_the_ros_node_and_it_resumes(tmp_path, context):
     proc = subprocess.Popen([str(EVOLVE), '--config', cfg, '--output', str(out), '--quiet'],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                             env=os.environ.copy())
-    listener = rclpy.create_node('listener', context=context)
-    executor = SingleThreadedExecutor(context=context)
-    executor.add_node(listener)
     stats, teams = [], []
-    listener.create_subscription(GenerationStats, 'generation_stats', stats.append, 10)
+    graph.node.create_subscription(GenerationStats, 'generation_stats', stats.append, 10)
     try:
-        assert spin_until(executor, lambda: len(stats) > 20 and stats[-1].stage == 2, 60), \
-            'no GenerationStats from the evolve process'
-        listener.create_subscription(Team, 'best_team', teams.append, LATCHED)
-        assert spin_until(executor, lambda: teams, 30)
+        graph.spin_until(lambda: len(stats) > 20 and stats[-1].stage == 2, 60.0,
+                         'GenerationStats of stage 2 from the evolve process')
+        graph.node.create_subscription(Team, 'best_team', teams.append, latched())
+        graph.spin_until(lambda: teams, 30.0, 'the latched best_team of the evolve process')
         proc.send_signal(signal.SIGINT)
         _, err = proc.communicate(timeout=30)
     finally:
-        if proc.poll() is None:
-            proc.kill()
-            proc.wait()
-        executor.shutdown()
-        listener.destroy_node()
+        stop_process(proc)   # ended already, unless the test failed before it did
     assert proc.returncode == 130, err
     assert 'Traceback' not in err and '--resume' in err
     rows = read_csv(out / 'generations.csv')

@@ -9,6 +9,7 @@ import yaml
 
 from pal_evolver import bench, compare, fidelity, replicate
 from servobot_sim import arena_config, gait_tables
+from servobot_testing.fake_ray import FakeRay
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 LIB = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver'
@@ -295,44 +296,11 @@ def test_a_replicate_from_before_the_arena_options_resumes(tmp_path, capsys):
     assert again['config']['evaluator']['gait_table'] == 'ideal'
 
 
-class _FakeRay:
-    """Stands in for the ray package: tasks run at once, in this process, and come back one by
-    one from wait(). It tests our use of Ray (tasks, results as they return), not Ray."""
-
-    class _Ref:
-        def __init__(self, value):
-            self.value = value
-
-    def __init__(self):
-        self.waited = 0
-
-    def init(self, address=None, **kwargs):
-        self.address = address
-
-    def remote(self, num_cpus=1):
-        def wrap(function):
-            ref = self._Ref
-
-            class Task:
-                @staticmethod
-                def remote(job):
-                    return ref(function(job))
-            return Task
-        return wrap
-
-    def wait(self, pending, num_returns=1):
-        self.waited += 1
-        return pending[:num_returns], pending[num_returns:]
-
-    def get(self, refs):
-        return [r.value for r in refs] if isinstance(refs, list) else refs.value
-
-
 def test_fidelity_on_ray_writes_each_cell_as_its_runs_return(tmp_path, capsys, monkeypatch):
     import sys
 
     from pal_evolver import runner
-    fake = _FakeRay()
+    fake = FakeRay()   # returns the runs as they were submitted
     monkeypatch.setitem(sys.modules, 'ray', fake)
     monkeypatch.setattr(runner, '_init_worker', lambda *args: None)   # keeps our SIGINT
     grid, out = tmp_path / 'grid.yaml', tmp_path / 'fid'

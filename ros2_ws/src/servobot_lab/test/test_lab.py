@@ -9,6 +9,7 @@ from servobot_bridge import frames
 from servobot_lab import calibrate, lab_config, tracker
 from servobot_lab import lab as lab_core
 from servobot_sim import arena_config, genes, kernel_helpers
+from servobot_testing.genes import chromosome
 
 PULSE = 0.025
 
@@ -27,11 +28,6 @@ def walk(lab, name, gait, cycles, table):
     for _ in range(cycles):
         for servos in table.cycle(gait):
             lab.pulse(name, servos, PULSE)
-
-
-def chromosome(approach, push=()):
-    pad = [(0, 0)] * genes.GENES_PER_CYCLE
-    return genes.genes_from_cycles((list(approach) + pad)[:9], (list(push) + pad)[:9])
 
 
 def test_reset_puts_everything_at_the_papers_start(lab, table):

@@ -10,17 +10,15 @@ import math
 import re
 import subprocess
 import sys
-import time
 
 import pytest
-import rclpy
-from rclpy.executors import SingleThreadedExecutor
-from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_msgs.msg import Bool
 
 from servobot_lab import calibrate
-from servobot_msgs.msg import Chromosome, GaitCycle, Gene, PlanarPose
+from servobot_msgs.msg import GaitCycle, PlanarPose
 from servobot_msgs.srv import PlaceLab, StartRun
+from servobot_testing.genes import chromosome_msg
+from servobot_testing.graph import TestGraph, latched
 
 pytestmark = pytest.mark.slow   # processes and tens of seconds of real-time pulses
 
@@ -63,52 +61,21 @@ def test_calibration_through_a_stamp_bridge_recovers_the_labs_motion(lab_and_bri
     assert measured[1][2] > 10.0 and measured[31][2] < -10.0
 
 
-class Harness:
+class Harness(TestGraph):
+    """The test's node: robot a's gait cycles and bumper, lab/place and the bridge's start."""
+
     def __init__(self):
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node('bumper_test', context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
+        super().__init__('bumper_test')
         self.cycles = []
-        self.bumper = []   # (monotonic receipt time, closed)
+        self.bumper = []   # (ROS time of receipt, closed)
         self.node.create_subscription(GaitCycle, 'gait_cycle', self.cycles.append, 100)
-        latched = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                             durability=DurabilityPolicy.TRANSIENT_LOCAL)
         self.node.create_subscription(
-            Bool, 'bumper', lambda m: self.bumper.append((self.now(), m.data)), latched)
+            Bool, 'bumper', lambda m: self.bumper.append((self.now(), m.data)), latched())
         self.place = self.node.create_client(PlaceLab, 'lab/place')
         self.start = self.node.create_client(StartRun, 'start')
 
     def now(self):
         return self.node.get_clock().now().nanoseconds * 1e-9
-
-    def spin_until(self, predicate, timeout):
-        end = time.monotonic() + timeout
-        while time.monotonic() < end:
-            if predicate():
-                return True
-            self.executor.spin_once(timeout_sec=0.02)
-        return predicate()
-
-    def call(self, client, request):
-        assert client.wait_for_service(timeout_sec=30.0), client.srv_name
-        future = client.call_async(request)
-        assert self.spin_until(future.done, 30.0)
-        return future.result()
-
-    def close(self):
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.try_shutdown(context=self.context)
-
-
-def chromosome(approach, push):
-    pad = [Gene(turn=0, repetitions=0)] * 9
-    msg = Chromosome(robot=Chromosome.ROBOT_A, id=1, fitness=math.nan)
-    msg.approach_cycle = ([Gene(turn=t, repetitions=r) for t, r in approach] + pad)[:9]
-    msg.push_cycle = ([Gene(turn=t, repetitions=r) for t, r in push] + pad)[:9]
-    return msg
 
 
 def stamp(msg):
@@ -120,14 +87,20 @@ def test_the_bumper_starts_the_push_cycle_at_the_next_gait_cycle(lab_and_bridge)
     try:
         place = PlaceLab.Request(set_robot_a=True, robot_a=PlanarPose(x=0.97, y=1.25, heading=0.0),
                                  rest_legs=True)
-        assert harness.call(harness.place, place).success
-        assert harness.spin_until(lambda: harness.bumper and not harness.bumper[-1][1], 20.0)
+        assert harness.call(harness.place, place, 30.0).success
+        harness.spin_until(lambda: harness.bumper and not harness.bumper[-1][1], 20.0,
+                           "robot a's bumper open after the placement")
         # walk at the box's left face (19 cm away, ~2 gait cycles), then stand still
-        request = StartRun.Request(chromosome=chromosome([(16, 31)], [(0, 31)]), max_steps=8)
-        response = harness.call(harness.start, request)
+        request = StartRun.Request(chromosome=chromosome_msg([(16, 31)], [(0, 31)], ident=1),
+                                   max_steps=8)
+        response = harness.call(harness.start, request, 30.0)
         assert response.accepted, response.message
-        assert harness.spin_until(lambda: any(c.last for c in harness.cycles), 60.0), \
-            (lab_and_bridge / 'bridge.log').read_text()
+        try:
+            harness.spin_until(lambda: any(c.last for c in harness.cycles), 60.0,
+                               "the run's last gait cycle")
+        except AssertionError as timeout:
+            raise AssertionError(f"{timeout}; the bridge's log:\n"
+                                 f"{(lab_and_bridge / 'bridge.log').read_text()}") from None
         closed = [t for t, state in harness.bumper if state]
         assert closed, 'the bumper closed when the robot reached the box'
         t_closed = closed[0]

@@ -8,8 +8,6 @@ import time
 
 from geometry_msgs.msg import PoseStamped
 import pytest
-import rclpy
-from rclpy.executors import SingleThreadedExecutor
 from std_srvs.srv import Trigger
 import yaml
 
@@ -17,19 +15,20 @@ from servobot_msgs.msg import GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
 from servobot_sim.poses import yaw_of
 from servobot_sim.ros_layer import TRACKER
+from servobot_testing.cli import assert_one_line_error
+from servobot_testing.graph import TestGraph
+from servobot_testing.processes import LAB
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of pulses
 
-LAB = [sys.executable, '-m', 'servobot_lab.lab_node']
+CALL = 20.0   # s for a service of the lab to answer (and to be there first)
 
 
-class Harness:
+class Harness(TestGraph):
+    """The test's node: the tracker's three pose topics, the lab's services, gait_command."""
+
     def __init__(self):
-        self.context = rclpy.Context()
-        rclpy.init(context=self.context)
-        self.node = rclpy.create_node('lab_test', context=self.context)
-        self.executor = SingleThreadedExecutor(context=self.context)
-        self.executor.add_node(self.node)
+        super().__init__('lab_test')
         self.poses = {name: [] for name in ('robot_a', 'robot_b', 'box')}
         for name, store in self.poses.items():
             self.node.create_subscription(PoseStamped, f'lab/{name}/pose', store.append,
@@ -39,31 +38,12 @@ class Harness:
         self.run = self.node.create_client(RunGaits, 'lab/run_gaits')
         self.gait = self.node.create_publisher(GaitCommand, 'gait_command', 10)
 
-    def spin_until(self, predicate, timeout):
-        end = time.monotonic() + timeout
-        while time.monotonic() < end:
-            if predicate():
-                return True
-            self.executor.spin_once(timeout_sec=0.05)
-        return predicate()
-
-    def call(self, client, request, timeout=20.0):
-        assert client.wait_for_service(timeout_sec=timeout), f'{client.srv_name} is up'
-        future = client.call_async(request)
-        assert self.spin_until(future.done, timeout)
-        return future.result()
-
-    def latest(self, name, after=0.0):
-        """The newest pose (x m, y m, heading) received after monotonic time `after`."""
+    def latest(self, name):
+        """The newest pose (x m, y m, heading, the message) of three received from now on."""
         self.poses[name].clear()
-        assert self.spin_until(lambda: len(self.poses[name]) >= 3, 10.0), f'{name} poses'
+        self.spin_until(lambda: len(self.poses[name]) >= 3, 10.0, f'three {name} poses')
         msg = self.poses[name][-1]
         return msg.pose.position.x, msg.pose.position.y, yaw_of(msg.pose.orientation), msg
-
-    def close(self):
-        self.executor.shutdown()
-        self.node.destroy_node()
-        rclpy.try_shutdown(context=self.context)
 
 
 def place_request(**poses):
@@ -90,7 +70,7 @@ def rig(module_processes):
 
 def test_the_tracker_reports_the_start_poses_in_metres(rig):
     harness, _ = rig
-    assert harness.call(harness.reset, Trigger.Request()).success
+    assert harness.call(harness.reset, Trigger.Request(), CALL).success
     x, y, heading, msg = harness.latest('robot_a')
     assert msg.header.frame_id == 'arena'
     assert (x, y, heading) == pytest.approx((0.10, 0.05, 0.0), abs=1e-9)
@@ -110,18 +90,18 @@ def test_the_tracker_reports_the_start_poses_in_metres(rig):
 ])
 def test_bad_placements_are_refused_naming_the_field(rig, poses, message):
     harness, _ = rig
-    response = harness.call(harness.place, place_request(**poses))
+    response = harness.call(harness.place, place_request(**poses), CALL)
     assert not response.success and message in response.message
 
 
 def test_run_gaits_walks_a_robot_in_process_faster_than_real_time(rig):
     harness, _ = rig
-    assert harness.call(harness.place, place_request(robot_b=(0.3, 0.6, 0.0),
-                                                     rest_legs=True)).success
+    assert harness.call(harness.place, place_request(robot_b=(0.3, 0.6, 0.0), rest_legs=True),
+                        CALL).success
     request = RunGaits.Request(robot='b', rest_legs=True,
                                gaits=[Gene(turn=16, repetitions=10), Gene(turn=31, repetitions=3)])
     t0 = time.monotonic()
-    response = harness.call(harness.run, request)
+    response = harness.call(harness.run, request, CALL)
     elapsed = time.monotonic() - t0
     assert response.success, response.message
     assert response.end_reason == '' and not any(response.box_contact)
@@ -136,25 +116,27 @@ def test_run_gaits_walks_a_robot_in_process_faster_than_real_time(rig):
     assert elapsed < dt   # 7 s of walking ran faster than that, service round trip and all
     x, _, _, _ = harness.latest('robot_b')
     assert x == pytest.approx(response.robot_path[-1].pose.position.x, abs=1e-6)
-    bad = harness.call(harness.run, RunGaits.Request(robot='b', gaits=[Gene(turn=40,
-                                                                            repetitions=1)]))
+    bad = harness.call(harness.run, RunGaits.Request(
+        robot='b', gaits=[Gene(turn=40, repetitions=1)]), CALL)
     assert not bad.success and 'gaits[0].turn = 40 is out of range 0..31' in bad.message
-    bad = harness.call(harness.run, RunGaits.Request(robot='c', gaits=[Gene(turn=1,
-                                                                           repetitions=1)]))
+    bad = harness.call(harness.run, RunGaits.Request(
+        robot='c', gaits=[Gene(turn=1, repetitions=1)]), CALL)
     assert not bad.success and "robot = 'c' is not in this lab" in bad.message
 
 
 def test_a_stamp_bridge_walks_the_lab_robot_through_its_pty(rig):
     harness, _ = rig
-    assert harness.call(harness.place, place_request(robot_a=(0.6, 0.6, 0.0),
-                                                     rest_legs=True)).success
+    assert harness.call(harness.place, place_request(robot_a=(0.6, 0.6, 0.0), rest_legs=True),
+                        CALL).success
     x0, y0, _, _ = harness.latest('robot_a')
-    assert harness.spin_until(lambda: harness.gait.get_subscription_count() > 0, 20.0)
+    harness.spin_until(lambda: harness.gait.get_subscription_count() > 0, 20.0,
+                       'the bridge subscribed to gait_command')
     harness.gait.publish(GaitCommand(turn=16, repetitions=3))
-    assert harness.spin_until(lambda: harness.poses['robot_a'] and
-                              harness.poses['robot_a'][-1].pose.position.x > x0 + 0.2, 15.0)
-    assert harness.spin_until(lambda: harness.poses['robot_a'][-1].pose.position.x > x0 + 0.27,
-                              10.0)   # three cycles of ~10 cm, the first from rest
+    harness.spin_until(lambda: harness.poses['robot_a'] and
+                       harness.poses['robot_a'][-1].pose.position.x > x0 + 0.2, 15.0,
+                       'robot a 20 cm ahead of its start')
+    harness.spin_until(lambda: harness.poses['robot_a'][-1].pose.position.x > x0 + 0.27, 10.0,
+                       'robot a 27 cm ahead')   # three cycles of ~10 cm, the first from rest
 
 
 def test_calibrate_fast_measures_through_the_labs_service(rig):
@@ -163,7 +145,7 @@ def test_calibrate_fast_measures_through_the_labs_service(rig):
     # calibrate walks robot b from calibrate.LAB_START: the earlier tests left robot a in its
     # path (where the bridge's real-time walk ended); put it back at its start pose
     assert harness.call(harness.place, place_request(robot_a=(0.10, 0.05, 0.0),
-                                                     rest_legs=True)).success
+                                                     rest_legs=True), CALL).success
     proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate_cli', '--fast',
                            '--robot', 'b', '--gaits', '16,31', '--repetitions', '2',
                            '--cycles', '4', '-o', str(tmp / 'fast.yaml')],
@@ -182,7 +164,7 @@ def test_calibrate_fast_refuses_a_walk_into_the_other_robot(rig):
     harness, tmp = rig
     # robot a stands 25 cm ahead of calibrate's start (0.6, 0.6, 0): gait 16 runs into it
     assert harness.call(harness.place, place_request(robot_a=(0.85, 0.60, 0.0),
-                                                     rest_legs=True)).success
+                                                     rest_legs=True), CALL).success
     try:
         proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate_cli', '--fast',
                                '--robot', 'b', '--gaits', '31,16', '--repetitions', '1',
@@ -190,7 +172,9 @@ def test_calibrate_fast_refuses_a_walk_into_the_other_robot(rig):
                               capture_output=True, text=True, timeout=120, cwd=tmp)
     finally:
         assert harness.call(harness.place, place_request(robot_a=(0.10, 0.05, 0.0),
-                                                         rest_legs=True)).success
+                                                         rest_legs=True), CALL).success
+    # exit 2 with no traceback, but two stderr lines: the refusal and where the progress is
+    # kept for a resume, so not assert_one_line_error
     assert proc.returncode == 2, proc.stdout + proc.stderr
     assert 'gait 16: the robot ran into the other robot' in proc.stderr, proc.stderr
     assert 'Traceback' not in proc.stderr
@@ -213,5 +197,4 @@ def test_help_and_bad_options_exit_cleanly(tmp_path):
             (['--ros-args', '-p', 'tracker_rate:=0.0'], 'tracker_rate'),
             (['--ros-args', '-p', 'trakcer_rate:=10.0'], "unknown parameter 'trakcer_rate'")):
         proc = subprocess.run(LAB + args, capture_output=True, text=True, timeout=60)
-        assert proc.returncode == 2, (args, proc.stderr)
-        assert message in proc.stderr and 'Traceback' not in proc.stderr, (args, proc.stderr)
+        assert_one_line_error(proc, message, ' '.join(args))

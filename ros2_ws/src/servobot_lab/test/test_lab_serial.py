@@ -28,15 +28,10 @@ from servobot_bridge.emulator import Executed
 from servobot_lab import lab as lab_core
 from servobot_lab.lab_node import RobotLink, VirtualLab
 from servobot_msgs.msg import GaitCycle
-from servobot_sim import genes
+from servobot_testing.genes import WALK, chromosome
 
 PULSE = 0.025
 CYCLE = frames.PULSES_PER_CYCLE
-
-
-def chromosome(approach, push=((16, 31),)):
-    pad = [(0, 0)] * genes.GENES_PER_CYCLE
-    return genes.genes_from_cycles((list(approach) + pad)[:9], (list(push) + pad)[:9])
 
 
 class FakeStamp:
@@ -124,7 +119,7 @@ def serial_trial(lab, genes_a, genes_b, steps, offsets, idle_frames=60):
 
 @pytest.mark.parametrize('offsets', [{'a': 0.001, 'b': 0.003}, {'a': 0.004, 'b': 0.0}])
 def test_a_serial_trial_at_steady_offsets_is_the_in_process_trial(offsets):
-    team = chromosome([(18, 31)]), chromosome([(16, 31)])
+    team = chromosome([(18, 31)], WALK), chromosome(WALK, WALK)
     lab = lab_core.Lab()
     lab.place(**NEAR_BOX, rest_legs=True)
     box = serial_trial(lab, *team, 12, offsets)
@@ -180,7 +175,7 @@ def lone_push_over_serial(idle_frames, learn_late=1):
     bridge = commands.Commander(lab.gait_table, period=PULSE, max_steps=steps)
     t0 = 1000.0            # the Stamp's clock (monotonic, s)
     start = t0 + idle_frames * PULSE
-    bridge.start(t0, start=start, max_steps=steps, chromosome=chromosome([(16, 31)]))
+    bridge.start(t0, start=start, max_steps=steps, chromosome=chromosome(WALK, WALK))
     node = fake_lab_node(lab, offset=5000.0)
     robot_link = link(lab, 'b')
     k = 0
@@ -204,7 +199,7 @@ def test_endurance_windows_are_the_bridges_gait_cycles_not_frames_since_placemen
     lab.place(robot_a=(40.0, 20.0, 0.0), robot_b=(104.0, 125.0, 0.0), box=(125.0, 125.0),
               rest_legs=True)
     in_process = lab_core.run_team(lab, chromosome([(0, 31)], [(0, 31)]),
-                                   chromosome([(16, 31)]), max_steps=10,
+                                   chromosome(WALK, WALK), max_steps=10,
                                    from_start_poses=False)
     reference = in_process.paths['box'][-1][0]
     # before: 130.79..134.96 as the idle frames shifted the windows; in-process 134.59

@@ -15,7 +15,6 @@ from geometry_msgs.msg import PoseStamped
 import numpy as np
 import pytest
 from rcl_interfaces.srv import SetParameters, SetParametersAtomically
-import rclpy
 from rclpy.parameter import Parameter
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from std_srvs.srv import Trigger
@@ -30,13 +29,11 @@ from servobot_sim.resources import config_file
 from servobot_sim.sim_clock import CYCLE_SECONDS
 from servobot_sim.sim_settings import DEFAULTS, build_settings
 from servobot_testing.cli import assert_one_line_error
-from servobot_testing.graph import TestGraph
+from servobot_testing.graph import TestGraph, destroyed_when_construction_fails, latched
 from servobot_testing.processes import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 SIM = ROOT / 'ros2_ws' / 'install' / 'servobot_sim' / 'lib' / 'servobot_sim' / 'sim'
-LATCHED = QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
-                     durability=DurabilityPolicy.TRANSIENT_LOCAL)
 # arena_state is a volatile stream (a late subscriber gets no stale steps)
 EVERY_STATE = QoSProfile(depth=1000, reliability=ReliabilityPolicy.RELIABLE,
                          durability=DurabilityPolicy.VOLATILE)
@@ -99,10 +96,10 @@ class Peer(TestGraph):
                            ('box/pose', PoseStamped), ('arena_markers', MarkerArray)):
             node.create_subscription(cls, topic,
                                      lambda msg, topic=topic: self.last.__setitem__(topic, msg),
-                                     LATCHED)
+                                     latched())
         self.commands = {name: node.create_publisher(GaitCommand, f'robot_{name}/gait_command',
                                                      10) for name in 'ab'}
-        self.team_pub = node.create_publisher(Team, 'team', LATCHED)
+        self.team_pub = node.create_publisher(Team, 'team', latched())
         self.run_trial = node.create_client(RunTrial, 'run_trial')
         self.reset = node.create_client(Trigger, 'reset')
         self.clear_team = node.create_client(Trigger, 'clear_team')
@@ -292,21 +289,9 @@ def test_bad_startup_parameters_exit_2_naming_the_parameter(args, word, table_30
 
 
 def test_a_node_that_fails_in_its_constructor_is_destroyed():
-    destroyed = []
-
-    class Recording(sim_node.SimNode):
-        def destroy_node(self):
-            destroyed.append(True)
-            return super().destroy_node()
-    context = rclpy.Context()
-    rclpy.init(context=context)
-    try:
-        with pytest.raises(ValueError, match='team_topic'):
-            Recording(context=context,
-                      parameter_overrides=[Parameter('team_topic', value='1bad')])
-        assert destroyed == [True]
-    finally:
-        context.try_shutdown()
+    assert destroyed_when_construction_fails(
+        sim_node.SimNode, ValueError, match='team_topic',
+        parameter_overrides=[Parameter('team_topic', value='1bad')]) == 1
 
 
 def test_bad_team_file_exits_2(tmp_path):
