@@ -140,11 +140,12 @@ def open_run(args, prog, config=None, robots=None):
     """Start or resume the run named by the flags; returns (evolution, None) or (None, code).
     robots: an anytime run's robots (a robots.Robots: the evolve node's RunTeam client)."""
     if args.resume:
-        refused = resume_refusal(args)
+        refused = resume_refusal(args, allow_set=config_mod.RESUME_KEYS)
         if refused:
             return None, fail(prog, refused)
         try:
-            return Evolution.resume(args.resume, robots=robots), None
+            return Evolution.resume(args.resume, robots=robots,
+                                    overrides=overrides_from(args)), None
         except (RunError, ValueError, OSError) as exc:
             return None, fail(prog, str(exc))
     try:
@@ -157,18 +158,28 @@ def open_run(args, prog, config=None, robots=None):
     return evolution, None
 
 
-def resume_refusal(args, what='a run with its own config.yaml', extra=()):
+def resume_refusal(args, what='a run with its own config.yaml', extra=(), allow_set=()):
     """The message refusing config flags given with --resume, or None when there are none.
 
-    extra: more (flag, given) pairs the tool refuses with --resume.
+    extra: more (flag, given) pairs the tool refuses with --resume; allow_set: keys that
+    --set may change on a resume (config.RESUME_KEYS: when a run pauses, not what it computes).
     """
+    sets = []
+    for text in args.set:
+        try:
+            name = config_mod.parse_assignment(text)[0]
+        except ValueError as exc:
+            return str(exc)
+        if name not in allow_set:
+            sets.append(f'--set {name}' if allow_set else '--set')
     given = [f'--{f.replace("_", "-")}' for f in FLAG_KEYS if getattr(args, f, None)
-             is not None] + (['--config'] if args.config else []) + \
-        (['--set'] if args.set else []) + \
+             is not None] + (['--config'] if args.config else []) + sets + \
         (['--output'] if getattr(args, 'output', None) else []) + \
         [flag for flag, present in extra if present]
     if given:
-        return f'--resume continues {what}; {given[0]} cannot be given with it'
+        may = (f' (--set may change only {", ".join(allow_set)}: when the run pauses, not '
+               'what it computes)' if allow_set and given[0].startswith('--set') else '')
+        return f'--resume continues {what}; {given[0]} cannot be given with it{may}'
     return None
 
 

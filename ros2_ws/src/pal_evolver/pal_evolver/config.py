@@ -153,6 +153,8 @@ SCHEMA = {
                                  86400.0),
 }
 FILE_KEYS = ('evaluator.gait_table', 'evaluator.gait_table_b', 'evaluator.arena')
+# Keys --set may change on --resume: they decide when a run pauses, never what it computes.
+RESUME_KEYS = ('anytime.server_timeout', 'anytime.trial_timeout')
 # Keys added after runs were first written, with the values that reproduce those runs: a run
 # folder or replicate record without them resumes as it ran (ideal table, classic arena).
 LEGACY = {'evaluator.gait_table_b': '', 'evaluator.arena': 'classic',

@@ -384,15 +384,21 @@ class Evolution:
         run_files.write_checkpoint(self.output / CHECKPOINT, meta, arrays)
 
     @classmethod
-    def resume(cls, output, evaluator=None, on_generation=None, robots=None):
+    def resume(cls, output, evaluator=None, on_generation=None, robots=None, overrides=None):
         """Reopen a run folder at its checkpoint; the logs are cut back to the checkpoint.
-        robots: an anytime run's robots (see __init__); its robot test log is read again."""
+        robots: an anytime run's robots (see __init__); its robot test log is read again.
+        overrides: values of config.RESUME_KEYS for the resumed run (when it pauses)."""
         output = pathlib.Path(output)
         path = output / CHECKPOINT
         meta, arrays = run_files.read_checkpoint(output)
         try:
             # a checkpoint from before tables had names and the arena options: as it ran
             config = config_mod.upgrade(meta['config'], f'{path}')
+            for key, value in (overrides or {}).items():
+                if key not in config_mod.RESUME_KEYS:
+                    raise ValueError(f'{key} cannot change on a resume (only '
+                                     f'{", ".join(config_mod.RESUME_KEYS)})')
+                config[key] = value
             resolved = meta.get('resolved')
             if resolved is None:
                 resolved = resolve_model(config)

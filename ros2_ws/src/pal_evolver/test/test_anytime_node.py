@@ -55,14 +55,16 @@ def lab(tmp_path):
 
 
 def resume_with_lab(tmp_path, out):
-    """Resume once lab/run_team answers: the resumed run keeps its config's server_timeout,
-    which may be shorter than the lab's start-up on a busy machine."""
+    """Resume once lab/run_team answers, with a longer server_timeout than the run paused
+    with."""
     server = VirtualLab(tmp_path)
     graph = TestGraph('resume_waits_for_the_lab')
     try:
         client = ActionClient(graph.node, RunTeam, 'lab/run_team')
         graph.spin_until(client.server_is_ready, 60.0, 'the lab/run_team action server')
-        return evolve('--resume', str(out))
+        # the paused run's 1 s wait is too short for a new process to discover a server on
+        # a busy machine: the resume waits longer (it changes when a run pauses, not results)
+        return evolve('--resume', str(out), '--set', 'anytime.server_timeout=60')
     finally:
         graph.close()
         server.stop()

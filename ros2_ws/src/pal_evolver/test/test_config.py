@@ -162,3 +162,21 @@ def test_arena_and_table_flags_set_their_keys(tmp_path):
             cfg['evaluator.gait_table_b']) == ('classic', 'servobot', 'ideal')
     resumed = cli.evolve_parser().parse_args(['--resume', str(tmp_path), '--arena', 'classic'])
     assert '--arena cannot be given with it' in cli.resume_refusal(resumed)
+
+
+def test_a_resume_may_change_only_when_the_run_pauses(tmp_path):
+    from pal_evolver import cli
+    parse = cli.evolve_parser().parse_args
+    allowed = config.RESUME_KEYS
+    args = parse(['--resume', str(tmp_path), '--set', 'anytime.server_timeout=60',
+                  '--set', 'anytime.trial_timeout=100'])
+    assert cli.resume_refusal(args, allow_set=allowed) is None
+    assert cli.overrides_from(args) == {'anytime.server_timeout': 60.0,
+                                        'anytime.trial_timeout': 100.0}
+    refused = cli.resume_refusal(parse(['--resume', str(tmp_path), '--set', 'ga.elitism=1']),
+                                 allow_set=allowed)
+    assert '--set ga.elitism cannot be given with it' in refused
+    assert 'anytime.server_timeout, anytime.trial_timeout' in refused
+    bad = cli.resume_refusal(parse(['--resume', str(tmp_path), '--set',
+                                    'anytime.server_timeout=0']), allow_set=allowed)
+    assert 'anytime.server_timeout' in bad and '0.1' in bad
