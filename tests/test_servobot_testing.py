@@ -109,3 +109,12 @@ def test_a_stamp_is_a_process_that_records_what_it_did_and_takes_commands(stamp)
         emulator._control('dance')
     emulator.stop()
     assert emulator.proc is None and emulator.events('stopped')
+
+
+def test_the_programs_the_suite_starts_see_ctrl_c():
+    """However the suite was started (in the background, SIGINT is ignored and inherited), the
+    programs its tests start turn Ctrl-C into KeyboardInterrupt (the root conftest.py)."""
+    code = 'import signal; print(signal.getsignal(signal.SIGINT) is signal.default_int_handler)'
+    out = subprocess.run([sys.executable, '-c', code], capture_output=True, text=True,
+                         timeout=60)
+    assert out.stdout.strip() == 'True', out.stderr

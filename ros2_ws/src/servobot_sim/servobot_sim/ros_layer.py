@@ -109,8 +109,19 @@ def run_node(prog, make_node, argv, threads=1, own_signals=False, cleanup=None):
     except KeyboardInterrupt:   # Ctrl-C before the node was up: as quiet as one after
         rclpy.try_shutdown()
         return EXIT_OK
-    executor = SingleThreadedExecutor() if threads == 1 else MultiThreadedExecutor(threads)
-    executor.add_node(node)
+    try:
+        executor = SingleThreadedExecutor() if threads == 1 else MultiThreadedExecutor(threads)
+        executor.add_node(node)
+    except Exception as exc:   # noqa: BLE001 - re-raised unless the context is gone
+        # a Ctrl-C between the node and its executor: rclpy's handler shut the context down,
+        # so the executor cannot be built (an RCLError)
+        if not isinstance(exc, (KeyboardInterrupt, ExternalShutdownException)) and rclpy.ok():
+            raise
+        node.destroy_node()
+        if cleanup is not None:
+            cleanup(node)
+        rclpy.try_shutdown()
+        return EXIT_OK
     try:
         if own_signals:
             stop = threading.Event()
