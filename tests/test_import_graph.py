@@ -17,7 +17,7 @@ MAY_IMPORT = {
     'servobot_inspect': set(),
 }
 # the one place the learner may import the lab: the experiment that runs it in-process
-LAB_IN_PROCESS = {'pal_evolver.anytime_experiment'}
+LAB_IN_PROCESS = {'pal_evolver.anytime_experiment', 'pal_evolver.model_check'}
 # a module that starts a node may import it (the executable's main), no node another node
 NODE_MAINS = {'pal_evolver.evolve': 'pal_evolver.evolve_node',
               'servobot_lab.calibrate_cli': 'servobot_lab.calibrate_node'}

@@ -462,10 +462,12 @@ class AnytimeLearning:
     def _update_model(self, stage, generation):
         """Re-estimate both tables from every robot trial up to this test; a new version."""
         observations = {'a': [], 'b': []}
+        records = {'a': [], 'b': []}     # a table with terms is fitted from these
         for entry in self.log.upto(TestLog.key(stage, generation, 1 << 30)):
             trial = team_trial.TeamTrial.from_dict(entry['trial'])
             for robot in ('a', 'b'):
                 observations[robot] += gait_estimate.cycle_observations(trial, robot, self.arena)
+                records[robot] += gait_estimate.cycle_records(trial, robot, self.arena)
         self.version += 1
         new = []
         for robot, prior, spread in zip(('a', 'b'), self.start_tables, self.spread_tables):
@@ -475,7 +477,7 @@ class AnytimeLearning:
                             f'(stage {stage}, generation {generation})',
                 provenance={'robot': robot, 'version': self.version, 'stage': stage,
                             'generation': generation, 'prior_sha256': prior.sha256},
-                source=f'anytime v{self.version}')
+                source=f'anytime v{self.version}', records=records[robot])
             new.append(table)
         self.tables = new
         return len(observations['a']), len(observations['b'])

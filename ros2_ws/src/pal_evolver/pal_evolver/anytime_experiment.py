@@ -105,6 +105,11 @@ def _finite(x):
     return None if x is None or not math.isfinite(float(x)) else float(x)
 
 
+# The calibrated condition's table: the paper's two columns, as the experiment's figures
+# (doc/experiments.md) were made; a condition on the full table is still to come.
+CALIBRATION_FORM = 'paper'
+
+
 def calibrate_robots(seeds, arena, folder):
     """Both robots calibrated in-process (the calibration's noise seeded per robot); returns
     the tables' files and the robot trials (runs) and gait cycles the calibration spent."""
@@ -112,7 +117,7 @@ def calibrate_robots(seeds, arena, folder):
     for robot in ('a', 'b'):
         noise = {robot: lab_robots.noise_seed(seeds[robot], STREAM_CALIBRATE)}
         lab = lab_module.Lab(lab_module.LabConfig(), seeds=seeds, noise_seeds=noise)
-        result = calibrate.calibrate_lab(robot, lab=lab)
+        result = calibrate.calibrate_lab(robot, lab=lab, form=CALIBRATION_FORM)
         path = folder / f'gait_table_{robot}.yaml'
         calibrate.write_table(result, path, [f'in-process lab robot {robot}, deviation seed '
                                              f'{seeds[robot]} (pal_evolver anytime)'])

@@ -5,9 +5,20 @@ BENCH evolve_generations_per_s (stage-2 generations per second) and
 BENCH evolve_evaluator_share (fraction of the time spent in the batch evaluator; the rest is
 the GA, bookkeeping and output). The full figures of the paper's experiment come from
 `make replicate` (BENCH replicate_*).
+
+Then the kernel in the default arena on that run's last populations (every pair of them):
+BENCH sim_kernel_trials_per_s_default_arena on the full table (servobot_full) beside
+BENCH sim_kernel_trials_per_s_default_arena_two_column on the paper's two columns (servobot),
+timed in turn, and their ratio. Evolved teams end when a robot leaves the arena, so the rates
+are in full-length trial equivalents: gait cycles (steps) run per second over max_steps. The
+two tables' paths differ, so BENCH sim_kernel_terms_cost times the terms alone: servobot with
+every term present and zero (the same paths, asserted) over servobot, as a time ratio.
 """
 import argparse
+import math
 import time
+
+import numpy as np
 
 from pal_evolver import config as config_mod
 from pal_evolver.evaluator import make_evaluator
@@ -53,4 +64,49 @@ def main(argv=None):
     print(f'BENCH evolve_trials_per_s {run.trials / wall:.0f}')
     print(f'BENCH evolve_generations_per_s {(cfg["stage2.generations"] + 1) / wall:.1f}')
     print(f'BENCH evolve_evaluator_share {evaluator.seconds / wall:.3f}')
+    table_cost(*run.genes())
     return 0
+
+
+def table_cost(genes_a, genes_b, budget=8.0):
+    """The kernel's rate in the default arena on the full table and on the two columns: every
+    pair of the two populations, timed in turn (module docstring)."""
+    from servobot_sim import arena_config, gait_tables
+    from servobot_sim.batch import BatchEvaluator
+    config = arena_config.ArenaConfig()
+    two = gait_tables.load_gait_table(gait_tables.DEFAULT_GAIT_TABLE)
+    # the two columns with every term present but zero: the full kernel path, the same paths
+    zero = gait_tables.GaitTable(
+        two.distance, two.turn, 'servobot, zero terms', two.distance_sd, two.turn_sd,
+        two.cycles, lateral=np.zeros_like(two.distance), lateral_sd=np.zeros_like(two.distance),
+        first=np.stack([two.distance, two.turn, np.zeros_like(two.distance)], axis=1))
+    evaluators = {'full': BatchEvaluator(config, gait_tables.ROBOT_GAIT_TABLE),
+                  'two': BatchEvaluator(config, two), 'zero': BatchEvaluator(config, zero)}
+    k_a, k_b = len(genes_a), len(genes_b)
+    index_a, index_b = (np.repeat(np.arange(k_a), k_b), np.tile(np.arange(k_b), k_a))
+    steps, best, states = {}, {}, {}
+    for name, evaluator in evaluators.items():
+        evaluator.warmup()
+        result = evaluator.run(genes_a, genes_b, index_a, index_b)
+        steps[name], states[name] = int(result.steps.sum()), result.state
+        best[name] = math.inf
+    assert np.array_equal(states['zero'], states['two']), 'zero terms must change no path'
+    start = time.perf_counter()
+    for i in range(40):
+        for name, evaluator in evaluators.items():
+            t0 = time.perf_counter()
+            evaluator.evaluate_team(genes_a, genes_b, index_a, index_b)
+            best[name] = min(best[name], time.perf_counter() - t0)
+        if i >= 4 and time.perf_counter() - start > budget:
+            break
+    n = len(index_a)
+    rate = {name: steps[name] / config.max_steps / best[name] for name in best}
+    print(f"# default arena ({config.preset}): the {n} pairs of the run's last populations, "
+          f'timed in turn; {steps["full"] / n:.0f} and {steps["two"] / n:.0f} steps a trial on '
+          f'the full and the two-column table; rates in {config.max_steps}-step trial '
+          'equivalents')
+    print(f'BENCH sim_kernel_trials_per_s_default_arena {rate["full"]:.0f}')
+    print(f'BENCH sim_kernel_trials_per_s_default_arena_two_column {rate["two"]:.0f}')
+    print(f'BENCH sim_kernel_full_table_vs_two_column {rate["full"] / rate["two"]:.3f}')
+    # the cost of the terms alone, on identical paths (the terms present, all zero)
+    print(f'BENCH sim_kernel_terms_cost {best["zero"] / best["two"]:.3f}')

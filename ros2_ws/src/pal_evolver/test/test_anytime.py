@@ -149,6 +149,70 @@ def test_no_observations_leave_the_prior_and_one_cycle_barely_moves_it():
         gait_estimate.estimate_table(prior, gait_tables.load_gait_table('ideal'), [])
 
 
+def _walks(truth, n_trials, steps, rng, noise=1.0):
+    """Robot trials of robot A alone in the open, walking random gait runs on `truth` with its
+    execution noise: poses per cycle, as a tracker reports them."""
+    from servobot_sim.model import ArenaModel
+    options = dict(arena_config.preset_options('classic'), execution_noise=noise)
+    config = arena_config.ArenaConfig(**options, arena_size=100_000.0,
+                                      box_start=(90_000.0, 90_000.0),
+                                      start_a=(50_000.0, 50_000.0, 0.0),
+                                      start_b=(10_000.0, 10_000.0, 0.0), max_steps=steps)
+    trials = []
+    for i in range(n_trials):
+        model = ArenaModel(config, truth, stage=1, present=('a',), noise_key=(5, 1, 0, i))
+        gaits = []
+        while len(gaits) < steps:
+            gaits += [int(rng.integers(0, 32))] * int(rng.integers(1, 5))
+        gaits = gaits[:steps]
+        rows = [{'a': (model.a.x, model.a.y, model.a.heading), 'b': (10_000.0, 10_000.0, 0.0),
+                 'box': (90_000.0, 90_000.0)}]
+        for g in gaits:
+            model.step({'a': g})
+            rows.append({'a': (model.a.x, model.a.y, model.a.heading),
+                         'b': (10_000.0, 10_000.0, 0.0), 'box': (90_000.0, 90_000.0)})
+        trials.append(team_trial.TeamTrial(team_trial.END_MAX_STEPS, fitness=0.0, steps=steps,
+                                           rows=rows, gaits={'a': gaits, 'b': [0] * steps},
+                                           contact={'a': [False] * steps,
+                                                    'b': [False] * steps}))
+    return trials
+
+
+def test_the_estimate_fits_every_term_from_robot_trials():
+    """A robot whose lateral drift, first cycles and transitions differ from its prior's: the
+    fit moves each term toward the robot; a two-column prior ignores the records."""
+    from servobot_testing.tables import full_table
+    ideal = gait_tables.load_gait_table('ideal')
+    truth = full_table(ideal, seed=21)
+    prior = full_table(ideal, seed=22)           # the same two columns, other terms
+    rng = np.random.default_rng(4)
+    arena = arena_config.ArenaConfig()
+    records = []
+    for trial in _walks(truth, 40, 60, rng):
+        records += gait_estimate.cycle_records(trial, 'a', arena)
+    kinds = {('steady' if p == g else 'first' if p == 0 else 'after') for p, g, *_ in records}
+    assert kinds == {'steady', 'first', 'after'}
+    table, summary = gait_estimate.estimate_table(prior, prior, [], records=records)
+    assert table.terms == gait_tables.TERMS and summary['transition_cycles'] > 100
+
+    def error(t, name):
+        return float(np.abs(getattr(t, name)[1:] - getattr(truth, name)[1:]).mean())
+    assert error(table, 'lateral') < 0.3 * error(prior, 'lateral')
+    assert error(table, 'distance') < 0.05 and error(table, 'turn') < 0.3
+    first_err = np.abs(table.first[1:] - truth.first[1:]).mean(axis=0)
+    prior_first_err = np.abs(prior.first[1:] - truth.first[1:]).mean(axis=0)
+    assert (first_err < 0.6 * prior_first_err).all(), (first_err, prior_first_err)
+    deltas = table.transition_deltas()[1:]
+    assert np.abs(deltas - truth.transition_deltas()[1:]).mean() < \
+        0.6 * np.abs(prior.transition_deltas()[1:] - truth.transition_deltas()[1:]).mean()
+    # a prior of two columns: today's estimator, from the observations alone
+    two = prior.with_terms()
+    observations = [(g, d, t) for p, g, d, t, _ in records if p != 0 and g != 0]
+    plain, _ = gait_estimate.estimate_table(two, prior, observations, records=records)
+    again, _ = gait_estimate.estimate_table(two, prior, observations)
+    assert plain == again and plain.terms == ()
+
+
 def _trial(steps, end=team_trial.END_MAX_STEPS, contact_at=(), near_at=()):
     """A straight walk of 10 units per cycle for A (gait 16) and B (gait 20), far apart."""
     a = np.array([[10.0 + 10 * k, 50.0, 0.0] for k in range(steps + 1)])
@@ -175,6 +239,10 @@ def test_which_cycles_count_as_observations_of_a_gait():
     no_gaits = _trial(6)
     no_gaits = dataclasses.replace(no_gaits, gaits={'a': [], 'b': []})
     assert gait_estimate.cycle_observations(no_gaits, 'a', arena) == []
+    # the records keep the first cycle, from rest (previous 0)
+    records = gait_estimate.cycle_records(_trial(6), 'a', arena)
+    assert [r[:2] for r in records] == [(0, 16)] + [(16, 16)] * 5
+    assert records[0][2:] == pytest.approx((10.0, 0.0, 0.0))
 
 
 # --- the log and the RunTeam result

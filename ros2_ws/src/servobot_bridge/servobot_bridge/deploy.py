@@ -94,8 +94,10 @@ class Settings:
 
 
 def load_model(gait_table, arena_spec):
-    """(ArenaConfig, GaitTable) of the prediction model; ValueError naming the parameter."""
+    """(ArenaConfig, GaitTable) of the prediction model; ValueError naming the parameter. The
+    default table ('') is the one meant for robots (gait_tables.ROBOT_GAIT_TABLE)."""
     config = arena_config.ArenaConfig(**arena_config.arena_options(arena_spec, 'arena'))
+    gait_table = gait_table or gait_tables.ROBOT_GAIT_TABLE
     try:
         table = gait_tables.load_gait_table(gait_tables.gait_table_path(gait_table, 'gait_table'))
     except OSError as exc:

@@ -124,8 +124,9 @@ class Deploy(Node):
                         "the tracker sees the start poses) or 'lab' (place them by lab/place)",
             read_only=True))
         self.declare_parameter('gait_table', '', d(
-            description="Gait table of the predicted fitness: a name (ideal, servobot) or a "
-                        "YAML file; '' = the default table", read_only=True))
+            description="Gait table of the predicted fitness: a name (ideal, servobot, "
+                        "servobot_full) or a YAML file; '' = servobot_full, the table meant "
+                        "for robots", read_only=True))
         self.declare_parameter('arena', '', d(
             description="Arena model options of the predicted fitness: a preset or a YAML "
                         "file; '' = the default arena", read_only=True))

@@ -4,13 +4,14 @@
 performed by the ServoBot being tested. These 31 performance values (measured in centimeters
 moved and degrees turned) were recorded and stored in a table."
 
-Per gait (and stand-still): several repetitions, each from rest; the first gait cycle of each
-is dropped (the legs start from rest, not from the cycle before) and the steady cycles are
-measured: distance along the cycle's mean heading and turn, with their spread. The result is a
-gait table that servobot_sim loads (keys gaits [{gait, distance, turn, distance_sd, turn_sd,
-cycles}], description, calibration). Warnings: stand-still drift, a left turn that turns
-right (or the reverse), turns not monotone in sharpness; and the left/right asymmetry, a sign
-of a wrong trim or servo polarity.
+Per gait (and stand-still): several repetitions, each from rest. Each repetition's first gait
+cycle is the gait's first cycle from rest; the others are its steady cycles: distance along the
+cycle's mean heading, turn, and lateral drift, with their spread. Then, unless the paper's
+two-column form is asked for, the first cycles after other gaits (transitions) by a design of
+runs (TRANSITION_DESIGNS; doc/lab.md, "Calibration's cost in robot time"). The result is a gait
+table that servobot_sim loads. Warnings: stand-still drift, a left turn that turns right (or
+the reverse), turns not monotone in sharpness; and the left/right asymmetry, a sign of a wrong
+trim or servo polarity.
 
 This module is the measurement logic and needs no ROS: `Source` classes deliver the poses (the
 in-process lab here; a tracker topic, tape-measure prompts and the lab's services in
@@ -19,6 +20,7 @@ this on the lab without any ROS graph. Imports run one way: calibrate_cli -> cal
 calibrate, and the lab is loaded only by the lab paths (_lab below).
 """
 import abc
+import collections
 import dataclasses
 import datetime
 import math
@@ -41,7 +43,15 @@ ASYMMETRY_WARN = 2.0  # degrees per cycle of mean left/right asymmetry worth a w
 DECIMALS = 3
 REGENERATE_TOLERANCE = 0.002   # units and degrees: twice the rounding of a written table
 TOOL = 'servobot_lab calibrate'
-LAB_START = (60.0, 60.0, 0.0)   # units, radians: room for 5 cycles of any gait, clear of the box
+LAB_START = (60.0, 60.0, 0.0)   # units, radians: room for 6 cycles of any gait, clear of the box
+FORMS = ('full', 'paper')       # every term of the table, or the paper's two columns
+# Which first cycles after another gait are measured: after the node gaits only (the rest are
+# interpolated, doc/model.md), after every gait, or none.
+TRANSITION_DESIGNS = ('nodes', 'pairs', 'none')
+TRANSITION_NODES = (1, 8, 16, 24, 31)   # sharpest and middle turns both ways, and straight
+LEAD_CYCLES = 2          # cycles of the previous gait before a measured transition: the first
+PER_RUN = 2              # settles its legs (from rest or another gait); transitions per run
+CYCLE_S = genes.PULSES_PER_CYCLE * 0.025   # a gait cycle of robot time at the 25 ms pulse
 
 
 def _lab():
@@ -57,6 +67,42 @@ def steady_cycles(boundaries, drop=1):
     at rest), the first `drop` cycles left out."""
     boundaries = list(boundaries)
     return [cycle_motion(a, b) for a, b in zip(boundaries[drop:], boundaries[drop + 1:])]
+
+
+def expand(sequence):
+    """The gait of every cycle of a sequence [(turn, repetitions)]."""
+    return [turn for turn, repetitions in sequence for _ in range(repetitions)]
+
+
+def transition_runs(design, gaits):
+    """The runs that measure the first cycles after other gaits: [(sequence, measured)], where
+    sequence is [(turn, repetitions)] run from rest and measured [(cycle index, (from, to))].
+    Each measured cycle of gait `to` follows LEAD_CYCLES of gait `from`; PER_RUN transitions
+    share a run. Targets are `gaits` (0 is the stand-still cycle that settles the legs)."""
+    if design not in TRANSITION_DESIGNS:
+        raise ValueError(f'transitions = {design!r} must be one of '
+                         f'{", ".join(TRANSITION_DESIGNS)}')
+    if design == 'none':
+        return []
+    previous = TRANSITION_NODES if design == 'nodes' else range(1, genes.TURN_MAX + 1)
+    runs = []
+    for gait in gaits:
+        pairs = [(p, gait) for p in previous if p != gait]
+        for i in range(0, len(pairs), PER_RUN):
+            sequence, measured = [], []
+            for before, after in pairs[i:i + PER_RUN]:
+                sequence += [(before, LEAD_CYCLES), (after, 1)]
+                measured.append((len(expand(sequence)) - 1, (before, after)))
+            runs.append((sequence, measured))
+    return runs
+
+
+def robot_time(gaits, repetitions, cycles, design):
+    """(gait cycles, runs from a placement, minutes) of a calibration's robot time."""
+    runs = transition_runs(design, gaits)
+    n = len(gaits) * repetitions * cycles + sum(len(expand(seq)) for seq, _ in runs)
+    placements = len(gaits) * repetitions + len(runs)
+    return n, placements, n * CYCLE_S / 60.0
 
 
 def _relative(start, end):
@@ -92,27 +138,48 @@ def steady_from_endpoints(rest, after_first, after_all, cycles):
     return along / factor, math.degrees(turn), lateral / n
 
 
+Stats = collections.namedtuple(
+    'Stats', 'distance distance_sd turn turn_sd lateral lateral_sd')
+
+
+def _stats(samples, per_repetition=False, cycles_each=1):
+    arr = np.asarray(samples, dtype=float)
+    mean = arr.mean(axis=0)
+    sd = arr.std(axis=0, ddof=1) if len(arr) > 1 else np.zeros(3)
+    if per_repetition:   # spread of n-cycle means -> per-cycle spread
+        sd = sd * math.sqrt(cycles_each)
+    return Stats(float(mean[0]), float(sd[0]), float(mean[1]), float(sd[1]), float(mean[2]),
+                 float(sd[2]))
+
+
+def last_cycle(lead, both):
+    """The motion of the cycle that a run `both` (rest, end) has beyond a run `lead` (rest,
+    end) of the same start: each end read in its own run's rest frame, as a tape measure reads
+    two runs from one mark (the robot repeats its lead)."""
+    return cycle_motion(_relative(*lead), _relative(*both))
+
+
 @dataclasses.dataclass
 class GaitResult:
     gait: int
-    samples: list = dataclasses.field(default_factory=list)   # [(distance, turn, lateral)]
+    samples: list = dataclasses.field(default_factory=list)   # steady [(distance, turn, lateral)]
     per_repetition: bool = False   # samples are repetition means of `cycles_each` cycles
     cycles_each: int = 1
+    first: list = dataclasses.field(default_factory=list)     # each repetition's first cycle
 
     @property
     def cycles(self):
         return len(self.samples) * (self.cycles_each if self.per_repetition else 1)
 
     def stats(self):
-        """(distance, distance_sd, turn, turn_sd, lateral): means and per-cycle spreads."""
+        """Stats: means and per-cycle spreads of the steady cycles."""
         if not self.samples:
             raise ValueError(f'gait {self.gait}: no cycle was measured')
-        arr = np.asarray(self.samples, dtype=float)
-        mean = arr.mean(axis=0)
-        sd = arr.std(axis=0, ddof=1) if len(arr) > 1 else np.zeros(3)
-        if self.per_repetition:   # spread of n-cycle means -> per-cycle spread
-            sd = sd * math.sqrt(self.cycles_each)
-        return float(mean[0]), float(sd[0]), float(mean[1]), float(sd[1]), float(mean[2])
+        return _stats(self.samples, self.per_repetition, self.cycles_each)
+
+    def first_stats(self):
+        """Stats of the first cycles from rest (None if none was measured)."""
+        return _stats(self.first) if self.first else None
 
 
 @dataclasses.dataclass
@@ -123,16 +190,28 @@ class Calibration:
     cycles: int
     source: str
     provenance: dict = dataclasses.field(default_factory=dict)
+    transitions: dict = dataclasses.field(default_factory=dict)   # (from, to) -> [samples]
+    form: str = 'full'
+    design: str = 'nodes'
 
     def rows(self):
-        """[{gait, distance, turn, distance_sd, turn_sd, cycles}] for gaits 1..31 measured."""
+        """[{gait, distance, turn, lateral, distance_sd, turn_sd, lateral_sd, cycles} and the
+        first cycle from rest (first_distance, first_turn, first_lateral) where measured] for
+        gaits 1..31 measured."""
         out = []
         for gait in range(1, genes.TURN_MAX + 1):
             if gait not in self.results:
                 continue
-            d, d_sd, t, t_sd, _ = self.results[gait].stats()
-            out.append({'gait': gait, 'distance': d, 'turn': t, 'distance_sd': d_sd,
-                        'turn_sd': t_sd, 'cycles': self.results[gait].cycles})
+            result = self.results[gait]
+            s = result.stats()
+            row = {'gait': gait, 'distance': s.distance, 'turn': s.turn, 'lateral': s.lateral,
+                   'distance_sd': s.distance_sd, 'turn_sd': s.turn_sd,
+                   'lateral_sd': s.lateral_sd, 'cycles': result.cycles}
+            first = result.first_stats()
+            if first is not None:
+                row.update(first_distance=first.distance, first_turn=first.turn,
+                           first_lateral=first.lateral)
+            out.append(row)
         return out
 
     def warnings(self):
@@ -142,29 +221,60 @@ class Calibration:
         return asymmetry(self.rows())
 
     def table(self, description=None):
-        """The gait table document (servobot_sim's format) of a full calibration."""
+        """The gait table document (servobot_sim's format) of a full calibration: every term
+        (form 'full'), or the paper's two columns and their spread (form 'paper')."""
         rows = self.rows()
         if len(rows) != genes.TURN_MAX:
             missing = sorted(set(range(1, genes.TURN_MAX + 1)) - {r['gait'] for r in rows})
             raise ValueError(f'a gait table needs all 31 gaits; not measured: {missing}')
+        full = self.form == 'full'
         table_rows = []
         for r in rows:
-            distance = round(r['distance'], DECIMALS)
-            if distance < 0.0:
-                distance = 0.0   # servobot_sim's table holds forward motion only (warned)
-            table_rows.append({'gait': r['gait'], 'distance': distance,
-                               'turn': round(r['turn'], DECIMALS),
-                               'distance_sd': round(r['distance_sd'], DECIMALS),
-                               'turn_sd': round(r['turn_sd'], DECIMALS),
-                               'cycles': r['cycles']})
+            row = {'gait': r['gait'], 'distance': _rounded(r['distance'], 0.0),
+                   'turn': round(r['turn'], DECIMALS)}
+            if full:
+                row['lateral'] = round(r['lateral'], DECIMALS)
+            row.update(distance_sd=round(r['distance_sd'], DECIMALS),
+                       turn_sd=round(r['turn_sd'], DECIMALS))
+            if full:
+                row['lateral_sd'] = round(r['lateral_sd'], DECIMALS)
+            row['cycles'] = r['cycles']
+            if full and 'first_distance' in r:
+                row.update(first_distance=_rounded(r['first_distance'], 0.0),
+                           first_turn=round(r['first_turn'], DECIMALS),
+                           first_lateral=round(r['first_lateral'], DECIMALS))
+            table_rows.append(row)
         if description is None:
             description = (f'measured: robot {self.robot}, {self.source}, {self.repetitions} '
                            f'repetitions of {self.cycles} cycles from rest, first dropped')
+            if full:
+                description = (f'measured: robot {self.robot}, {self.source}, every term: '
+                               f'{self.repetitions} repetitions of {self.cycles} cycles from '
+                               f'rest, transitions by the {self.design} design')
         calibration = {'robot': self.robot, 'source': self.source, 'tool': TOOL,
                        'repetitions': self.repetitions, 'cycles_per_repetition': self.cycles,
                        'dropped_cycles': 1}
+        if full:
+            calibration['transitions'] = self.design
         calibration.update(self.provenance)
-        return {'description': description, 'calibration': calibration, 'gaits': table_rows}
+        out = {'description': description, 'calibration': calibration, 'gaits': table_rows}
+        if full and self.transitions:
+            out['transitions'] = []
+            for (before, gait), samples in sorted(self.transitions.items()):
+                s = _stats(samples)
+                out['transitions'].append({
+                    'from': before, 'to': gait,
+                    'distance': _rounded(s.distance, None if gait == 0 else 0.0),
+                    'turn': round(s.turn, DECIMALS), 'lateral': round(s.lateral, DECIMALS),
+                    'cycles': len(samples)})
+        return out
+
+
+def _rounded(value, low):
+    """Rounded to DECIMALS; held at `low` (servobot_sim's tables hold forward motion only,
+    warned) unless None."""
+    value = round(value, DECIMALS)
+    return max(low, value) if low is not None else value
 
 
 def check_table(rows, stand_still=None):
@@ -172,8 +282,8 @@ def check_table(rows, stand_still=None):
     not monotone in sharpness (beyond the two gaits' spread)."""
     out = []
     if stand_still is not None and stand_still.samples:
-        d, _, t, _, lateral = stand_still.stats()
-        moved = math.hypot(d, lateral)
+        still = stand_still.stats()
+        moved, t = math.hypot(still.distance, still.lateral), still.turn
         if moved > DRIFT_DISTANCE or abs(t) > DRIFT_TURN:
             out.append(f'stand-still drifts {moved:.2f} units and {t:+.2f} deg per cycle: the '
                        'robot should not move on gait 0 (a servo that hunts, a leg that '
@@ -256,18 +366,32 @@ HEADER = """\
 # distance_sd (units), turn_sd (degrees): spread of one steady gait cycle; cycles: how many
 #
 """
+HEADER_TERMS = """\
+# lateral, lateral_sd: units to the left of the mean heading per steady cycle, and its spread
+# first_distance, first_turn, first_lateral: the gait's first cycle from rest
+# transitions: the first cycle of gait `to` right after gait `from` (from 1..31; to 0 is the
+# stand-still cycle that settles the legs); pairs not listed are interpolated (doc/model.md)
+#
+"""
+ROW_ORDER = ('gait', 'distance', 'turn', 'lateral', 'distance_sd', 'turn_sd', 'lateral_sd',
+             'cycles', 'first_distance', 'first_turn', 'first_lateral')
+TRANSITION_ORDER = ('from', 'to', 'distance', 'turn', 'lateral', 'cycles')
 
 
 def table_text(document, header_lines=()):
     """The YAML text of a gait table document, with the header and `header_lines` comments."""
-    lines = [HEADER.rstrip('\n')]
+    full = 'transitions' in document or any('lateral' in r for r in document['gaits'])
+    lines = [HEADER.rstrip('\n')] + ([HEADER_TERMS.rstrip('\n')] if full else [])
     lines += [f'# {line}'.rstrip() for line in header_lines]
     body = {'description': document['description'], 'calibration': document['calibration']}
     text = '\n'.join(lines) + '\n' + yaml.safe_dump(body, sort_keys=False, width=99)
-    text += 'gaits:\n'
-    for row in document['gaits']:
-        text += ('  - {' + ', '.join(f'{k}: {row[k]}' for k in (
-            'gait', 'distance', 'turn', 'distance_sd', 'turn_sd', 'cycles')) + '}\n')
+    for key, items, order in (('gaits', document['gaits'], ROW_ORDER),
+                              ('transitions', document.get('transitions'), TRANSITION_ORDER)):
+        if items is None:
+            continue
+        text += f'{key}:\n'
+        for item in items:
+            text += '  - {' + ', '.join(f'{k}: {item[k]}' for k in order if k in item) + '}\n'
     return text
 
 
@@ -275,19 +399,30 @@ def table_text(document, header_lines=()):
 # The procedure, and the in-process lab as a source
 
 class Source(abc.ABC):
-    """Where poses come from. run(gait, cycles) runs `cycles` gait cycles of `gait` from rest
-    and returns the steady samples [(distance, turn, lateral)] (first cycle dropped);
-    reposition(gait, repetition) puts the robot back before a repetition (or asks for it)."""
+    """Where poses come from. poses(sequence) runs a sequence [(turn, repetitions)] from where
+    the robot stands and returns its poses at the cycle boundaries (row 0 = the start);
+    reposition(gait, repetition) puts the robot back at rest before a run (or asks for it)."""
 
     name = 'source'
-    per_repetition = False   # run() returns one averaged sample per repetition
+    per_repetition = False   # run() returns one averaged steady sample per repetition
 
     def reposition(self, gait, repetition):  # noqa: B027 - optional: by default it goes on
         """Before each run; by default the robot goes on from where it stopped."""
 
     @abc.abstractmethod
+    def poses(self, sequence):
+        """The poses at the cycle boundaries of one run of `sequence`, row 0 = its start."""
+
     def run(self, gait, cycles):
-        """The steady samples of one run of `cycles` gait cycles of `gait` from rest."""
+        """One repetition of `cycles` cycles of `gait` from rest: (its first cycle, the
+        steady samples [(distance, turn, lateral)] of the others)."""
+        path = self.poses([(gait, cycles)])
+        return cycle_motion(path[0], path[1]), steady_cycles(path)
+
+    def run_sequence(self, sequence, measured):
+        """The motions of the cycles `measured` (indices into expand(sequence)) of one run."""
+        path = self.poses(sequence)
+        return [cycle_motion(path[k], path[k + 1]) for k in measured]
 
 
 def check_lab_run(gait, end_reason, contact, where, robot_contact=()):
@@ -320,11 +455,18 @@ class LabSource(Source):
         placement = {f'robot_{self.robot}': self.start}
         self.lab.place(**placement, rest_legs=True)
 
-    def run(self, gait, cycles):
-        run = _lab().run_gaits(self.lab, self.robot, [(gait, cycles)])
-        check_lab_run(gait, run.end_reason, run.contact, 'start it somewhere',
+    def poses(self, sequence):
+        run = _lab().run_gaits(self.lab, self.robot, sequence)
+        check_lab_run(describe(sequence), run.end_reason, run.contact, 'start it somewhere',
                       run.robot_contact)
-        return steady_cycles(run.path)
+        return run.path
+
+
+def describe(sequence):
+    """A run's gaits for a message: '16' or '1 x2, 16, 31 x2, 16'."""
+    if len(sequence) == 1:
+        return str(sequence[0][0])
+    return ', '.join(f'{t}' if r == 1 else f'{t} x{r}' for t, r in sequence)
 
 
 def check_counts(repetitions, cycles):
@@ -347,41 +489,69 @@ def check_gaits(gaits, field='gaits'):
 
 
 def run_calibration(source, robot='a', gaits=GAITS, repetitions=REPETITIONS, cycles=CYCLES,
-                    progress=None, provenance=None, done=None, on_gait=None):
+                    progress=None, provenance=None, done=None, on_gait=None, form='full',
+                    design='nodes', on_transition=None):
     """Measure `gaits` on `source`; returns a Calibration. progress(gait, GaitResult): after
-    every gait. done: {gait: samples} already measured (a resumed run) that are not measured
-    again; on_gait(gait, samples): after each newly measured gait (to save progress)."""
+    every gait. done: what a resumed run already measured ({gait: {'steady': samples, 'first':
+    samples}, 'transitions': {(from, to): samples}}), which is not measured again;
+    on_gait(gait, result) and on_transition({pair: samples}): after each newly measured gait or
+    transition run (to save progress). form 'paper' measures no transitions."""
     repetitions, cycles = check_counts(repetitions, cycles)
     gaits = check_gaits(gaits)
+    if form not in FORMS:
+        raise ValueError(f'form = {form!r} must be one of {", ".join(FORMS)}')
+    design = 'none' if form == 'paper' else design
+    runs = transition_runs(design, gaits)
+    done = done or {}
     results = {}
     for gait in gaits:
         result = GaitResult(gait, per_repetition=source.per_repetition,
                             cycles_each=cycles - 1)
-        if done and gait in done:
-            result.samples = [tuple(s) for s in done[gait]]
+        if gait in done:
+            result.samples = [tuple(v) for v in done[gait]['steady']]
+            result.first = [tuple(v) for v in done[gait]['first']]
         else:
             for repetition in range(repetitions):
                 source.reposition(gait, repetition)
-                result.samples.extend(source.run(gait, cycles))
+                first, steady = source.run(gait, cycles)
+                result.first.append(tuple(first))
+                result.samples.extend(steady)
             if on_gait is not None:
-                on_gait(gait, result.samples)
+                on_gait(gait, result)
         results[gait] = result
         if progress is not None:
             progress(gait, result)
+    transitions = {pair: list(v) for pair, v in done.get('transitions', {}).items()}
+    for sequence, measured in runs:
+        pairs = [pair for _, pair in measured]
+        if all(pair in transitions for pair in pairs):
+            continue
+        source.reposition(sequence[-1][0], 0)
+        new = {}
+        for pair, sample in zip(pairs, source.run_sequence(sequence, [k for k, _ in measured])):
+            transitions.setdefault(pair, []).append(tuple(sample))
+            new[pair] = [tuple(sample)]
+        if on_transition is not None:
+            on_transition(new)
     info = {'date': datetime.date.today().isoformat()}
     info.update(provenance or {})
     return Calibration(robot=robot, results=results, repetitions=repetitions, cycles=cycles,
-                       source=source.name, provenance=info)
+                       source=source.name, provenance=info, transitions=transitions, form=form,
+                       design=design)
 
 
 class Progress:
-    """Samples measured so far, saved after every gait (PATH.partial.yaml) so an interrupted
-    calibration resumes where it stopped. A file of other settings is refused, not mixed in."""
+    """Samples measured so far, saved after every gait and transition run (PATH.partial.yaml)
+    so an interrupted calibration resumes where it stopped. A file of other settings is
+    refused, not mixed in."""
+
+    VERSION = 2   # steady and first samples per gait, and transitions
 
     def __init__(self, path, settings):
         self.path = f'{path}.partial.yaml'
-        self.settings = dict(settings)
+        self.settings = dict(settings, progress_version=self.VERSION)
         self.samples = {}
+        self.transitions = {}
 
     def load(self):
         try:
@@ -396,15 +566,37 @@ class Progress:
             raise ValueError(f'{self.path} holds a calibration with other settings '
                              f'({data.get("settings") if isinstance(data, dict) else data!r}); '
                              'delete it or run with the same options')
-        self.samples = {int(g): [tuple(float(v) for v in s) for s in samples]
-                        for g, samples in data['samples'].items()}
-        return self.samples
+        try:
+            self.samples = {int(g): {part: [tuple(float(v) for v in s) for s in kept[part]]
+                                     for part in ('steady', 'first')}
+                            for g, kept in data['samples'].items()}
+            self.transitions = {tuple(int(v) for v in key.split('->')):
+                                [tuple(float(v) for v in s) for s in samples]
+                                for key, samples in (data.get('transitions') or {}).items()}
+        except (TypeError, ValueError, KeyError, AttributeError) as exc:
+            raise ValueError(f'{self.path}: cannot read the saved progress ({exc!r}); delete '
+                             'it or run with --restart') from None
+        return dict(self.samples, transitions=self.transitions)
 
-    def save(self, gait, samples):
-        self.samples[gait] = [list(map(float, s)) for s in samples]
+    def save(self, gait, result):
+        self.samples[gait] = {'steady': [tuple(s) for s in result.samples],
+                              'first': [tuple(s) for s in result.first]}
+        self._write()
+
+    def save_transitions(self, new):
+        for pair, samples in new.items():
+            self.transitions.setdefault(pair, []).extend(tuple(s) for s in samples)
+        self._write()
+
+    def _write(self):
+        samples = {g: {part: [list(map(float, s)) for s in kept[part]] for part in kept}
+                   for g, kept in self.samples.items()}
+        transitions = {f'{a}->{b}': [list(map(float, s)) for s in v]
+                       for (a, b), v in self.transitions.items()}
         tmp = f'{self.path}.tmp'
         with open(tmp, 'w', encoding='utf-8') as stream:
-            yaml.safe_dump({'settings': self.settings, 'samples': self.samples}, stream)
+            yaml.safe_dump({'settings': self.settings, 'samples': samples,
+                            'transitions': transitions}, stream)
         os.replace(tmp, self.path)
 
     def remove(self):
@@ -422,18 +614,30 @@ def lab_source(lab, robot='a', start=LAB_START):
 
 
 def calibrate_lab(robot='a', repetitions=REPETITIONS, cycles=CYCLES, gaits=GAITS, lab=None,
-                  start=LAB_START, progress=None):
+                  start=LAB_START, progress=None, form='full', design='nodes'):
     """A calibration of a lab robot in-process (the fast path): the same procedure and
     measurement logic as through a stamp_bridge, with the lab's own poses at the boundaries."""
     lab = _lab().Lab() if lab is None else lab
     source, provenance = lab_source(lab, robot, start)
-    return run_calibration(source, robot, gaits, repetitions, cycles, progress, provenance)
+    return run_calibration(source, robot, gaits, repetitions, cycles, progress, provenance,
+                           form=form, design=design)
 
 
 def format_result(result):
-    d, d_sd, t, t_sd, lateral = result.stats()
-    return (f'gait {result.gait:2d}: {d:7.3f} +- {d_sd:5.3f} units, {t:+8.3f} +- {t_sd:5.3f} '
-            f'deg per cycle (lateral {lateral:+.2f}; {result.cycles} cycles)')
+    s = result.stats()
+    first = result.first_stats()
+    start = '' if first is None else (f'; from rest {first.distance:.2f} units, '
+                                      f'{first.turn:+.2f} deg')
+    return (f'gait {result.gait:2d}: {s.distance:7.3f} +- {s.distance_sd:5.3f} units, '
+            f'{s.turn:+8.3f} +- {s.turn_sd:5.3f} deg per cycle (lateral {s.lateral:+.2f}'
+            f'{start}; {result.cycles} cycles)')
+
+
+def format_transition(pair, sample):
+    before, gait = pair
+    d, t, lateral = sample
+    return (f'transition {before:2d} -> {gait:2d}: {d:7.3f} units, {t:+8.3f} deg '
+            f'(lateral {lateral:+.2f})')
 
 
 def report(calibration, out=print):
@@ -458,7 +662,8 @@ def write_table(calibration, path, header_lines=()):
 
 def progress_settings(options, gaits, start, mode):
     return {'robot': options.robot, 'gaits': list(gaits), 'repetitions': options.repetitions,
-            'cycles': options.cycles, 'mode': mode, 'start': [round(v, 6) for v in start]}
+            'cycles': options.cycles, 'mode': mode, 'start': [round(v, 6) for v in start],
+            'form': options.form, 'transitions': options.transitions}
 
 
 def header_lines(calibration, command=None):
@@ -467,6 +672,10 @@ def header_lines(calibration, command=None):
             f'{calibration.repetitions} repetitions of {calibration.cycles} gait cycles from '
             'rest per gait, the first cycle of each dropped; distance and turn are the means '
             'of the steady cycles, distance_sd and turn_sd their spread.']
+    if calibration.form == 'full':
+        text.append('The first cycle of each repetition is the first cycle from rest; '
+                    f'transitions by the {calibration.design} design: each measured cycle '
+                    f'follows {LEAD_CYCLES} cycles of the previous gait.')
     if 'virtual lab' in calibration.source:
         seed = calibration.provenance.get('deviation_seed')
         seeded = '' if seed is None else f', deviation seed {seed}'
@@ -487,6 +696,13 @@ def header_lines(calibration, command=None):
     return lines
 
 
+def _saved_and_shown(saved, new):
+    saved.save_transitions(new)
+    for pair, samples in new.items():
+        for sample in samples:
+            print(format_transition(pair, sample), flush=True)
+
+
 def measure(options, gaits, start, mode, source_factory, provenance=None, command=None):
     """The run of every mode: resume saved progress, measure, report, write. Returns the exit
     code (0; 2 if a measurement failed with a reason)."""
@@ -500,14 +716,22 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
         print(f'calibrate: {exc}', file=sys.stderr)
         return 2
     if done:
-        print(f'calibrate: resuming from {saved.path}: gaits {sorted(done)} already measured',
-              flush=True)
+        gaits_done = sorted(g for g in done if g != 'transitions')
+        print(f'calibrate: resuming from {saved.path}: gaits {gaits_done} and '
+              f'{len(done.get("transitions", {}))} transitions already measured', flush=True)
+    design = 'none' if options.form == 'paper' else options.transitions
+    n, placements, minutes = robot_time(gaits, options.repetitions, options.cycles, design)
+    print(f'calibrate: {n} gait cycles in {placements} runs from a placement: about '
+          f'{minutes:.0f} min of robot time (form {options.form}, transitions {design})',
+          flush=True)
     try:
         source, info = source_factory()
         calibration = run_calibration(
             source, options.robot, gaits, options.repetitions, options.cycles,
             progress=lambda g, r: print(format_result(r), flush=True),
-            provenance=dict(info, **(provenance or {})), done=done, on_gait=saved.save)
+            provenance=dict(info, **(provenance or {})), done=done, on_gait=saved.save,
+            form=options.form, design=design,
+            on_transition=lambda new: _saved_and_shown(saved, new))
     except (ValueError, RuntimeError, OSError) as exc:
         print(f'calibrate: {exc}', file=sys.stderr)
         if saved.samples:

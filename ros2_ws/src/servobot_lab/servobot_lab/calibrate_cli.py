@@ -13,8 +13,11 @@ from servobot_sim.units import to_metres, to_units
 
 from .calibrate import (
     CYCLES,
+    FORMS,
     LAB_START,
     REPETITIONS,
+    TRANSITION_DESIGNS,
+    TRANSITION_NODES,
     check_counts,
     check_gaits,
     lab_source,
@@ -54,6 +57,15 @@ def build_parser():
                         help=f'runs per gait, each from rest (default {REPETITIONS})')
     parser.add_argument('--cycles', type=int, default=CYCLES,
                         help=f'gait cycles per run, the first dropped (default {CYCLES})')
+    parser.add_argument('--form', default='full', choices=FORMS,
+                        help='full (default): every term of the table, the lateral drift, the '
+                             "first cycle from rest and the transitions; paper: the paper's two "
+                             'columns (distance, turn) and their spread')
+    parser.add_argument('--transitions', default='nodes', choices=TRANSITION_DESIGNS,
+                        help='first cycles after another gait (form full): nodes (default: '
+                             'after gaits ' + ','.join(map(str, TRANSITION_NODES)) + ' and '
+                             'interpolated between them), pairs (after every gait, about 2.5 '
+                             'times the robot time), none')
     mode = parser.add_mutually_exclusive_group()
     mode.add_argument('--in-process', action='store_true',
                       help='calibrate a virtual lab robot in this process (no ROS graph)')

@@ -1,7 +1,8 @@
 """calibrate over ROS: a running stamp_bridge walks the robot, a tracker or a tape measure says
 where it went, and calibrate.py's measurement logic turns that into a gait table.
 
-- GaitCommand(turn, repetitions) on the bridge's gait_command topic runs each repetition; the
+- GaitCommand(turn, repetitions) on the bridge's gait_command topic runs each repetition (a
+  sequence of gaits: each next command sent while the last cycle of the one before runs); the
   bridge's activation_frame topic tells when each gait cycle began (its pulse-0 frames, stamped
   when they were sent), so the cycle boundaries are exact whatever the link's timing.
 - The tracker (geometry_msgs/PoseStamped in metres, best-effort and volatile as cameras
@@ -12,7 +13,8 @@ where it went, and calibrate.py's measurement logic turns that into a gait table
 - --lab puts the robot back through the virtual lab's lab/place before every run; --fast runs
   the gaits through lab/run_gaits instead of a bridge (in-process in the lab, faster).
 
-The `calibrate` command (calibrate_cli.py) calls main here for every mode but --in-process.
+The sources that turn these into poses are calibrate_sources.py's. The `calibrate` command
+(calibrate_cli.py) calls main here for every mode but --in-process.
 """
 import bisect
 import math
@@ -28,38 +30,18 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 from servobot_msgs.msg import ActivationFrame, GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
 from servobot_sim import ros_layer, ros_names
-from servobot_sim.poses import wrap_angle, yaw_of
+from servobot_sim.poses import yaw_of
 from servobot_sim.units import to_metres, to_units
 
 from . import calibrate
+from .calibrate_sources import SETTLE_S, FastSource, ManualSource, TrackerSource, interpolate
 
-SETTLE_S = 0.5         # rest before each run: every servo has arrived (0.32 s for 90 deg)
-TRACKER_GAP_S = 0.25   # two tracker samples further apart than this cannot place a boundary
 FRAMES = QoSProfile(depth=200, history=HistoryPolicy.KEEP_LAST,
                     reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.VOLATILE)
 
 
 def _seconds(stamp):
     return stamp.sec + stamp.nanosec * 1e-9
-
-
-def interpolate(samples, t, gap=TRACKER_GAP_S):
-    """The pose (x, y, heading) at time t from samples [(t, x, y, heading)] sorted by t."""
-    times = [s[0] for s in samples]
-    i = bisect.bisect_left(times, t)
-    if i < len(samples) and samples[i][0] == t:
-        return samples[i][1:]
-    if i == 0 or i == len(samples):
-        raise RuntimeError(f'no tracker pose around t = {t:.3f} (samples from '
-                           f'{times[0] if times else float("nan"):.3f} to '
-                           f'{times[-1] if times else float("nan"):.3f})')
-    (t0, x0, y0, h0), (t1, x1, y1, h1) = samples[i - 1], samples[i]
-    if t1 - t0 > gap:
-        raise RuntimeError(f'the tracker was silent for {t1 - t0:.2f} s around a gait cycle '
-                           f'boundary (t = {t:.3f}); more than {gap} s cannot be bridged')
-    f = (t - t0) / (t1 - t0)
-    dh = wrap_angle(h1 - h0)
-    return x0 + f * (x1 - x0), y0 + f * (y1 - y0), h0 + f * dh
 
 
 class CalibrateNode(Node):
@@ -137,14 +119,15 @@ class CalibrateNode(Node):
                                f'{to_metres(y):g},{math.degrees(heading):g} (metres, degrees): '
                                f'{response.message}')
 
-    def run_in_lab(self, gait, cycles):
+    def run_in_lab(self, sequence):
         request = RunGaits.Request(robot=self.robot, rest_legs=True,
-                                   gaits=[Gene(turn=gait, repetitions=cycles)])
+                                   gaits=[Gene(turn=t, repetitions=r) for t, r in sequence])
         response = self.call(self.run_client, request, 'lab/run_gaits')
         if not response.success:
             raise RuntimeError(f'lab/run_gaits refused: {response.message}')
-        calibrate.check_lab_run(gait, response.end_reason, response.box_contact,
-                                'give --start a pose', response.robot_contact)
+        calibrate.check_lab_run(calibrate.describe(sequence), response.end_reason,
+                                response.box_contact, 'give --start a pose',
+                                response.robot_contact)
         return [(to_units(p.pose.position.x), to_units(p.pose.position.y),
                  yaw_of(p.pose.orientation)) for p in response.robot_path]
 
@@ -162,38 +145,60 @@ class CalibrateNode(Node):
 
     def run_gait_command(self, gait, cycles):
         """Run `cycles` gait cycles of `gait` from rest; the stamps of its cycle boundaries."""
+        return self.run_gait_sequence([(gait, cycles)])
+
+    def run_gait_sequence(self, sequence):
+        """Run a sequence [(turn, repetitions)] from rest, gait after gait with no stand-still
+        between them; the stamps of its cycle boundaries. Each next GaitCommand is sent while
+        the previous command's last cycle runs, so it takes over at that cycle's end (the
+        GaitCommand rule, servobot_sim.gait_command)."""
         self.wait_idle()
         t_cmd = self.now_s()
-        msg = GaitCommand(turn=gait, repetitions=cycles)
-        msg.header.stamp = self.get_clock().now().to_msg()
-        self.gait_pub.publish(msg)
+        expected = calibrate.expand(sequence)
+        cycles = len(expected)
+        ends = [sum(r for _, r in sequence[:i + 1]) for i in range(len(sequence))]
 
-        def starts():
+        def cycle_starts():
             after = [f for f in self.frames if f[0] >= t_cmd]
-            first = next((i for i, f in enumerate(after) if f[1] == 0 and f[2] == gait), None)
+            first = next((i for i, f in enumerate(after) if f[1] == 0 and f[2] == expected[0]),
+                         None)
             if first is None:
-                return None
-            bounds = [f[0] for f in after[first:] if f[1] == 0]
-            if len(bounds) < cycles + 1:
-                return None
-            ran = [f for f in after[first:] if bounds[0] <= f[0] < bounds[cycles]]
-            return bounds[:cycles + 1], ran
+                return [], []
+            return [f for f in after[first:] if f[1] == 0], after[first:]
+
+        def publish(turn, repetitions):
+            msg = GaitCommand(turn=turn, repetitions=repetitions)
+            msg.header.stamp = self.get_clock().now().to_msg()
+            self.gait_pub.publish(msg)
+
+        publish(*sequence[0])
+        for i, (turn, repetitions) in enumerate(sequence[1:]):
+            # the previous command's last cycle has started: the next one follows it
+            self.spin_until(lambda i=i: len(cycle_starts()[0]) >= ends[i], self.timeout
+                            + (ends[i] + 2) * 29 * 0.05, f'gait cycle {ends[i]} of the run '
+                            f'{calibrate.describe(sequence)} from the bridge')
+            publish(turn, repetitions)
         result = []
 
         def done():
-            got = starts()
-            if got:
-                result.append(got)
-            return bool(got)
+            starts, frames = cycle_starts()
+            if len(starts) < cycles + 1:
+                return False
+            result.append(([f[0] for f in starts[:cycles + 1]],
+                           [f for f in frames if starts[0][0] <= f[0] < starts[cycles][0]]))
+            return True
         self.spin_until(done, self.timeout + (cycles + 2) * 29 * 0.05,
-                        f'{cycles} gait cycles of gait {gait} from the bridge')
+                        f'{cycles} gait cycles of {calibrate.describe(sequence)} from the bridge')
         bounds, ran = result[0]
-        wrong = [f for f in ran if f[2] != gait]
-        if wrong or len(ran) != cycles * 29:
-            raise RuntimeError(f'gait {gait}: the bridge ran {len(ran)} frames, '
-                               f'{len(wrong)} of another gait, where {cycles} x 29 of gait '
-                               f'{gait} were asked for (another command source on '
-                               f'{self.options.gait_topic}?)')
+        want = [g for g in expected for _ in range(29)]
+        if [f[2] for f in ran] != want:
+            wrong = next(i for i, (f, g) in enumerate(zip(ran + [None] * len(want), want))
+                         if f is None or f[2] != g)
+            raise RuntimeError(f'gait {calibrate.describe(sequence)}: the bridge ran {len(ran)} '
+                               f'frames where {len(want)} were asked for, frame {wrong} of '
+                               f'another gait (a command that came too late, so the robot '
+                               f'stood between gaits, or another command source on '
+                               f'{self.options.gait_topic})')
         return bounds
 
     def poses_at(self, stamps):
@@ -209,84 +214,6 @@ class CalibrateNode(Node):
         except EOFError:
             raise RuntimeError('no input (stdin is closed): answer the prompts at a terminal '
                                '(or let --lab place the robot in the virtual lab)') from None
-
-
-class TrackerSource(calibrate.Source):
-    """Through the bridge, poses from the tracker topic."""
-
-    def __init__(self, node, lab):
-        self.node = node
-        self.lab = lab
-        self.ready = False
-        self.name = f'tracker {node.pose_topic} via stamp_bridge'
-        if lab:
-            self.name += ', placed by lab/place'
-
-    def reposition(self, gait, repetition):
-        if not self.ready:   # the bridge and the tracker are up before anyone is asked a thing
-            self.node.wait_idle()
-            self.node.spin_until(lambda: self.node.poses, self.node.timeout,
-                                 f'tracker poses on {self.node.pose_topic}')
-            self.ready = True
-        if self.lab:
-            self.node.place()
-            self.node.spin_for(SETTLE_S)
-        elif repetition == 0:
-            self.node.prompt(f'gait {gait}: put robot {self.node.robot} back at its start mark '
-                             '(with room ahead), then press Enter')
-
-    def run(self, gait, cycles):
-        stamps = self.node.run_gait_command(gait, cycles)
-        return calibrate.steady_cycles(self.node.poses_at(stamps))
-
-
-class FastSource(calibrate.Source):
-    """The virtual lab's lab/run_gaits: no bridge, faster than real time."""
-
-    name = 'virtual lab lab/run_gaits'
-
-    def __init__(self, node):
-        self.node = node
-
-    def reposition(self, gait, repetition):
-        self.node.place()
-
-    def run(self, gait, cycles):
-        return calibrate.steady_cycles(self.node.run_in_lab(gait, cycles))
-
-
-def read_pose(node, what):
-    """x, y (cm = arena units) and heading (degrees) typed by the user, as (x, y, rad)."""
-    while True:
-        text = node.prompt(f"{what}: type the robot's pose as x_cm, y_cm, heading_deg "
-                           '(heading counter-clockwise from your +x mark)')
-        try:
-            x, y, heading = (float(v) for v in text.replace(' ', '').split(','))
-            if not all(math.isfinite(v) for v in (x, y, heading)):
-                raise ValueError
-        except ValueError:
-            print(f'  {text!r} is not three numbers x_cm, y_cm, heading_deg; again', flush=True)
-            continue
-        return x, y, math.radians(heading)
-
-
-class ManualSource(calibrate.Source):
-    """Through the bridge, poses typed at prompts (a tape measure and a protractor)."""
-
-    name = 'tape measure via stamp_bridge'
-    per_repetition = True
-
-    def __init__(self, node):
-        self.node = node
-
-    def run(self, gait, cycles):
-        self.node.wait_idle()   # the bridge is up, and the robot rests, before it is measured
-        rest = read_pose(self.node, f'gait {gait}: the robot stands at rest')
-        self.node.run_gait_command(gait, 1)
-        first = read_pose(self.node, f'gait {gait}: after one cycle')
-        self.node.run_gait_command(gait, cycles)
-        after = read_pose(self.node, f'gait {gait}: after {cycles} more cycles')
-        return [calibrate.steady_from_endpoints(rest, first, after, cycles)]
 
 
 def main(options, gaits, start, ros_args=(), command=None):

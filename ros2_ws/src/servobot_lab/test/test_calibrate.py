@@ -119,12 +119,20 @@ def test_in_process_calibration_recovers_the_labs_own_motion(quick):
         poses = model.walk(list(table.cycle(gait)) * 12, 0.025)
         ends = np.vstack([[0, 0, 0], poses[28::29]])
         direct = np.array(calibrate.steady_cycles(ends[1:], drop=0))
-        d, d_sd, t, t_sd, _ = quick.results[gait].stats()
-        assert d == pytest.approx(direct[:, 0].mean(), abs=3 * d_sd + 0.05)
-        assert t == pytest.approx(direct[:, 1].mean(), abs=3 * t_sd + 0.1)
-    d, _, t, _, lateral = quick.results[0].stats()
-    assert (d, t, lateral) == (0.0, 0.0, 0.0)
+        s = quick.results[gait].stats()
+        assert s.distance == pytest.approx(direct[:, 0].mean(), abs=3 * s.distance_sd + 0.05)
+        assert s.turn == pytest.approx(direct[:, 1].mean(), abs=3 * s.turn_sd + 0.1)
+        assert s.lateral == pytest.approx(direct[:, 2].mean(), abs=3 * s.lateral_sd + 0.05)
+        first = quick.results[gait].first_stats()     # from rest: the walk's first cycle
+        assert first.turn == pytest.approx(calibrate.steady_cycles(ends, drop=0)[0][1],
+                                           abs=3 * s.turn_sd + 0.3)
+    s = quick.results[0].stats()
+    assert (s.distance, s.turn, s.lateral) == (0.0, 0.0, 0.0)
     assert quick.results[16].cycles == 2 * 3
+    assert len(quick.results[16].first) == 2
+    # transitions by the node design: into each measured gait from the node gaits
+    assert set(quick.transitions) == {(p, q) for q in (0, 1, 16, 31)
+                                      for p in calibrate.TRANSITION_NODES if p != q}
 
 
 def test_a_partial_calibration_writes_no_table(quick):
@@ -145,21 +153,26 @@ class Flaky(calibrate.Source):
         self.runs += 1
         if self.runs == self.fail_at:
             raise RuntimeError('the tracker went silent')
-        return [(float(gait), 1.0, 0.0)] * (cycles - 1)
+        return (float(gait), 2.0, 0.0), [(float(gait), 1.0, 0.0)] * (cycles - 1)
+
+    def poses(self, sequence):
+        raise AssertionError('form paper runs no sequence')
 
 
 def test_an_interrupted_calibration_resumes_without_measuring_again(tmp_path):
     saved = calibrate.Progress(tmp_path / 'table.yaml', {'robot': 'a', 'gaits': [0, 1, 2]})
     with pytest.raises(RuntimeError, match='went silent'):
-        calibrate.run_calibration(Flaky(fail_at=5), 'a', (0, 1, 2), 2, 3, on_gait=saved.save)
+        calibrate.run_calibration(Flaky(fail_at=5), 'a', (0, 1, 2), 2, 3, on_gait=saved.save,
+                                  form='paper')
     assert sorted(saved.samples) == [0, 1]
     again = calibrate.Progress(tmp_path / 'table.yaml', {'robot': 'a', 'gaits': [0, 1, 2]})
     done = again.load()
     source = Flaky(fail_at=0)
     result = calibrate.run_calibration(source, 'a', (0, 1, 2), 2, 3, done=done,
-                                       on_gait=again.save)
+                                       on_gait=again.save, form='paper')
     assert source.runs == 2                      # only gait 2's two repetitions ran
-    assert result.results[1].stats()[0] == 1.0
+    assert result.results[1].stats().distance == 1.0
+    assert result.results[1].first_stats().turn == 2.0   # the first cycles were kept too
     other = calibrate.Progress(tmp_path / 'table.yaml', {'robot': 'b'})
     with pytest.raises(ValueError, match='holds a calibration with other settings'):
         other.load()
@@ -234,7 +247,7 @@ def test_calibrate_over_ros_refuses_what_cannot_work(tmp_path):
 
 
 def test_tracker_poses_are_interpolated_at_the_boundaries():
-    from servobot_lab.calibrate_node import interpolate
+    from servobot_lab.calibrate_sources import interpolate
     samples = [(0.0, 0.0, 0.0, 3.1), (0.1, 1.0, 2.0, -3.1)]   # heading across +-pi
     x, y, h = interpolate(samples, 0.05)
     assert (x, y) == pytest.approx((0.5, 1.0))
@@ -259,12 +272,15 @@ class TypedNode:
     def run_gait_command(self, gait, cycles):
         self.runs.append((gait, cycles))
 
+    def run_gait_sequence(self, sequence):
+        self.runs.append(tuple(sequence))
+
     def wait_idle(self):
         pass
 
 
 def test_tape_measure_prompts_give_one_steady_sample_per_repetition():
-    from servobot_lab.calibrate_node import ManualSource
+    from servobot_lab.calibrate_sources import ManualSource
     rest = (100.0, 50.0, 0.0)
     first = move(rest, 3.0, 2.0)
     after = first
@@ -276,10 +292,95 @@ def test_tape_measure_prompts_give_one_steady_sample_per_repetition():
     node = TypedNode(['here', typed(rest), typed(first), '1,2', typed(after)])
     source = ManualSource(node)
     assert source.per_repetition
-    (d, t, _), = source.run(16, 4)
+    first_cycle, ((d, t, _),) = source.run(16, 4)
     assert node.runs == [(16, 1), (16, 4)]
     assert d == pytest.approx(9.0, abs=1e-4) and t == pytest.approx(5.0, abs=1e-4)
+    assert first_cycle[:2] == pytest.approx((3.0, 2.0), abs=1e-4)
     assert node.answers == []   # the bad answers were asked again, not taken
+
+
+def test_tape_measure_transitions_take_the_lead_out_of_a_second_run():
+    """Gait 8 after two cycles of gait 1: the lead's run from the mark, then the lead with
+    gait 8's cycle from the same mark; the difference is gait 8's first cycle after gait 1.
+    A second transition after the same lead reads the lead only once."""
+    from servobot_lab.calibrate_sources import ManualSource
+    rest = (100.0, 50.0, 0.3)
+    lead = move(move(rest, 4.0, 20.0), 4.5, 19.0)
+    after_8 = move(lead, 6.0, 9.0)
+    after_16 = move(lead, 10.0, -6.0)
+
+    def typed(pose):
+        return f'{pose[0]:.6f}, {pose[1]:.6f}, {math.degrees(pose[2]):.6f}'
+    node = TypedNode([typed(rest), typed(lead), typed(rest), typed(after_8), typed(rest),
+                      typed(after_16)])
+    source = ManualSource(node)
+    got = source.run_sequence([(1, 2), (8, 1), (1, 2), (16, 1)], [2, 5])
+    assert node.runs == [((1, 2),), ((1, 2), (8, 1)), ((1, 2), (16, 1))]
+    assert got[0][:2] == pytest.approx((6.0, 9.0), abs=1e-4)
+    assert got[1][:2] == pytest.approx((10.0, -6.0), abs=1e-4)
+    assert node.answers == []
+
+
+class ModelSource(calibrate.Source):
+    """A robot whose motion is a known gait table: servobot_sim's model walks it, alone in the
+    open, from rest at every placement."""
+
+    name = 'model'
+
+    def __init__(self, table):
+        from servobot_sim import arena_config
+        self.table = table
+        self.config = arena_config.ArenaConfig(
+            **arena_config.preset_options('classic'), arena_size=10_000.0,
+            box_start=(9_000.0, 9_000.0), start_a=(5_000.0, 5_000.0, 0.0))
+
+    def poses(self, sequence):
+        from servobot_sim.model import ArenaModel
+        model = ArenaModel(self.config, self.table, stage=1, present=('a',))
+        out = [(model.a.x, model.a.y, model.a.heading)]
+        for gait in calibrate.expand(sequence):
+            model.step({'a': gait})
+            out.append((model.a.x, model.a.y, model.a.heading))
+        return out
+
+
+def test_calibrate_recovers_every_term_of_a_known_robot():
+    from servobot_testing.tables import full_table
+    truth = full_table(gait_tables.load_gait_table('ideal'), seed=9, spread=False)
+    cal = calibrate.run_calibration(ModelSource(truth), 'a', repetitions=2, cycles=4)
+    table = gait_tables.GaitTable.from_dict(cal.table())
+    assert table.terms == gait_tables.TERMS
+    tol = 2 * 10 ** -calibrate.DECIMALS
+    for name in ('distance', 'turn', 'lateral'):
+        assert getattr(table, name) == pytest.approx(getattr(truth, name), abs=tol), name
+    assert table.first == pytest.approx(truth.first, abs=tol)
+    assert set(table.transitions) == set(truth.transitions)   # the node design, and the settle
+    for pair, t in truth.transitions.items():
+        got = table.transitions[pair]
+        assert (got.distance, got.turn, got.lateral) == pytest.approx(
+            (t.distance, t.turn, t.lateral), abs=tol), pair
+    assert table.transition_deltas() == pytest.approx(truth.transition_deltas(), abs=tol)
+    paper = gait_tables.GaitTable.from_dict(
+        calibrate.run_calibration(ModelSource(truth), 'a', repetitions=1, cycles=3,
+                                  form='paper').table())
+    assert paper.terms == () and paper.distance == pytest.approx(truth.distance, abs=tol)
+
+
+def test_the_transition_designs_and_their_robot_time():
+    nodes = calibrate.transition_runs('nodes', calibrate.GAITS)
+    pairs = [pair for _, measured in nodes for _, pair in measured]
+    assert len(pairs) == len(set(pairs)) == 32 * 5 - 5     # a node gait is not after itself
+    for sequence, measured in nodes:
+        cycles = calibrate.expand(sequence)
+        for k, (before, after) in measured:
+            assert cycles[k] == after and cycles[k - 2:k] == [before, before]
+    assert len(calibrate.transition_runs('pairs', calibrate.GAITS)) == 16 + 31 * 15  # 31, 30 each
+    assert calibrate.transition_runs('none', calibrate.GAITS) == []
+    n, placements, minutes = calibrate.robot_time(calibrate.GAITS, 3, 5, 'nodes')
+    assert n == 32 * 3 * 5 + 155 * 3 and placements == 32 * 3 + len(nodes)
+    assert minutes == pytest.approx(n * 0.725 / 60)
+    with pytest.raises(ValueError, match="transitions = 'some' must be one of nodes, pairs"):
+        calibrate.transition_runs('some', (1,))
 
 
 def test_calibrate_on_hardware_loads_neither_the_lab_nor_numba():

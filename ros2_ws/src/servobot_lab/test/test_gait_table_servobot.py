@@ -1,5 +1,7 @@
-"""The shipped measured table, servobot_sim/config/gait_table_servobot.yaml, is the virtual
-lab's calibration of its robot A: this test measures it again and holds the file to it.
+"""The shipped measured tables are the virtual lab's calibration of its robot A: `servobot`
+(servobot_sim/config/gait_table_servobot.yaml), the paper's two columns, and `servobot_full`
+(gait_table_servobot_full.yaml), every term. This test measures them again and holds the files
+to it.
 
 It regenerates through the in-process path (calibrate.calibrate_lab), which runs the same
 procedure and measurement logic as a calibration through a stamp_bridge (calibrate.
@@ -18,8 +20,9 @@ import yaml
 from servobot_lab import calibrate, leg_model
 from servobot_sim import gait_tables, genes
 
-TABLE = (pathlib.Path(__file__).resolve().parents[2] / 'servobot_sim' / 'config'
-         / 'gait_table_servobot.yaml')
+CONFIG = pathlib.Path(__file__).resolve().parents[2] / 'servobot_sim' / 'config'
+TABLE = CONFIG / 'gait_table_servobot.yaml'
+FULL = CONFIG / 'gait_table_servobot_full.yaml'
 
 
 @pytest.fixture(scope='module')
@@ -30,7 +33,7 @@ def shipped():
 def test_the_shipped_table_says_where_it_comes_from(shipped):
     text = TABLE.read_text()
     assert 'virtual lab' in shipped['description'] and "virtual lab's leg model" in text
-    assert '# Command: calibrate --in-process --robot a' in text
+    assert '# Command: calibrate --in-process --robot a --form paper' in text
     cal = shipped['calibration']
     # measured before calibrate moved to servobot_lab: its content (and sha256, which runs
     # record) stays as measured
@@ -44,7 +47,8 @@ def test_the_shipped_table_says_where_it_comes_from(shipped):
 def test_regenerating_the_table_reproduces_the_file(shipped):
     cal = shipped['calibration']
     again = calibrate.calibrate_lab(cal['robot'], cal['repetitions'],
-                                    cal['cycles_per_repetition']).table()
+                                    cal['cycles_per_repetition'], form='paper').table()
+    assert 'transitions' not in again and set(again['gaits'][0]) == set(shipped['gaits'][0])
     assert again['calibration']['pulse_s'] == cal['pulse_s']
     tolerance = calibrate.REGENERATE_TOLERANCE
     for old, new in zip(shipped['gaits'], again['gaits']):
@@ -53,3 +57,26 @@ def test_regenerating_the_table_reproduces_the_file(shipped):
             assert abs(old[key] - new[key]) <= tolerance, (
                 f'gait {old["gait"]} {key}: file {old[key]}, measured now {new[key]}: the lab '
                 'changed; regenerate the table with the command in its header')
+
+
+def test_the_full_table_is_the_same_robot_with_every_term():
+    """servobot_full regenerates within the rounding, every term and transition, and its two
+    columns are servobot's: the same robot, the same steady cycles."""
+    text = FULL.read_text()
+    doc = yaml.safe_load(text)
+    assert '# Command: calibrate --in-process --robot a -o' in text
+    cal = doc['calibration']
+    assert cal['transitions'] == 'nodes' and cal['deviation_seed'] == 1
+    full = gait_tables.load_gait_table('servobot_full')
+    assert full.terms == gait_tables.TERMS
+    two = gait_tables.load_gait_table('servobot')
+    assert (full.distance == two.distance).all() and (full.turn == two.turn).all()
+    again = calibrate.calibrate_lab(cal['robot'], cal['repetitions'],
+                                    cal['cycles_per_repetition']).table()
+    tolerance = calibrate.REGENERATE_TOLERANCE
+    for key in ('gaits', 'transitions'):
+        assert len(doc[key]) == len(again[key])
+        for old, new in zip(doc[key], again[key]):
+            assert set(old) == set(new)
+            for field, value in old.items():
+                assert abs(value - new[field]) <= tolerance, (key, old, field, new[field])

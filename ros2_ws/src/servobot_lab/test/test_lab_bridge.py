@@ -29,6 +29,8 @@ GAITS = (0, 1, 16, 31)
 # which footfall: a bias budget beside three standard errors of the two means.
 BIAS_UNITS = 0.1
 BIAS_DEG = 0.3
+TRANSITION = re.compile(r'transition\s+(\d+) ->\s+(\d+):\s+(-?[\d.]+) units,\s+([+-][\d.]+) '
+                        r'deg')
 LINE = re.compile(r'gait\s+(\d+):\s+(-?[\d.]+) \+- ([\d.]+) units,\s+([+-][\d.]+) \+- '
                   r'([\d.]+) deg per cycle .*; (\d+) cycles\)')
 
@@ -52,13 +54,24 @@ def test_calibration_through_a_stamp_bridge_recovers_the_labs_motion(lab_and_bri
     truth = calibrate.calibrate_lab('a', repetitions=2, cycles=4, gaits=GAITS)
     for gait in GAITS:
         d, d_sd, t, t_sd, cycles = measured[gait]
-        d0, d0_sd, t0, t0_sd, _ = truth.results[gait].stats()
+        d0, d0_sd, t0, t0_sd = truth.results[gait].stats()[:4]
         n = truth.results[gait].cycles
         assert cycles == n == 6
         assert abs(d - d0) <= 3 * math.hypot(d_sd, d0_sd) / math.sqrt(n) + BIAS_UNITS, gait
         assert abs(t - t0) <= 3 * math.hypot(t_sd, t0_sd) / math.sqrt(n) + BIAS_DEG, gait
     assert measured[0][:4] == (0.0, 0.0, 0.0, 0.0)   # stand-still: no drift
     assert measured[1][2] > 10.0 and measured[31][2] < -10.0
+    # the first cycles after another gait: chained GaitCommands, no stand-still between
+    transitions = {(int(m[1]), int(m[2])): (float(m[3]), float(m[4]))
+                   for m in TRANSITION.finditer(proc.stdout)}
+    assert set(transitions) == set(truth.transitions)
+    for pair, (d, t) in transitions.items():
+        (d0, t0, _), = truth.transitions[pair]
+        # one cycle each, whose slip spread is a walking cycle's: the largest measured
+        d_sd = max(truth.results[g].stats().distance_sd for g in GAITS)
+        t_sd = max(truth.results[g].stats().turn_sd for g in GAITS)
+        assert abs(d - d0) <= 3 * math.sqrt(2) * d_sd + BIAS_UNITS, pair
+        assert abs(t - t0) <= 3 * math.sqrt(2) * t_sd + BIAS_DEG, pair
 
 
 class Harness(TestGraph):

@@ -155,7 +155,7 @@ def test_calibrate_fast_measures_through_the_labs_service(rig):
     for gait in (16, 31):
         line = next(x for x in proc.stdout.splitlines() if x.startswith(f'gait {gait}:'))
         d, t = float(line.split()[2]), float(line.split()[6])
-        d0, d_sd, t0, t_sd, _ = truth.results[gait].stats()
+        d0, d_sd, t0, t_sd = truth.results[gait].stats()[:4]
         # the running lab's feet have walked before: other slip draws, the same robot
         assert abs(d - d0) < 3 * d_sd + 0.05 and abs(t - t0) < 3 * t_sd + 0.1, line
 

@@ -16,7 +16,7 @@
 # file, and servobot_lab/test/test_gait_table_servobot.py holds the shipped table to it within
 # 0.002 units and degrees (the values are rounded to 0.001).
 #
-# Command: calibrate --in-process --robot a -o ros2_ws/src/servobot_sim/config/gait_table_servobot.yaml
+# Command: calibrate --in-process --robot a --form paper -o ros2_ws/src/servobot_sim/config/gait_table_servobot.yaml
 description: 'measured: robot a, virtual lab, in-process, 3 repetitions of 5 cycles from rest, first
   dropped'
 calibration:

@@ -50,6 +50,7 @@ def _compile(function, inline=False, **calls):
 
 _k = kernel_helpers
 _move = _compile(_k.move)
+_first_cycle = _compile(_k.first_cycle, inline=True)
 _outside = _compile(_k.outside)
 _trial_fitness = _compile(_k.trial_fitness)
 _resolve_step = _compile(
@@ -89,8 +90,10 @@ expand_cycles = numba.njit(cache=True)(_make_expand(_SALT))
 
 def _make_trial(salt):
     def trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
-              distance, cos_half, sin_half, noise_mask, noise_key, trial_ids, rules, geometry,
+              motion, first, transitions, noise_mask, noise_key, trial_ids, rules, geometry,
               max_steps, fitness, steps_out, state):
+        distance, cos_half, sin_half, lateral = motion[0], motion[1], motion[2], motion[3]
+        first_d, first_l, first_c, first_s = first[0], first[1], first[2], first[3]
         if salt < 0:
             return
         noisy = noise_mask > 0
@@ -114,11 +117,12 @@ def _make_trial(salt):
         # contact waiting for the end of the gait cycle, pushes made.
         ea, sa, ca, pos_a, pend_a, pushes_a = 0, 1.0, 0, 0, False, 0
         eb, sb, cb, pos_b, pend_b, pushes_b = 0, 1.0, 0, 0, False, 0
+        prev_a = prev_b = 0     # the gait of the last cycle (0: at rest)
         joints = 0
         steps = 0
         while steps < max_steps:
             dxa = dya = dxb = dyb = 0.0
-            level_d = level_t = 0
+            level_d = level_t = level_l = 0
             if present_a:
                 if pend_a:
                     ca, pos_a, pend_a = 1, 0, False
@@ -133,8 +137,15 @@ def _make_trial(salt):
                     bits = _noise_draw(k1, k2, 2 * steps)
                     level_d = bits & noise_mask
                     level_t = (bits >> NOISE_BITS) & noise_mask
-                dxa, dya, hxa, hya = _move(distance[0, g, level_d], cos_half[0, g, level_t],
-                                           sin_half[0, g, level_t], hxa, hya)
+                    level_l = (bits >> (2 * NOISE_BITS)) & noise_mask
+                d, lat, c, s = (distance[0, g, level_d], lateral[0, g, level_l],
+                                cos_half[0, g, level_t], sin_half[0, g, level_t])
+                if transitions and g != prev_a:
+                    d, lat, c, s = _first_cycle(d, lat, c, s, first_d[0, prev_a, g],
+                                                first_l[0, prev_a, g], first_c[0, prev_a, g],
+                                                first_s[0, prev_a, g])
+                prev_a = g
+                dxa, dya, hxa, hya = _move(d, lat, c, s, hxa, hya)
             if present_b:
                 if pend_b:
                     cb, pos_b, pend_b = 1, 0, False
@@ -149,8 +160,15 @@ def _make_trial(salt):
                     bits = _noise_draw(k1, k2, 2 * steps + 1)
                     level_d = bits & noise_mask
                     level_t = (bits >> NOISE_BITS) & noise_mask
-                dxb, dyb, hxb, hyb = _move(distance[1, g, level_d], cos_half[1, g, level_t],
-                                           sin_half[1, g, level_t], hxb, hyb)
+                    level_l = (bits >> (2 * NOISE_BITS)) & noise_mask
+                d, lat, c, s = (distance[1, g, level_d], lateral[1, g, level_l],
+                                cos_half[1, g, level_t], sin_half[1, g, level_t])
+                if transitions and g != prev_b:
+                    d, lat, c, s = _first_cycle(d, lat, c, s, first_d[1, prev_b, g],
+                                                first_l[1, prev_b, g], first_c[1, prev_b, g],
+                                                first_s[1, prev_b, g])
+                prev_b = g
+                dxb, dyb, hxb, hyb = _move(d, lat, c, s, hxb, hyb)
             (box_x1, box_y1, xa, ya, hxa, hya, pushed_a, moved_a,
              xb, yb, hxb, hyb, pushed_b, moved_b) = _resolve_step(
                 xa, ya, dxa, dya, hxa, hya, sa, present_a, xb, yb, dxb, dyb, hxb, hyb, sb,
@@ -210,23 +228,23 @@ _trial = numba.njit(cache=True)(_make_trial(_SALT))
 
 def _make_runners(salt):
     def run_parallel(seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
-                     distance, cos_half, sin_half, noise_mask, noise_key, trial_ids, rules,
+                     motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
                      geometry, max_steps, fitness, steps, state):
         if salt < 0:
             return
         for i in numba.prange(index_a.shape[0]):
             _trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b,
-                   stage, distance, cos_half, sin_half, noise_mask, noise_key, trial_ids, rules,
+                   stage, motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
                    geometry, max_steps, fitness, steps, state)
 
     def run_serial(seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
-                   distance, cos_half, sin_half, noise_mask, noise_key, trial_ids, rules,
+                   motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
                    geometry, max_steps, fitness, steps, state):
         if salt < 0:
             return
         for i in range(index_a.shape[0]):
             _trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b,
-                   stage, distance, cos_half, sin_half, noise_mask, noise_key, trial_ids, rules,
+                   stage, motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
                    geometry, max_steps, fitness, steps, state)
     return run_parallel, run_serial
 
@@ -277,8 +295,14 @@ class BatchEvaluator:
             raise ValueError(f'config must be an ArenaConfig, got {type(config).__name__}')
         self.tables = gait_tables.robot_tables(table)
         self.table = self.tables[0]
-        self._distance, self._cos_half, self._sin_half, self._noise_mask = \
-            gait_tables.motion_arrays(self.tables, self.config.execution_noise)
+        motion = gait_tables.motion_arrays(self.tables, self.config.execution_noise)
+        # one array each for the steady and the first cycles: fewer kernel arguments
+        self._motion = np.ascontiguousarray(np.stack(
+            [motion.distance, motion.cos_half, motion.sin_half, motion.lateral]))
+        self._first = np.ascontiguousarray(np.stack(
+            [motion.first_distance, motion.first_lateral, motion.first_cos, motion.first_sin]))
+        self._transitions = bool(motion.transitions)
+        self._noise_mask = motion.noise_mask
         self.noisy = self._noise_mask > 0
         self._rules = self.config.contact_rules
         cfg = self.config
@@ -338,7 +362,7 @@ class BatchEvaluator:
         state = np.empty((n, len(STATE_FIELDS)), np.float64)
         run = _run_serial if n < SERIAL_BELOW else _run_parallel
         run(seq_a, len_a, seq_b, len_b, idx_a, idx_b, genes_a is not None, genes_b is not None,
-            int(stage), self._distance, self._cos_half, self._sin_half, self._noise_mask, key,
+            int(stage), self._motion, self._first, self._transitions, self._noise_mask, key,
             ids, self._rules, self._geometry, self.config.max_steps, fitness, steps,
             state)
         self.trials += n

@@ -1,4 +1,4 @@
-"""Execution noise: each gait cycle's distance and turn are drawn from NOISE_LEVELS
+"""Execution noise: each gait cycle's distance, turn and lateral are drawn from NOISE_LEVELS
 equiprobable levels of a normal distribution (8 bits of one 32-bit hash each), keyed by
 (seed, stream, generation, trial). The hash itself is a kernel helper (kernel_helpers.py), as
 numba compiles it. No numba, no rclpy.

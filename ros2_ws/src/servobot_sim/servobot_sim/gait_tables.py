@@ -1,7 +1,10 @@
 """Gait tables: the distance (units) and turn (degrees) of each gait per gait cycle, as the
-paper's table holds them, optionally with their measured spread; named tables live in this
-package's config/. No numba, no rclpy.
+paper's table holds them, optionally with their measured spread and the terms a robot's motion
+needs beyond the paper's two columns (doc/model.md, "What the gait table leaves out"): the
+sideways drift (lateral), the first cycle from rest, and the first cycle after another gait
+(transitions). Named tables live in this package's config/. No numba, no rclpy.
 """
+import dataclasses
 import datetime
 import hashlib
 import json
@@ -20,12 +23,28 @@ GAITS = genes.TURN_MAX            # gaits in a table; gait 0 (stand still) is im
 
 # Gait tables by name: config/<file> of this package. The default is one name, so switching
 # every user of the default table (sim node, evolver, renderer) is one line.
-GAIT_TABLES = {'ideal': 'gait_table_ideal.yaml', 'servobot': 'gait_table_servobot.yaml'}
+GAIT_TABLES = {'ideal': 'gait_table_ideal.yaml', 'servobot': 'gait_table_servobot.yaml',
+               'servobot_full': 'gait_table_servobot_full.yaml'}
 DEFAULT_GAIT_TABLE = 'servobot'   # measured on lab robot A, as the paper measured its robot
+ROBOT_GAIT_TABLE = 'servobot_full'   # the same robot with every term: for runs meant for robots
+
+FIRST_KEYS = ('first_distance', 'first_turn', 'first_lateral')
+ROW_KEYS = ('gait', 'distance', 'turn', 'lateral', 'distance_sd', 'turn_sd', 'lateral_sd',
+            'cycles') + FIRST_KEYS
+TABLE_KEYS = ('description', 'calibration', 'gaits', 'transitions')
+TRANSITION_KEYS = ('from', 'to', 'distance', 'turn', 'lateral', 'cycles')
+# The terms beyond the paper's two columns, each of which a table may hold or not.
+TERMS = ('lateral', 'first', 'transitions')
 
 
-ROW_KEYS = ('gait', 'distance', 'turn', 'distance_sd', 'turn_sd', 'cycles')
-TABLE_KEYS = ('description', 'calibration', 'gaits')
+@dataclasses.dataclass(frozen=True)
+class Transition:
+    """The first gait cycle of gait `to` right after gait `from` (units, degrees, units)."""
+
+    distance: float
+    turn: float
+    lateral: float
+    cycles: int = None   # cycles measured
 
 
 class GaitTable:
@@ -36,10 +55,16 @@ class GaitTable:
     Optionally, as a calibration measures them: `distance_sd` (units) and `turn_sd` (degrees),
     the spread of a gait cycle, which execution noise uses; `cycles`, the gait cycles measured
     per gait; `calibration`, provenance (strings and numbers).
+
+    The terms beyond the paper's table (keyword arguments; None = the table lacks the term):
+    `lateral`, `lateral_sd` (units to the left of the cycle's mean heading, per cycle);
+    `first` (32, 3): distance, turn, lateral of each gait's first cycle from rest (row 0 zeros);
+    `transitions`: {(from, to): Transition}, the first cycle of `to` right after `from`.
     """
 
     def __init__(self, distance, turn, source='', distance_sd=None, turn_sd=None, cycles=None,
-                 description='', calibration=None):
+                 description='', calibration=None, *, lateral=None, lateral_sd=None,
+                 first=None, transitions=None):
         self.distance = np.asarray(distance, dtype=np.float64).copy()
         self.turn = np.asarray(turn, dtype=np.float64).copy()
         if self.distance.shape != (GAITS + 1,) or self.turn.shape != (GAITS + 1,):
@@ -47,47 +72,136 @@ class GaitTable:
                              f'1..{GAITS})')
         if self.distance[0] != 0.0 or self.turn[0] != 0.0:
             raise ValueError('gait 0 is stand still: distance and turn must be 0')
+        self.has_lateral = lateral is not None or lateral_sd is not None
         spreads = []
-        for name, values in (('distance_sd', distance_sd), ('turn_sd', turn_sd)):
+        for name, values in (('distance_sd', distance_sd), ('turn_sd', turn_sd),
+                             ('lateral', lateral), ('lateral_sd', lateral_sd)):
             values = np.zeros(GAITS + 1) if values is None else \
                 np.asarray(values, dtype=np.float64).copy()
             if values.shape != (GAITS + 1,) or values[0] != 0.0:
                 raise ValueError(f'{name} must hold {GAITS + 1} entries, 0 for stand still')
             spreads.append(values)
-        self.distance_sd, self.turn_sd = spreads
+        self.distance_sd, self.turn_sd, self.lateral, self.lateral_sd = spreads
         self.cycles = [None] * (GAITS + 1) if cycles is None else list(cycles)
         if len(self.cycles) != GAITS + 1 or self.cycles[0] is not None:
             raise ValueError(f'cycles must hold {GAITS + 1} entries, None for stand still')
         for gait in range(1, GAITS + 1):
             check_row(self.distance[gait], self.turn[gait], f'gaits[{gait - 1}]',
                        self.distance_sd[gait], self.turn_sd[gait], self.cycles[gait])
+            check_lateral(self.lateral[gait], self.lateral_sd[gait], f'gaits[{gait - 1}]')
+        self.first = None
+        if first is not None:
+            self.first = np.asarray(first, dtype=np.float64).copy()
+            if self.first.shape != (GAITS + 1, 3) or self.first[0].any():
+                raise ValueError(f'first must hold {GAITS + 1} rows (distance, turn, lateral), '
+                                 'zeros for stand still')
+            for gait in range(1, GAITS + 1):
+                check_motion(*self.first[gait], f'gaits[{gait - 1}].first')
+        self.transitions = check_transitions(transitions or {})
         self.source = str(source)
         self.description = str(description)
         self.calibration = _check_calibration(calibration)
-        half = [math.radians(float(t)) / 2.0 for t in self.turn]
-        self.cos_half = np.array([math.cos(h) for h in half], dtype=np.float64)
-        self.sin_half = np.array([math.sin(h) for h in half], dtype=np.float64)
+        self.cos_half, self.sin_half = half_turns(self.turn)
         for array in (self.distance, self.turn, self.cos_half, self.sin_half,
-                      self.distance_sd, self.turn_sd):
+                      self.distance_sd, self.turn_sd, self.lateral, self.lateral_sd,
+                      *(() if self.first is None else (self.first,))):
             array.flags.writeable = False
         self._levels = {}
+        self._deltas = None
+
+    @property
+    def terms(self):
+        """The terms this table holds beyond the paper's two columns, in TERMS order."""
+        held = {'lateral': self.has_lateral, 'first': self.first is not None,
+                'transitions': bool(self.transitions)}
+        return tuple(t for t in TERMS if held[t])
+
+    def with_terms(self, *terms):
+        """This table holding only `terms` (of TERMS) beyond the paper's two columns: no
+        argument gives the two-column table (with its spread)."""
+        unknown = sorted(set(terms) - set(TERMS))
+        if unknown:
+            raise ValueError(f'term {unknown[0]!r} is not one of {", ".join(TERMS)}')
+        keep = set(terms)
+        label = ', '.join(t for t in TERMS if t in keep) or 'two columns'
+        return GaitTable(
+            self.distance, self.turn, f'{self.source} ({label})', self.distance_sd,
+            self.turn_sd, self.cycles, self.description, self.calibration,
+            lateral=self.lateral if 'lateral' in keep and self.has_lateral else None,
+            lateral_sd=self.lateral_sd if 'lateral' in keep and self.has_lateral else None,
+            first=self.first if 'first' in keep else None,
+            transitions=self.transitions if 'transitions' in keep else None)
+
+    def steady(self, gait):
+        """(distance, turn, lateral) of a steady gait cycle of `gait`."""
+        return (float(self.distance[gait]), float(self.turn[gait]), float(self.lateral[gait]))
+
+    def first_cycle(self, previous, gait):
+        """(distance, turn, lateral) of a cycle of `gait` right after `previous` (0: from rest
+        or after a stand-still cycle): steady if they are the same gait."""
+        d, t, lat = self.transition_deltas()[previous, gait]
+        steady = self.steady(gait)
+        return (steady[0] + float(d), steady[1] + float(t), steady[2] + float(lat))
+
+    def transition_deltas(self):
+        """(32, 32, 3): per (previous gait, gait), how the cycle's distance, turn and lateral
+        differ from the gait's steady cycle. doc/model.md, "What the gait table leaves out",
+        gives the rule for pairs a calibration did not measure: linear in the previous gait's
+        index between the measured previous gaits and the gait itself (0, steady)."""
+        if self._deltas is None:
+            deltas = np.zeros((GAITS + 1, GAITS + 1, 3))
+            steady = np.stack([self.distance, self.turn, self.lateral], axis=1)
+            if self.first is not None:
+                deltas[0, 1:] = self.first[1:] - steady[1:]
+            after = np.arange(1, GAITS + 1)
+            for gait in range(GAITS + 1):
+                nodes = {p: np.array([t.distance, t.turn, t.lateral]) - steady[gait]
+                         for (p, g), t in self.transitions.items() if g == gait}
+                if not nodes:
+                    continue
+                if gait != genes.TURN_STAND_STILL:
+                    nodes[gait] = np.zeros(3)
+                xs = sorted(nodes)
+                for k in range(3):
+                    deltas[1:, gait, k] = np.interp(after, xs, [nodes[x][k] for x in xs])
+            for gait in range(GAITS + 1):
+                deltas[gait, gait] = 0.0
+            deltas.flags.writeable = False
+            self._deltas = deltas
+        return self._deltas
+
+    def transition_arrays(self):
+        """The kernel's form of transition_deltas: (distance, lateral, cos, sin) of each
+        (previous, gait), cos and sin of half the turn's difference: arrays (32, 32)."""
+        deltas = self.transition_deltas()
+        half = np.radians(deltas[..., 1]) / 2.0
+        cos = np.array([[math.cos(h) for h in row] for row in half])
+        sin = np.array([[math.sin(h) for h in row] for row in half])
+        return deltas[..., 0].copy(), deltas[..., 2].copy(), cos, sin
 
     @classmethod
-    def from_rows(cls, rows, source='rows', field='gaits', description='', calibration=None):
+    def from_rows(cls, rows, source='rows', field='gaits', description='', calibration=None,
+                  transitions=None):
         """A table from 31 rows for gaits 1..31: (distance, turn) pairs or mappings with keys
         distance, turn and optionally gait (which must then be the row's gait index),
-        distance_sd, turn_sd and cycles."""
+        distance_sd, turn_sd, cycles, lateral, lateral_sd and first_distance, first_turn,
+        first_lateral (lateral and the first cycle: on every row or none). transitions: the
+        list of a table file's `transitions` mappings."""
         if isinstance(rows, (str, bytes, dict)) or not hasattr(rows, '__len__'):
             raise ValueError(f'{field} must be a list of {GAITS} gaits (indices 1..{GAITS}), '
                              f'got {type(rows).__name__}')
         if len(rows) != GAITS:
             raise ValueError(f'{field} must list exactly {GAITS} gaits (indices 1..{GAITS}), '
                              f'got {len(rows)}')
-        distance, turn, distance_sd, turn_sd, cycles = [0.0], [0.0], [0.0], [0.0], [None]
+        columns = {key: [0.0] for key in ('distance', 'turn', 'distance_sd', 'turn_sd',
+                                          'lateral', 'lateral_sd')}
+        cycles, first = [None], [(0.0, 0.0, 0.0)]
+        groups = {'lateral': None, 'first': None}   # which rows hold each optional group
         for i, row in enumerate(rows):
             name = f'{field}[{i}]'
-            d_sd = t_sd = 0.0
+            values = {'distance_sd': 0.0, 'turn_sd': 0.0, 'lateral': 0.0, 'lateral_sd': 0.0}
             count = None
+            held = {'lateral': False, 'first': False}
             if isinstance(row, dict):
                 unknown = sorted(str(k) for k in set(row) - set(ROW_KEYS))
                 if unknown:
@@ -99,28 +213,51 @@ class GaitTable:
                 if 'gait' in row and (isinstance(row['gait'], bool) or row['gait'] != i + 1):
                     raise ValueError(f'{name}.gait = {row["gait"]!r}: rows must list gaits '
                                      f'1..{GAITS} in order, expected {i + 1}')
-                d, t = row['distance'], row['turn']
-                d_sd, t_sd = row.get('distance_sd', 0.0), row.get('turn_sd', 0.0)
+                values.update({k: row[k] for k in values if k in row})
+                values['distance'], values['turn'] = row['distance'], row['turn']
                 count = row.get('cycles')
+                held['lateral'] = 'lateral' in row or 'lateral_sd' in row
+                present = [k for k in FIRST_KEYS if k in row]
+                if present and len(present) != len(FIRST_KEYS):
+                    missing = next(k for k in FIRST_KEYS if k not in row)
+                    raise ValueError(f'{name}.{missing} is missing: the first cycle from rest '
+                                     f'takes {", ".join(FIRST_KEYS)}')
+                if present:
+                    held['first'] = True
+                    first.append(check_motion(*(row[k] for k in FIRST_KEYS), f'{name}.first'))
             else:
                 try:
-                    d, t = row
+                    values['distance'], values['turn'] = row
                 except (TypeError, ValueError):
                     raise ValueError(f'{name} must be a (distance, turn) pair or a mapping, '
                                      f'got {row!r}') from None
-            d, t, d_sd, t_sd, count = check_row(d, t, name, d_sd, t_sd, count)
-            distance.append(d)
-            turn.append(t)
-            distance_sd.append(d_sd)
-            turn_sd.append(t_sd)
+            for group, has in held.items():
+                if groups[group] is None:
+                    groups[group] = has
+                elif groups[group] != has:
+                    keys = 'lateral' if group == 'lateral' else 'first_distance'
+                    raise ValueError(f'{name}: {keys} is on some rows but not on others: '
+                                     f'give it on every row or on none')
+            d, t, d_sd, t_sd, count = check_row(values['distance'], values['turn'], name,
+                                                values['distance_sd'], values['turn_sd'], count)
+            lateral, lateral_sd = check_lateral(values['lateral'], values['lateral_sd'], name)
+            for key, value in (('distance', d), ('turn', t), ('distance_sd', d_sd),
+                               ('turn_sd', t_sd), ('lateral', lateral),
+                               ('lateral_sd', lateral_sd)):
+                columns[key].append(value)
             cycles.append(count)
-        return cls(distance, turn, source, distance_sd, turn_sd, cycles, description,
-                   calibration)
+        has_lateral = bool(groups['lateral'])
+        return cls(columns['distance'], columns['turn'], source, columns['distance_sd'],
+                   columns['turn_sd'], cycles, description, calibration,
+                   lateral=columns['lateral'] if has_lateral else None,
+                   lateral_sd=columns['lateral_sd'] if has_lateral else None,
+                   first=first if groups['first'] else None,
+                   transitions=transitions_from_list(transitions))
 
     @classmethod
     def from_dict(cls, data, source='table'):
         """A table from the mapping a gait table file holds (keys description, calibration,
-        gaits); ValueError naming the field."""
+        gaits, transitions); ValueError naming the field."""
         if not isinstance(data, dict):
             raise ValueError(f'must be a mapping with keys {", ".join(TABLE_KEYS)} (only '
                              f'gaits is required)')
@@ -136,27 +273,38 @@ class GaitTable:
         if not isinstance(description, str):
             raise ValueError(f'description must be a string, got {description!r}')
         return cls.from_rows(data['gaits'], source=source, description=description,
-                             calibration=data.get('calibration'))
+                             calibration=data.get('calibration'),
+                             transitions=data.get('transitions'))
 
     def rows(self):
         """[(distance, turn)] of gaits 1..31."""
         return [(float(d), float(t)) for d, t in zip(self.distance[1:], self.turn[1:])]
 
     def to_dict(self):
-        """The table as the mapping of a gait table file (from_dict reads it back)."""
+        """The table as the mapping of a gait table file (from_dict reads it back). A term the
+        table lacks writes no key, so a two-column table's file (and sha256) is as before."""
         gaits = []
         for g in range(1, GAITS + 1):
             row = {'gait': g, 'distance': float(self.distance[g]), 'turn': float(self.turn[g])}
-            if self.distance_sd[g] or self.turn_sd[g]:
+            if self.has_lateral:
+                row['lateral'] = float(self.lateral[g])
+            if self.distance_sd[g] or self.turn_sd[g] or (self.has_lateral
+                                                          and self.lateral_sd[g]):
                 row['distance_sd'] = float(self.distance_sd[g])
                 row['turn_sd'] = float(self.turn_sd[g])
+                if self.has_lateral:
+                    row['lateral_sd'] = float(self.lateral_sd[g])
             if self.cycles[g] is not None:
                 row['cycles'] = int(self.cycles[g])
+            if self.first is not None:
+                row.update(zip(FIRST_KEYS, map(float, self.first[g])))
             gaits.append(row)
         out = {'description': self.description}
         if self.calibration:
             out['calibration'] = dict(self.calibration)
         out['gaits'] = gaits
+        if self.transitions:
+            out['transitions'] = transitions_to_list(self.transitions)
         return out
 
     @property
@@ -167,13 +315,13 @@ class GaitTable:
 
     @property
     def has_spread(self):
-        """True if some gait has a measured spread (distance_sd or turn_sd above 0)."""
-        return bool(self.distance_sd.any() or self.turn_sd.any())
+        """True if some gait has a measured spread (distance_sd, turn_sd or lateral_sd > 0)."""
+        return bool(self.distance_sd.any() or self.turn_sd.any() or self.lateral_sd.any())
 
     def motion_levels(self, noise=0.0):
-        """Per gait (rows 0..31), the quantised motion of one gait cycle under execution noise
-        `noise` (a multiple of the table's spread): arrays distance, cos_half, sin_half of
-        shape (32, levels). Without noise (or spread) there is one level: the table itself.
+        """Per gait (rows 0..31), the quantised motion of one steady gait cycle under execution
+        noise `noise` (a multiple of the table's spread): arrays distance, cos_half, sin_half,
+        lateral of shape (32, levels). Without noise (or spread) there is one level: the table.
 
         With noise, level i of a gait is its mean plus noise * sd * z_i, where z_i are the
         NOISE_LEVELS equiprobable quantiles of a standard normal (midpoints of equal-probability
@@ -184,7 +332,7 @@ class GaitTable:
         if noise not in self._levels:
             if not noise_on(noise, (self,)):
                 arrays = (self.distance[:, None], self.cos_half[:, None],
-                          self.sin_half[:, None])
+                          self.sin_half[:, None], self.lateral[:, None])
             else:
                 z = normal_levels()
                 distance = np.maximum(self.distance[:, None]
@@ -192,8 +340,9 @@ class GaitTable:
                 turn = np.clip(self.turn[:, None] + noise * self.turn_sd[:, None] * z[None, :],
                                -180.0, 180.0)
                 half = [[math.radians(float(t)) / 2.0 for t in row] for row in turn]
+                lateral = self.lateral[:, None] + noise * self.lateral_sd[:, None] * z[None, :]
                 arrays = (distance, np.array([[math.cos(h) for h in row] for row in half]),
-                          np.array([[math.sin(h) for h in row] for row in half]))
+                          np.array([[math.sin(h) for h in row] for row in half]), lateral)
             arrays = tuple(np.ascontiguousarray(a, dtype=np.float64) for a in arrays)
             for a in arrays:
                 a.flags.writeable = False
@@ -201,15 +350,27 @@ class GaitTable:
         return self._levels[noise]
 
     def __eq__(self, other):
-        return (isinstance(other, GaitTable) and np.array_equal(self.distance, other.distance)
-                and np.array_equal(self.turn, other.turn)
-                and np.array_equal(self.distance_sd, other.distance_sd)
-                and np.array_equal(self.turn_sd, other.turn_sd))
+        return (isinstance(other, GaitTable)
+                and all(np.array_equal(getattr(self, n), getattr(other, n))
+                        for n in ('distance', 'turn', 'distance_sd', 'turn_sd', 'lateral',
+                                  'lateral_sd'))
+                and self.terms == other.terms
+                and (self.first is None or np.array_equal(self.first, other.first))
+                and self.transitions == other.transitions)
 
     __hash__ = None
 
     def __repr__(self):
-        return f'GaitTable(source={self.source!r}, straight={self.distance[genes.TURN_STRAIGHT]})'
+        terms = f', terms={",".join(self.terms)}' if self.terms else ''
+        return (f'GaitTable(source={self.source!r}, '
+                f'straight={self.distance[genes.TURN_STRAIGHT]}{terms})')
+
+
+def half_turns(turn):
+    """cos and sin of half of each turn (degrees), as arrays."""
+    half = [math.radians(float(t)) / 2.0 for t in turn]
+    return (np.array([math.cos(h) for h in half], dtype=np.float64),
+            np.array([math.sin(h) for h in half], dtype=np.float64))
 
 
 def check_row(distance, turn, field, distance_sd=0.0, turn_sd=0.0, cycles=None):
@@ -225,13 +386,119 @@ def check_row(distance, turn, field, distance_sd=0.0, turn_sd=0.0, cycles=None):
     turn_sd = check_number(turn_sd, f'{field}.turn_sd')
     if not 0.0 <= turn_sd <= 180.0:
         raise ValueError(f'{field}.turn_sd = {turn_sd} is out of range 0..180 degrees')
+    cycles = check_cycles(cycles, field)
+    return distance, turn, distance_sd, turn_sd, cycles
+
+
+def check_cycles(cycles, field):
     if cycles is not None:
         if (isinstance(cycles, (bool, np.bool_)) or not isinstance(cycles, (int, np.integer))
                 or cycles < 1):
             raise ValueError(f'{field}.cycles must be an integer >= 1 (gait cycles measured), '
                              f'got {cycles!r}')
         cycles = int(cycles)
-    return distance, turn, distance_sd, turn_sd, cycles
+    return cycles
+
+
+LATERAL_MAX = 50.0   # units per cycle: as gait_estimate's distance bound, no robot drifts more
+
+
+def check_lateral(lateral, lateral_sd, field):
+    lateral = check_number(lateral, f'{field}.lateral')
+    if abs(lateral) > LATERAL_MAX:
+        raise ValueError(f'{field}.lateral = {lateral} is out of range -{LATERAL_MAX:g}..'
+                         f'{LATERAL_MAX:g} units')
+    lateral_sd = check_number(lateral_sd, f'{field}.lateral_sd')
+    if not 0.0 <= lateral_sd <= LATERAL_MAX:
+        raise ValueError(f'{field}.lateral_sd = {lateral_sd} is out of range 0..'
+                         f'{LATERAL_MAX:g} units')
+    return lateral, lateral_sd
+
+
+def check_motion(distance, turn, lateral, field, backward=False):
+    """(distance, turn, lateral) of one measured cycle; distance >= 0 unless `backward`."""
+    distance = check_number(distance, f'{field} distance')
+    turn = check_number(turn, f'{field} turn')
+    lateral = check_number(lateral, f'{field} lateral')
+    low = -LATERAL_MAX if backward else 0.0
+    if not low <= distance <= LATERAL_MAX:
+        raise ValueError(f'{field} distance = {distance} is out of range {low:g}..'
+                         f'{LATERAL_MAX:g} units')
+    if not -180.0 <= turn <= 180.0:
+        raise ValueError(f'{field} turn = {turn} is out of range -180..180 degrees')
+    if abs(lateral) > LATERAL_MAX:
+        raise ValueError(f'{field} lateral = {lateral} is out of range -{LATERAL_MAX:g}..'
+                         f'{LATERAL_MAX:g} units')
+    return distance, turn, lateral
+
+
+def check_transitions(transitions, field='transitions'):
+    """{(from, to): Transition} checked: from 1..31 (from rest is each row's first cycle), to
+    0..31 (0: the stand-still cycle that settles the legs), from != to."""
+    if not isinstance(transitions, dict):
+        raise ValueError(f'{field} must map (from, to) to a Transition')
+    out = {}
+    for (before, gait), t in transitions.items():
+        name = f'{field}[{before}->{gait}]'
+        for value, key, low in ((before, 'from', 1), (gait, 'to', 0)):
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) \
+                    or not low <= value <= GAITS:
+                extra = (" (the first cycle from rest is each gait row's first_distance, "
+                         'first_turn, first_lateral)' if key == 'from' and value == 0 else '')
+                raise ValueError(f'{name}.{key} = {value!r} is out of range {low}..{GAITS}'
+                                 f'{extra}')
+        if before == gait:
+            raise ValueError(f'{name}: from and to are the same gait (a gait after itself is '
+                             'its steady cycle, the gait row)')
+        if not isinstance(t, Transition):
+            raise ValueError(f'{name} must be a Transition, got {type(t).__name__}')
+        d, turn, lateral = check_motion(t.distance, t.turn, t.lateral, name,
+                                        backward=gait == genes.TURN_STAND_STILL)
+        out[(int(before), int(gait))] = Transition(d, turn, lateral,
+                                                   check_cycles(t.cycles, name))
+    return dict(sorted(out.items()))
+
+
+def transitions_from_list(items, field='transitions'):
+    """{(from, to): Transition} of a table file's `transitions` list; ValueError naming the
+    entry."""
+    if items is None:
+        return {}
+    if isinstance(items, (str, bytes, dict)) or not hasattr(items, '__len__'):
+        raise ValueError(f'{field} must be a list of {{{", ".join(TRANSITION_KEYS)}}} '
+                         f'mappings, got {type(items).__name__}')
+    out = {}
+    for i, item in enumerate(items):
+        name = f'{field}[{i}]'
+        if not isinstance(item, dict):
+            raise ValueError(f'{name} must be a mapping with keys {", ".join(TRANSITION_KEYS)}')
+        unknown = sorted(str(k) for k in set(item) - set(TRANSITION_KEYS))
+        if unknown:
+            raise ValueError(f'{name}.{unknown[0]} is not a known key; allowed: '
+                             f'{", ".join(TRANSITION_KEYS)}')
+        for key in TRANSITION_KEYS[:5]:
+            if key not in item:
+                raise ValueError(f'{name}.{key} is missing')
+        key = (item['from'], item['to'])
+        if key in out:
+            raise ValueError(f'{name}: the transition {key[0]} -> {key[1]} is listed twice')
+        out[key] = Transition(item['distance'], item['turn'], item['lateral'],
+                              item.get('cycles'))
+    try:
+        return check_transitions(out, field)
+    except ValueError as exc:
+        raise ValueError(str(exc)) from None
+
+
+def transitions_to_list(transitions):
+    out = []
+    for (before, gait), t in sorted(transitions.items()):
+        item = {'from': before, 'to': gait, 'distance': t.distance, 'turn': t.turn,
+                'lateral': t.lateral}
+        if t.cycles is not None:
+            item['cycles'] = t.cycles
+        out.append(item)
+    return out
 
 
 def _check_calibration(calibration):
@@ -320,15 +587,36 @@ def robot_tables(table=None):
     return a, b
 
 
+@dataclasses.dataclass(frozen=True)
+class MotionArrays:
+    """The kernel's motion tables of both robots. Steady cycles: distance, cos_half, sin_half,
+    lateral, each (2, 32, levels), and the level mask (0 without noise). First cycles (a gait
+    right after another, or from rest): their differences from the steady cycle, as
+    GaitTable.transition_arrays gives them, each (2, 32, 32) [robot, previous, gait];
+    `transitions` is 1 if either table holds first-cycle terms (0: the kernel skips them)."""
+
+    distance: np.ndarray
+    cos_half: np.ndarray
+    sin_half: np.ndarray
+    lateral: np.ndarray
+    noise_mask: int
+    first_distance: np.ndarray
+    first_lateral: np.ndarray
+    first_cos: np.ndarray
+    first_sin: np.ndarray
+    transitions: int
+
+
 def motion_arrays(tables, noise):
-    """The kernel's motion tables of both robots: distance, cos_half, sin_half, each of shape
-    (2, 32, levels), and the level mask (0 without noise)."""
+    """MotionArrays of both robots' tables under execution noise `noise`."""
     levels = [t.motion_levels(noise) for t in tables]
     width = max(lv[0].shape[1] for lv in levels)
-    out = []
-    for part in range(3):
+    steady = []
+    for part in range(4):
         stack = np.empty((2, GAITS + 1, width), np.float64)
         for r, lv in enumerate(levels):
             stack[r] = np.broadcast_to(lv[part], (GAITS + 1, width))
-        out.append(stack)
-    return out[0], out[1], out[2], width - 1
+        steady.append(stack)
+    first = [np.stack(parts) for parts in zip(*(t.transition_arrays() for t in tables))]
+    on = any(t.first is not None or t.transitions for t in tables)
+    return MotionArrays(*steady, width - 1, *(np.ascontiguousarray(a) for a in first), int(on))

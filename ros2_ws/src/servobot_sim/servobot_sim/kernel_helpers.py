@@ -17,15 +17,23 @@ MASK32 = 0xFFFFFFFF
 # --------------------------------------------------------------------------------------------
 # Geometry of one step
 
-def move(distance, cos_half, sin_half, hx, hy):
-    """One gait cycle from heading (hx, hy): turn half, walk `distance`, turn the other half.
+def move(distance, lateral, cos_half, sin_half, hx, hy):
+    """One gait cycle from heading (hx, hy): turn half, walk `distance` (and `lateral` to the
+    left of that heading), turn the other half.
 
     Returns the displacement (dx, dy) and the new heading vector.
     """
     ux = hx * cos_half - hy * sin_half
     uy = hx * sin_half + hy * cos_half
-    return (distance * ux, distance * uy,
+    return (distance * ux - lateral * uy, distance * uy + lateral * ux,
             ux * cos_half - uy * sin_half, ux * sin_half + uy * cos_half)
+
+
+def first_cycle(distance, lateral, cos_half, sin_half, d_distance, d_lateral, d_cos, d_sin):
+    """A gait's first cycle after another gait (or from rest): its steady cycle's motion with
+    the transition's differences added, the turn's half rotated by (d_cos, d_sin)."""
+    return (distance + d_distance, lateral + d_lateral,
+            cos_half * d_cos - sin_half * d_sin, sin_half * d_cos + cos_half * d_sin)
 
 
 def robots_collide(xa, ya, xa1, ya1, xb, yb, xb1, yb1, min_d2):
@@ -397,12 +405,12 @@ def noise_stream(seed, stream, generation, trial):
 def noise_draw(k1, k2, counter):
     """Counter-based draw: 32 random bits (0..2^32 - 1) for draw `counter` (>= 0) of the trial
     keyed (k1, k2), noise_stream's keys. doc/model.md, "Noise, reproducibly", gives the counter
-    of each robot and step and the bits that pick its levels."""
+    of each robot and step and the bits that pick its levels (distance, turn, lateral)."""
     return mix32(k1 ^ mix32(k2 ^ counter))
 
 
 
 # Functions numba compiles for the kernel; batch.py keys its compiled cache on their source.
-KERNEL_HELPERS = (move, robots_collide, box_entry, push_box, place_pusher, contact_slide,
-                  turn_to_face, _oblique, put_back, resolve_step, outside, trial_fitness,
-                  _mul32, mix32, noise_stream, noise_draw)
+KERNEL_HELPERS = (move, first_cycle, robots_collide, box_entry, push_box, place_pusher,
+                  contact_slide, turn_to_face, _oblique, put_back, resolve_step, outside,
+                  trial_fitness, _mul32, mix32, noise_stream, noise_draw)

@@ -24,7 +24,15 @@ from .arena_config import (
 )
 from .execution_noise import NOISE_BITS, NOISE_MASK, check_noise_key
 from .gait_tables import GaitTable, motion_arrays, robot_tables
-from .kernel_helpers import move, noise_draw, noise_stream, outside, resolve_step, trial_fitness
+from .kernel_helpers import (
+    first_cycle,
+    move,
+    noise_draw,
+    noise_stream,
+    outside,
+    resolve_step,
+    trial_fitness,
+)
 from .poses import heading_angle, heading_vector
 
 
@@ -75,7 +83,7 @@ class Robot:
         self.x, self.y = float(pose[0]), float(pose[1])
         self.hx, self.hy = heading_vector(pose[2])
         self.endurance = 0       # E: unaided pushes since the last joint push
-        self.gait = genes.TURN_STAND_STILL  # gait of the last step
+        self.gait = genes.TURN_STAND_STILL  # gait of the last step (0: at rest)
         self.box_contact = False  # touched the box in the last step (pushed, slid, moved)
         self.pushing = False     # pushed the box in the last step
         self.pushes = 0          # steps in which it pushed, this trial
@@ -159,11 +167,14 @@ class ArenaModel:
             raise ValueError(f'config must be an ArenaConfig, got {type(config).__name__}')
         self.tables = robot_tables(table)
         self.table = self.tables[0]
-        distance, cos_half, sin_half, mask = motion_arrays(self.tables,
-                                                           self.config.execution_noise)
-        self.noisy = mask > 0
-        self._motion = [(distance[r].tolist(), cos_half[r].tolist(), sin_half[r].tolist())
+        motion = motion_arrays(self.tables, self.config.execution_noise)
+        self.noisy = motion.noise_mask > 0
+        self._motion = [(motion.distance[r].tolist(), motion.cos_half[r].tolist(),
+                         motion.sin_half[r].tolist(), motion.lateral[r].tolist())
                         for r in range(len(ROBOTS))]
+        self._first = [(motion.first_distance[r].tolist(), motion.first_lateral[r].tolist(),
+                        motion.first_cos[r].tolist(), motion.first_sin[r].tolist())
+                       for r in range(len(ROBOTS))] if motion.transitions else None
         self._rules = self.config.contact_rules
         self.noise_key = check_noise_key((0, 0, 0, 0) if noise_key is None else noise_key)
         if stage not in (STAGE_APPROACH, STAGE_TEAM):
@@ -252,14 +263,20 @@ class ArenaModel:
         moves = {r.name: (0.0, 0.0, r.hx, r.hy) for r in self.robots.values()}
         for r in active:
             g = r.controller.next_gait() if r.controller is not None else commands.get(r.name, 0)
-            r.gait = g
-            level_d = level_t = 0
+            level_d = level_t = level_l = 0
             if self.noisy:
                 bits = noise_draw(self._keys[0], self._keys[1], 2 * self.steps + r.index)
                 level_d, level_t = bits & NOISE_MASK, (bits >> NOISE_BITS) & NOISE_MASK
-            distance, cos_half, sin_half = self._motion[r.index]
-            moves[r.name] = move(distance[g][level_d], cos_half[g][level_t],
-                                 sin_half[g][level_t], r.hx, r.hy)
+                level_l = (bits >> (2 * NOISE_BITS)) & NOISE_MASK
+            distance, cos_half, sin_half, lateral = self._motion[r.index]
+            d, lat, c, s = (distance[g][level_d], lateral[g][level_l], cos_half[g][level_t],
+                            sin_half[g][level_t])
+            if self._first is not None and g != r.gait:
+                fd, fl, fc, fs = self._first[r.index]
+                p = r.gait
+                d, lat, c, s = first_cycle(d, lat, c, s, fd[p][g], fl[p][g], fc[p][g], fs[p][g])
+            r.gait = g
+            moves[r.name] = move(d, lat, c, s, r.hx, r.hy)
         a, b = self.a, self.b
         (self.box_x, self.box_y, xa, ya, hxa, hya, pushed_a, touched_a,
          xb, yb, hxb, hyb, pushed_b, touched_b) = resolve_step(

@@ -15,6 +15,7 @@ import pytest
 from servobot_sim import arena_config, batch, bench, gait_tables, genes, kernel_helpers, model
 from servobot_sim.batch import BatchEvaluator, reference_state
 from servobot_testing.genes import chromosome
+from servobot_testing.tables import full_table
 
 DATA = pathlib.Path(__file__).resolve().parent / 'data'
 CLASSIC = arena_config.ArenaConfig(**arena_config.preset_options('classic'))
@@ -133,6 +134,30 @@ def test_kernel_equals_reference_for_every_option(name, spread_tables, rng):
     assert (team.state != classic.state).any(axis=1).mean() > 0.05
     assert (team.field('a_pushes') > 0).mean() > 0.15      # the contact paths ran
     assert (team.field('joint_pushes') > 0).mean() > 0.01
+
+
+@pytest.mark.parametrize('preset, noise', [('classic', 0.0), ('paper', 0.0), ('paper', 1.0)])
+def test_kernel_equals_reference_with_every_table_term(preset, noise, table, rng):
+    """Lateral drift, first cycles from rest and after another gait, the settle into
+    stand-still: per robot a table of its own, with and without noise."""
+    config = arena_config.ArenaConfig(**{**arena_config.preset_options(preset),
+                                         'execution_noise': noise})
+    tables = (full_table(table, seed=11), full_table(table, seed=12, transitions=(4, 16, 28)))
+    evaluator = BatchEvaluator(config, tables)
+    assert evaluator.noisy == (noise > 0)
+    approach, uniform = bench.approach_genes, bench.random_genes
+    genes_a = np.concatenate([approach(rng, 400, 'a', config, tables[0]),
+                              sparse(rng, approach(rng, 100, 'a', config, tables[0])),
+                              uniform(rng, 200)])
+    genes_b = np.concatenate([approach(rng, 400, 'b', config, tables[1]),
+                              sparse(rng, approach(rng, 100, 'b', config, tables[1])),
+                              uniform(rng, 200)])
+    team = assert_equal_to_reference(evaluator, genes_a, genes_b, 2, NOISE_KEY)
+    assert_equal_to_reference(evaluator, genes_a[:200], None, 1, NOISE_KEY)
+    assert_equal_to_reference(evaluator, None, genes_b[:200], 1, NOISE_KEY)
+    assert (team.field('a_pushes') > 0).mean() > 0.1      # the contact paths ran
+    two = BatchEvaluator(config, tuple(t.with_terms() for t in tables)).run(genes_a, genes_b)
+    assert (team.state != two.state).any(axis=1).mean() > 0.5   # and the terms acted
 
 
 def test_classic_arena_reproduces_the_results_from_before_the_options(table):

@@ -85,11 +85,12 @@ def test_bad_calibration_is_refused_naming_the_key(tmp_path, calibration, messag
 
 
 def test_motion_levels_are_the_table_without_noise(table):
-    distance, cos_half, sin_half = table.motion_levels(0.0)
+    distance, cos_half, sin_half, lateral = table.motion_levels(0.0)
     assert distance.shape == (32, 1)
     assert np.array_equal(distance[:, 0], table.distance)
     assert np.array_equal(cos_half[:, 0], table.cos_half)
     assert np.array_equal(sin_half[:, 0], table.sin_half)
+    assert not lateral.any()
     z = execution_noise.normal_levels()
     assert z.shape == (execution_noise.NOISE_LEVELS,)
     assert np.mean(z * z) == pytest.approx(1.0, abs=1e-12)
@@ -154,8 +155,9 @@ def test_a_table_with_30_rows_is_refused_naming_the_field_and_count(tmp_path):
     ({4: {'turn': '.nan'}}, r'gaits\[3\]\.turn must be a finite number'),
     ({9: {'distance': -1}}, r'gaits\[8\]\.distance = -1\.0 is out of range'),
     ({9: {'distance': 'fast'}}, r'gaits\[8\]\.distance must be a finite number'),
-    ({2: {'speed': 3}}, r'gaits\[1\]\.speed is not a known key; allowed: gait, distance, '
-                        r'turn, distance_sd, turn_sd, cycles'),
+    ({2: {'colour': 3}}, r'gaits\[1\]\.colour is not a known key; allowed: gait, distance, '
+                         r'turn, lateral, distance_sd, turn_sd, lateral_sd, cycles, '
+                         r'first_distance, first_turn, first_lateral'),
     ({2: {'gait': 7}}, r'gaits\[1\]\.gait = 7.*expected 2'),
 ])
 def test_bad_rows_are_refused_naming_the_field(tmp_path, override, message):

@@ -267,7 +267,7 @@ def test_noise_spreads_each_gait_cycle_by_the_tables_measured_spread(spread_tabl
     double = straight_steps(table, 2.0, 2000)
     assert double[:, 1].std() == pytest.approx(3.0, rel=0.08)       # the scale multiplies it
     # the quantised levels have exactly the documented spread
-    levels, _, _ = table.motion_levels(1.0)
+    levels, _, _, _ = table.motion_levels(1.0)
     assert levels.shape == (32, execution_noise.NOISE_LEVELS)
     assert levels[STRAIGHT].std() == pytest.approx(0.25, rel=1e-9)
     assert set(levels[0]) == {0.0}                                   # standing still is exact
