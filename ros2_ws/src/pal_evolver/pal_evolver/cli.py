@@ -50,7 +50,7 @@ def add_config_flags(parser):
     g.add_argument('--arena', metavar='PRESET|FILE', help='model options of the arena: a '
                    'preset (classic, paper) or an arena YAML file (evaluator.arena)')
     g.add_argument('--gait-table', metavar='NAME|FILE', help="robot A's (and B's) gait table: "
-                   'ideal, servobot or a YAML file (evaluator.gait_table)')
+                   'ideal, servobot, servobot_full or a YAML file (evaluator.gait_table)')
     g.add_argument('--gait-table-b', metavar='NAME|FILE', help="robot B's gait table "
                    "(evaluator.gait_table_b; default: the same as robot A's)")
     g.add_argument('--set', action='append', default=[], metavar='KEY=VALUE',

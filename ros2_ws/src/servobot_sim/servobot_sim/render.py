@@ -227,7 +227,8 @@ def build_parser():
     parser.add_argument('--every', type=int, default=1,
                         help='GIF: one frame every N steps, 1 or more (default 1)')
     parser.add_argument('--gait-table', metavar='NAME|FILE',
-                        help="robot A's (and B's) gait table: ideal, servobot or a YAML file "
+                        help="robot A's (and B's) gait table: ideal, servobot, servobot_full or a "
+                        "YAML file "
                         "(default: servobot_sim's default table)")
     parser.add_argument('--gait-table-b', metavar='NAME|FILE',
                         help="robot B's gait table (default: the same as robot A's)")

@@ -52,8 +52,9 @@ PARAMETERS = {
     'command_timeout': Parameter('Seconds (wall clock) after a GaitCommand arrives when its '
                                  'robot stands even if repetitions remain; 0 = no timeout',
                                  0.0, COMMAND_TIMEOUT_MAX),
-    'gait_table': Parameter("Robot A's (and B's) gait table: a name (ideal, servobot) or a YAML "
-                            'file (31 gaits); empty = the default table'),
+    'gait_table': Parameter("Robot A's (and B's) gait table: a name (ideal, servobot, "
+                            'servobot_full) or a YAML file (31 gaits); empty = the default '
+                            'table'),
     'gait_table_b': Parameter("Robot B's gait table: a name or a YAML file; empty = the same as "
                               'gait_table'),
     'arena': Parameter('Model options of the arena: a preset (classic, paper) or an arena YAML '
