@@ -14,6 +14,8 @@ import sys
 import pytest
 from std_msgs.msg import Bool
 
+from servobot_bridge.commands import ALIGN_TOLERANCE_PULSES
+from servobot_bridge.frames import PULSES_PER_CYCLE
 from servobot_lab import calibrate
 from servobot_msgs.msg import GaitCycle, PlanarPose
 from servobot_msgs.srv import PlaceLab, StartRun
@@ -67,11 +69,15 @@ def test_calibration_through_a_stamp_bridge_recovers_the_labs_motion(lab_and_bri
     assert set(transitions) == set(truth.transitions)
     for pair, (d, t) in transitions.items():
         (d0, t0, _), = truth.transitions[pair]
-        # one cycle each, whose slip spread is a walking cycle's: the largest measured
+        # one cycle each, whose slip spread is a walking cycle's (the largest measured); and
+        # a single cycle's two boundaries carry the serial path's timing in full, which a
+        # mean of many cycles divides: a cycle may start up to ALIGN_TOLERANCE_PULSES late
+        # (seen under 2 busy loops: gait 16 after 8 measured 0.96 units long)
         d_sd = max(truth.results[g].stats().distance_sd for g in GAITS)
         t_sd = max(truth.results[g].stats().turn_sd for g in GAITS)
-        assert abs(d - d0) <= 3 * math.sqrt(2) * d_sd + BIAS_UNITS, pair
-        assert abs(t - t0) <= 3 * math.sqrt(2) * t_sd + BIAS_DEG, pair
+        late = ALIGN_TOLERANCE_PULSES / PULSES_PER_CYCLE
+        assert abs(d - d0) <= 3 * math.sqrt(2) * d_sd + BIAS_UNITS + late * abs(d0), pair
+        assert abs(t - t0) <= 3 * math.sqrt(2) * t_sd + BIAS_DEG + late * abs(t0), pair
 
 
 class Harness(TestGraph):
