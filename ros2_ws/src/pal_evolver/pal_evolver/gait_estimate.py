@@ -248,9 +248,11 @@ def estimate_terms(prior, spread_table, records, hyper=Hyper(), description='', 
         for k in range(3):
             samples = {index[pair]: [m[k] - new_steady[pair[1], k] for m in values]
                        for pair, values in after.items()}
+            # a pair's spread prior is its gait's; the settle's (gait 0 has none) its walk's
+            walk = [q if q != genes_mod.TURN_STAND_STILL else p for p, q in pairs]
             fitted[:, k] = _fit(np.array([prior_deltas[p, q, k] for p, q in pairs]),
-                                np.array([s0[k][q] for _, q in pairs]),
-                                np.array([nu0[q] for _, q in pairs]), samples, offset[k],
+                                np.array([s0[k][g] for g in walk]),
+                                np.array([nu0[g] for g in walk]), samples, offset[k],
                                 hyper.scale_sd, first_index=0).mean
         for (p, q), delta in zip(pairs, fitted):
             motion = new_steady[q] + delta
