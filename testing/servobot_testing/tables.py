@@ -40,3 +40,27 @@ def full_table(base, seed=1, spread=True, transitions=NODES, settle=True):
                           'lateral': round(float(rng.normal(0.0, 0.8)), 3), 'cycles': 1})
     return gait_tables.GaitTable.from_rows(rows, source=f'test full table (seed {seed})',
                                            transitions=items)
+
+
+def with_speeds(base, seed=1, full=False):
+    """`base` with a speed axis drawn from `seed`: at level s every gait slower by about 20 %
+    per level and turning a little less, with base's spread; full: each level with lateral
+    drift and first cycles from rest too (as full_table draws them)."""
+    rng = np.random.default_rng(seed)
+    levels = []
+    for speed in range(1, genes.SPEED_LEVELS):
+        scale = 1.0 - 0.2 * speed
+        rows = [(round(float(base.distance[g]) * scale * float(rng.uniform(0.9, 1.1)), 3),
+                 round(float(base.turn[g]) * (1.0 - 0.1 * speed), 3))
+                for g in range(1, genes.TURN_MAX + 1)]
+        level = gait_tables.GaitTable(
+            [0.0] + [d for d, _ in rows], [0.0] + [t for _, t in rows],
+            f'test speed {speed}', base.distance_sd, base.turn_sd, base.cycles)
+        if full:
+            level = full_table(level, seed=seed * 10 + speed, transitions=())
+        levels.append(level)
+    return gait_tables.GaitTable(
+        base.distance, base.turn, f'{base.source} with speeds (seed {seed})', base.distance_sd,
+        base.turn_sd, base.cycles, lateral=base.lateral if base.has_lateral else None,
+        lateral_sd=base.lateral_sd if base.has_lateral else None, first=base.first,
+        transitions=base.transitions, speeds=levels)

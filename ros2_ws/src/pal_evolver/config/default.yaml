@@ -4,6 +4,7 @@
 # A user config may hold any subset of these keys; the rest keep these values.
 seed: 1
 scheme: pal                 # pal | pal-sampled | cca | single | random
+layout: paper               # paper (turn, repetitions) | speed (and a speed level per gene)
 population_size: 64         # k
 stage1:
   generations: 200          # approach cycles, each robot alone

@@ -1,8 +1,9 @@
 """The cyclic genetic algorithm: chromosome bits and the operators, vectorised over a population.
 
 doc/evolution.md, "What a run does", gives the bit order of the 180-bit chromosome (one robot)
-that `encode` and `decode` implement, and of the single scheme's 360-bit two-robot chromosome.
-A population is a uint8 array (k, 180) of 0/1 values.
+that `encode` and `decode` implement, and of the single scheme's 360-bit two-robot chromosome;
+"Chromosome layouts" gives the other layouts' (genes.Layout: every field of every gene, most
+significant bit first). A population is a uint8 array (k, layout.bits) of 0/1 values.
 
 Operators take a `mask` of evolving bits: stage 1 evolves the approach bits only, stage 2 the
 push bits only, so an operator can never change a bit outside the mask. No rclpy here.
@@ -11,52 +12,79 @@ import numpy as np
 
 from servobot_sim.genes import (
     APPROACH,
-    CYCLES,
-    GENES_PER_CYCLE,
-    GENOME_SHAPE,
+    LAYOUTS,
+    PAPER,
     PUSH,
+    layout_named,
+    layout_of,
     validate_genes,
 )
 
 BITS_PER_NUMBER = 5
-BITS_PER_GENE = 2 * BITS_PER_NUMBER
-BITS_PER_CYCLE = GENES_PER_CYCLE * BITS_PER_GENE   # 90
-CHROMOSOME_BITS = CYCLES * BITS_PER_CYCLE          # 180
-
-_SHIFTS = np.arange(BITS_PER_NUMBER - 1, -1, -1, dtype=np.uint8)  # MSB first
-_WEIGHTS = (1 << _SHIFTS).astype(np.uint8)                        # 16, 8, 4, 2, 1
+BITS_PER_GENE = PAPER.gene_bits                    # 10
+BITS_PER_CYCLE = PAPER.genes_per_cycle * BITS_PER_GENE   # 90
+CHROMOSOME_BITS = PAPER.bits                       # 180
 
 SELECTIONS = ('sus', 'roulette')
 CROSSOVERS = ('one_point', 'two_point', 'uniform')
 STAGE1_PUSH = ('stand', 'approach', 'random')
 
 
-def encode(genes):
-    """Genes (..., 2, 9, 2) -> bits (..., 180); validates every value (0..31)."""
-    genes = validate_genes(genes)
-    bits = (genes[..., None] >> _SHIFTS) & 1
-    return bits.reshape(genes.shape[:-3] + (CHROMOSOME_BITS,)).astype(np.uint8)
+def _field_bits(layout):
+    """Per bit of one gene: (its field, its weight), fields in order, MSB first."""
+    field = np.concatenate([np.full(bits, i) for i, (_, bits) in enumerate(layout.fields)])
+    weight = np.concatenate([1 << np.arange(bits - 1, -1, -1) for _, bits in layout.fields])
+    return field, weight.astype(np.uint8)
 
 
-def decode(bits):
-    """Bits (..., 180) -> genes uint8 (..., 2, 9, 2)."""
+def encode(genes, layout=None):
+    """Genes (..., cycles, genes, fields) -> bits (..., layout.bits); validates every value.
+    layout: the one the genes must have (None: found from their shape)."""
+    genes = validate_genes(genes, layout=layout)
+    layout = layout_of(genes)
+    field, weight = _field_bits(layout)
+    bits = (genes[..., field] // weight) & 1
+    return bits.reshape(genes.shape[:-3] + (layout.bits,)).astype(np.uint8)
+
+
+def decode(bits, layout=None):
+    """Bits (..., layout.bits) -> genes uint8 (..., cycles, genes, fields); layout None: the
+    one whose chromosome has that many bits."""
     bits = np.asarray(bits, dtype=np.uint8)
-    if bits.shape[-1] != CHROMOSOME_BITS:
-        raise ValueError(f'a chromosome has {CHROMOSOME_BITS} bits, got {bits.shape[-1]}')
-    shaped = bits.reshape(bits.shape[:-1] + GENOME_SHAPE + (BITS_PER_NUMBER,))
-    return (shaped * _WEIGHTS).sum(axis=-1, dtype=np.uint8)
+    layout = _layout_of_bits(bits.shape[-1]) if layout is None else layout_named(layout)
+    if bits.shape[-1] != layout.bits:
+        raise ValueError(f'a chromosome of layout {layout.name} has {layout.bits} bits, got '
+                         f'{bits.shape[-1]}')
+    field, weight = _field_bits(layout)
+    shaped = bits.reshape(bits.shape[:-1] + layout.shape[:2] + (layout.gene_bits,))
+    out = np.zeros(bits.shape[:-1] + layout.shape, np.uint8)
+    for i in range(len(layout.fields)):
+        out[..., i] = (shaped[..., field == i] * weight[field == i]).sum(axis=-1,
+                                                                          dtype=np.uint8)
+    return out
 
 
-def cycle_mask(cycle, robots=1):
-    """Boolean mask (180 * robots,) of the bits of `cycle` (0 approach, 1 push) of every robot."""
-    one = np.zeros(CHROMOSOME_BITS, dtype=bool)
-    one[cycle * BITS_PER_CYCLE:(cycle + 1) * BITS_PER_CYCLE] = True
+def _layout_of_bits(n):
+    for layout in LAYOUTS.values():
+        if layout.bits == n:
+            return layout
+    raise ValueError('a chromosome has ' + ' or '.join(
+        f'{lay.bits} bits (layout {lay.name})' for lay in LAYOUTS.values()) + f', got {n}')
+
+
+def cycle_mask(cycle, robots=1, layout=PAPER):
+    """Boolean mask (layout.bits * robots,) of the bits of `cycle` (0 approach, 1 push) of
+    every robot."""
+    layout = layout_named(layout)
+    per_cycle = layout.genes_per_cycle * layout.gene_bits
+    one = np.zeros(layout.bits, dtype=bool)
+    one[cycle * per_cycle:(cycle + 1) * per_cycle] = True
     return np.tile(one, robots)
 
 
-def random_bits(rng, k, robots=1):
+def random_bits(rng, k, robots=1, layout=PAPER):
     """A random population of k chromosomes, each bit 0 or 1 with probability 1/2."""
-    return rng.integers(0, 2, size=(k, CHROMOSOME_BITS * robots), dtype=np.uint8)
+    return rng.integers(0, 2, size=(k, layout_named(layout).bits * robots), dtype=np.uint8)
 
 
 def select(rng, fitness, count, method='sus'):

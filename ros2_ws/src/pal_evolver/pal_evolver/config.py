@@ -15,7 +15,7 @@ import yaml
 
 from pal_evolver.cga import CROSSOVERS, SELECTIONS, STAGE1_PUSH
 from pal_evolver.schemes import CREDITS, SCHEMES
-from servobot_sim import arena_config, gait_tables, yaml_files
+from servobot_sim import arena_config, gait_tables, genes, yaml_files
 from servobot_sim.resources import config_file
 from servobot_sim.ros_names import RUN_TEAM_ACTIONS
 
@@ -76,6 +76,10 @@ class Key:
 SCHEMA = {
     'seed': Key(int, "Seed of the run's one random generator (PCG64)", 0, SEED_MAX),
     'scheme': Key(str, 'Stage-2 partner scheme', choices=SCHEMES),
+    'layout': Key(str, "Chromosome layout: paper (the paper's gene: turn and repetitions, 180 "
+                  'bits) or speed (each gene also a speed level 0..3, 216 bits; needs gait '
+                  'tables with a speed axis, such as servobot_speed)',
+                  choices=tuple(genes.LAYOUTS)),
     'population_size': Key(int, "Individuals per population (k); the single scheme's "
                            'one population has this many two-robot chromosomes',
                            2, POPULATION_MAX),
@@ -157,7 +161,8 @@ FILE_KEYS = ('evaluator.gait_table', 'evaluator.gait_table_b', 'evaluator.arena'
 RESUME_KEYS = ('anytime.server_timeout', 'anytime.trial_timeout')
 # Keys added after runs were first written, with the values that reproduce those runs: a run
 # folder or replicate record without them resumes as it ran (ideal table, classic arena).
-LEGACY = {'evaluator.gait_table_b': '', 'evaluator.arena': 'classic',
+LEGACY = {'layout': genes.DEFAULT_LAYOUT,   # runs from before layouts had the paper's
+          'evaluator.gait_table_b': '', 'evaluator.arena': 'classic',
           'evaluator.rescore_trials': 20,
           # runs from before anytime learning ran without robots
           'anytime.robots': 'off', 'anytime.action': '', 'anytime.update': 'model',

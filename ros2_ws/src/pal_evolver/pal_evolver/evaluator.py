@@ -10,7 +10,7 @@ Execution noise is keyed on (seed, stream, generation, trial); the streams of a 
 here, so no two uses share one.
 """
 from pal_evolver import config as config_mod
-from servobot_sim import arena_config, gait_tables, model
+from servobot_sim import arena_config, gait_tables, genes, model
 
 # execution-noise streams of a run
 STREAM_STAGE1 = 1      # stage 1's evaluation
@@ -42,6 +42,14 @@ def resolve_model(config):
     table_a = _load_table(config['evaluator.gait_table'], 'evaluator.gait_table')
     spec_b = config['evaluator.gait_table_b']
     table_b = _load_table(spec_b, 'evaluator.gait_table_b') if spec_b else table_a
+    if genes.layout_named(config.get('layout', '')).speed:
+        for key, table in (('evaluator.gait_table', table_a),
+                           ('evaluator.gait_table_b', table_b)):
+            if not table.has_speed:
+                spec = config[key] or config['evaluator.gait_table']
+                raise ValueError(f'{key} = {spec!r} has no speed axis, which layout speed '
+                                 'needs (a table measured with calibrate --speeds 0..3, such '
+                                 'as servobot_speed)')
 
     def record(spec, table):
         return {'name': spec, 'source': table.source, 'sha256': table.sha256,

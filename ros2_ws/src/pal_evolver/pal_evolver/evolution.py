@@ -50,6 +50,7 @@ from pal_evolver.evaluator import (
 from pal_evolver.plots import plot_run
 from pal_evolver.run_files import CHECKPOINT, CHECKPOINT_VERSION, team_dict, team_genes, write_team
 from pal_evolver.schemes import make_scheme
+from servobot_sim import genes as genes_mod
 from servobot_sim.genes import APPROACH, PUSH
 from servobot_sim.team_io import STAGE_APPROACH, STAGE_TEAM
 
@@ -119,8 +120,9 @@ class Evolution:
         self.finished = False
         self.trials = 0
         self.wall_time = 0.0
-        self.bits_a = cga.random_bits(self.rng, self.k)
-        self.bits_b = cga.random_bits(self.rng, self.k)
+        self.layout = genes_mod.layout_named(self.config['layout'], 'layout')
+        self.bits_a = cga.random_bits(self.rng, self.k, layout=self.layout)
+        self.bits_b = cga.random_bits(self.rng, self.k, layout=self.layout)
         self.bits = None             # single scheme, stage 2: (k, 360)
         self.best_a = self.best_b = 0.0   # best-so-far individual fitness in this stage
         self.best_team = None        # dict from team_dict, stage 2
@@ -135,11 +137,11 @@ class Evolution:
 
     # --- populations as genes
     def genes(self):
-        """(genes_a, genes_b) of the current populations, each (k, 2, 9, 2)."""
+        """(genes_a, genes_b) of the current populations, each (k, *layout.shape)."""
         if self.bits is not None:
-            both = cga.decode(self.bits.reshape(self.k, 2, cga.CHROMOSOME_BITS))
+            both = cga.decode(self.bits.reshape(self.k, 2, self.layout.bits), self.layout)
             return both[:, 0], both[:, 1]
-        return cga.decode(self.bits_a), cga.decode(self.bits_b)
+        return cga.decode(self.bits_a, self.layout), cga.decode(self.bits_b, self.layout)
 
     def last_generation(self, stage=None):
         stage = self.stage if stage is None else stage
@@ -312,9 +314,11 @@ class Evolution:
         if self.generation < self.last_generation():
             if self.bits is not None:
                 self.bits = cga.next_generation(self.rng, self.bits, fa,
-                                                cga.cycle_mask(PUSH, robots=2), self.params)
+                                                cga.cycle_mask(PUSH, 2, self.layout),
+                                                self.params)
             else:
-                mask = cga.cycle_mask(APPROACH if self.stage == STAGE_APPROACH else PUSH)
+                mask = cga.cycle_mask(APPROACH if self.stage == STAGE_APPROACH else PUSH,
+                                      layout=self.layout)
                 self.bits_a = cga.next_generation(self.rng, self.bits_a, fa, mask, self.params)
                 self.bits_b = cga.next_generation(self.rng, self.bits_b, fb, mask, self.params)
             self.generation += 1
@@ -326,7 +330,7 @@ class Evolution:
 
     def _start_stage2(self):
         """Keep each individual's approach cycle; new random push cycles."""
-        push = cga.cycle_mask(PUSH)
+        push = cga.cycle_mask(PUSH, layout=self.layout)
         for bits in (self.bits_a, self.bits_b):
             bits[:, push] = self.rng.integers(0, 2, size=(self.k, int(push.sum())),
                                               dtype=np.uint8)

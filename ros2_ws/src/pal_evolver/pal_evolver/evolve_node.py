@@ -40,6 +40,14 @@ from servobot_sim.ros_names import BEST_TEAM_TOPIC, GENERATION_STATS_TOPIC
 from servobot_sim.ros_params import unknown_parameter_error
 
 
+def _check_layout(config):
+    # best_team and RunTeam carry Gene messages, which have no speed field yet
+    if config['layout'] != 'paper':
+        raise ValueError(f"layout = {config['layout']!r}: the node publishes teams as "
+                         "servobot_msgs/Team, whose genes carry no speed yet: run it with "
+                         '--no-ros')
+
+
 class ConfigError(ValueError):
     """The node cannot start: its config, a parameter or the run folder is refused (the
     message is printed already); `evolve` exits 2."""
@@ -101,6 +109,11 @@ class EvolveNode(Node):
                 raise ConfigError('')
             try:
                 self._declare(evolution.config, must_match=True)
+                try:
+                    _check_layout(evolution.config)
+                except ValueError as exc:
+                    cli.fail('evolve', exc)
+                    raise ConfigError(str(exc)) from None
             except ConfigError:
                 evolution.close()
                 raise
@@ -114,6 +127,7 @@ class EvolveNode(Node):
                      if getattr(args, flag, None) is not None}
             values = self._declare(base, fixed=flags, given=given)
             config = config_mod.absolute_paths(config_mod.validate(values))
+            _check_layout(config)
             output = args.output or cli.default_output(config)
             evolution = Evolution(config, make_evaluator(config), output,
                                   robots=self.robots)

@@ -21,9 +21,15 @@ import zipfile
 
 import numpy as np
 
-from pal_evolver import cga
 from pal_evolver.errors import RunError, os_reason
-from servobot_sim.genes import APPROACH, PUSH, validate_genes
+from servobot_sim.genes import (
+    APPROACH,
+    DEFAULT_LAYOUT,
+    PUSH,
+    layout_named,
+    layout_of,
+    validate_genes,
+)
 from servobot_sim.team_io import (
     STAGE_APPROACH,
     STAGE_TEAM,
@@ -107,11 +113,15 @@ def team_dict(genes_a, genes_b, fitness, stage, generation, scheme,
     """A team as plain data (the Team message's fields), for YAML."""
     def robot(genes, index, own):
         return {'id': int(index), 'fitness': float(own),
-                'approach_cycle': [[int(t), int(r)] for t, r in genes[APPROACH]],
-                'push_cycle': [[int(t), int(r)] for t, r in genes[PUSH]]}
-    return {'fitness': float(fitness), 'stage': int(stage), 'generation': int(generation),
-            'partner_scheme': scheme, 'robot_a': robot(genes_a, ids[0], member_fitness[0]),
-            'robot_b': robot(genes_b, ids[1], member_fitness[1])}
+                'approach_cycle': [[int(v) for v in gene] for gene in genes[APPROACH]],
+                'push_cycle': [[int(v) for v in gene] for gene in genes[PUSH]]}
+    out = {'fitness': float(fitness), 'stage': int(stage), 'generation': int(generation),
+           'partner_scheme': scheme, 'robot_a': robot(genes_a, ids[0], member_fitness[0]),
+           'robot_b': robot(genes_b, ids[1], member_fitness[1])}
+    layout = layout_of(genes_a)
+    if layout.name != DEFAULT_LAYOUT:   # a paper team's record is as before layouts
+        out['layout'] = layout.name
+    return out
 
 
 def write_team(team, path):
@@ -122,7 +132,7 @@ def write_team(team, path):
 
 
 def team_genes(team):
-    """(genes_a, genes_b) uint8 (2, 9, 2) of a team dict."""
+    """(genes_a, genes_b) uint8 (2, 9, fields) of a team dict."""
     return tuple(np.array([team[r]['approach_cycle'], team[r]['push_cycle']], dtype=np.uint8)
                  for r in ('robot_a', 'robot_b'))
 
@@ -206,7 +216,7 @@ def check_checkpoint(meta, arrays, config):
     if meta['last'] is not None and not isinstance(meta['last'], dict):
         raise ValueError(f'last = {meta["last"]!r} must be a mapping')
     k = config['population_size']
-    _check_bits(arrays, k, stage, config['scheme'])
+    _check_bits(arrays, k, stage, config['scheme'], config.get('layout', ''))
     _check_scheme_state(arrays, k)
 
 
@@ -225,10 +235,10 @@ def _check_team(team):
                     for key, value in team.items()})
 
 
-def _check_bits(arrays, k, stage, scheme):
+def _check_bits(arrays, k, stage, scheme, layout):
     single = scheme == 'single' and stage == STAGE_TEAM
-    shapes = {'bits': (k, 2 * cga.CHROMOSOME_BITS)} if single else \
-        {'bits_a': (k, cga.CHROMOSOME_BITS), 'bits_b': (k, cga.CHROMOSOME_BITS)}
+    n = layout_named(layout).bits
+    shapes = {'bits': (k, 2 * n)} if single else {'bits_a': (k, n), 'bits_b': (k, n)}
     for name in ('bits_a', 'bits_b', 'bits'):
         value = arrays.get(name)
         if name not in shapes:

@@ -191,3 +191,23 @@ def test_same_seed_same_generation():
         return cga.next_generation(r, bits, r.random(20), cga.cycle_mask(PUSH), params)
     np.testing.assert_array_equal(one(3), one(3))
     assert not np.array_equal(one(3), one(4))
+
+
+def test_the_speed_layouts_bits():
+    """216 bits: each gene's turn, repetitions and speed, most significant bit first; the
+    paper's layout keeps its 180."""
+    r = np.random.default_rng(3)
+    genes = np.stack([r.integers(0, 32, (40, 2, 9)), r.integers(0, 32, (40, 2, 9)),
+                      r.integers(0, 4, (40, 2, 9))], axis=-1).astype(np.uint8)
+    bits = cga.encode(genes)
+    assert bits.shape == (40, 216)
+    np.testing.assert_array_equal(cga.decode(bits), genes)
+    raw = cga.random_bits(r, 30, layout='speed')
+    np.testing.assert_array_equal(cga.encode(cga.decode(raw)), raw)
+    one = np.zeros((2, 9, 3), np.uint8)
+    one[0, 0] = (16, 5, 2)
+    assert cga.encode(one)[:12].tolist() == [1, 0, 0, 0, 0, 0, 0, 1, 0, 1, 1, 0]
+    mask = cga.cycle_mask(PUSH, layout='speed')
+    assert mask.sum() == 108 and mask[108:].all()
+    with pytest.raises(ValueError, match='a chromosome has 180 bits .* or 216 bits .*got 200'):
+        cga.decode(np.zeros(200, np.uint8))

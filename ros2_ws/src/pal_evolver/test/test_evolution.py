@@ -437,3 +437,41 @@ def test_a_noisy_run_resumes_byte_identically(tmp_path):
     Evolution.resume(part).run()
     for name in ('generations.csv', 'best_team.yaml', 'elite_team.yaml'):
         assert _read(part / name) == _read(tmp_path / 'ref' / name), name
+
+
+@pytest.mark.parametrize('scheme', ['pal', 'single'])
+def test_the_speed_layout_evolves_resumes_and_writes_its_team(tmp_path, scheme):
+    cfg = small(scheme=scheme, layout='speed', **{'evaluator.gait_table': 'servobot_speed',
+                                                  'stage2.generations': 20,
+                                                  'output.checkpoint_every': 5})
+    ref = tmp_path / 'ref'
+    r = Evolution(cfg, make_evaluator(cfg), ref)
+    r.start()
+    r.run()
+    team = team_io.load_team_yaml(ref / 'best_team.yaml')
+    assert team.layout.name == 'speed' and team.genes_a.shape == (2, 9, 3)
+    assert yaml.safe_load((ref / 'config.yaml').read_text())['layout'] == 'speed'
+    stop = threading.Event()
+
+    def stop_at(run, record, changed):
+        if record['stage'] == 2 and record['generation'] == 9:
+            stop.set()
+    part = tmp_path / 'part'
+    run = Evolution(cfg, make_evaluator(cfg), part, stop_at)
+    run.start()
+    assert run.run(stop) is False
+    resumed = Evolution.resume(part)
+    assert resumed.layout.name == 'speed' and resumed.run() is True
+    for name in ('generations.csv', 'best_team.yaml'):
+        assert _read(part / name) == _read(ref / name), name
+
+
+def test_the_speed_layout_needs_a_table_with_a_speed_axis():
+    with pytest.raises(ValueError, match=r"evaluator\.gait_table = 'servobot' has no speed "
+                                         'axis, which layout speed needs'):
+        make_evaluator(small(layout='speed'))
+    with pytest.raises(ValueError, match=r"evaluator\.gait_table_b = 'ideal' has no speed"):
+        make_evaluator(small(layout='speed', **{'evaluator.gait_table': 'servobot_speed',
+                                                'evaluator.gait_table_b': 'ideal'}))
+    with pytest.raises(ValueError, match="layout = 'fast' is not one of 'paper', 'speed'"):
+        small(layout='fast')

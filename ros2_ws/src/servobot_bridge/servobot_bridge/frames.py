@@ -3,8 +3,9 @@
 doc/hardware.md, "Activation frames", gives what this module implements: the bit layout and
 meaning of an activation (`servo_bit`, `bits_of`), the tripod gait cycle (`GaitTable`, from
 config/tripod_gait.yaml) and its turns, whose dropped pulses open each step (`lift_starts`,
-`GaitTable.steps`) and are shared between the steps (`dropped_pulses`). An activation is an
-int of 12 bits (bit 0 = LSB), one per servo, held for one pulse. No rclpy here.
+`GaitTable.steps`) and are shared between the steps (`dropped_pulses`), and its speed levels,
+which take pulses from every leg by the same rule ("Speed levels"). An activation is an int of
+12 bits (bit 0 = LSB), one per servo, held for one pulse. No rclpy here.
 """
 import math
 import pathlib
@@ -107,8 +108,21 @@ def lift_starts(cycle) -> tuple:
                  if servos & VERTICAL_MASK & ~cycle[p - 1])
 
 
+def side_dropped(gait) -> tuple:
+    """Pulses of the cycle on which (right, left) legs get no new activation, for gait code
+    `gait`: the turn's inner side loses |turn - 16|, and at speed level s every leg loses
+    genes.SPEED_PULSES * s more."""
+    gait = genes.check_gait(gait)
+    turn, speed = genes.gait_turn(gait), genes.gait_speed(gait)
+    if turn == genes.TURN_STAND_STILL:
+        return (PULSES_PER_CYCLE, PULSES_PER_CYCLE)
+    slower = genes.SPEED_PULSES * speed
+    return tuple(PULSES_PER_CYCLE - side + slower for side in genes.side_pulses(turn))
+
+
 class GaitTable:
-    """The 29 frames of every gait index 0..31, built from the base tripod cycle."""
+    """The 29 frames of every gait code (a turn 0..31 at a speed level 0..3), built from the
+    base tripod cycle."""
 
     def __init__(self, activations, stand_still: int, source: str = 'gait table'):
         self.source = source
@@ -129,41 +143,52 @@ class GaitTable:
         self._cycles = {}
         self._schedules = {}
 
-    def schedule(self, turn: int) -> tuple:
-        """Per pulse, (right side steps, left side steps) for gait `turn`."""
-        turn = genes.check_turn(turn)
-        if turn not in self._schedules:
-            right, left = genes.side_pulses(turn)
-            if turn == genes.TURN_STAND_STILL:
-                sched = ((False, False),) * PULSES_PER_CYCLE
-            else:
-                right_off = {p % PULSES_PER_CYCLE
-                             for p in dropped_pulses(PULSES_PER_CYCLE - right, self.steps)}
-                left_off = {p % PULSES_PER_CYCLE
-                            for p in dropped_pulses(PULSES_PER_CYCLE - left, self.steps)}
-                sched = tuple((p not in right_off, p not in left_off)
-                              for p in range(PULSES_PER_CYCLE))
-            self._schedules[turn] = sched
-        return self._schedules[turn]
+    def schedule(self, gait: int) -> tuple:
+        """Per pulse, (right side steps, left side steps) for gait code `gait`."""
+        gait = genes.check_gait(gait)
+        if gait not in self._schedules:
+            right, left = side_dropped(gait)
+            right_off = {p % PULSES_PER_CYCLE for p in dropped_pulses(right, self.steps)}
+            left_off = {p % PULSES_PER_CYCLE for p in dropped_pulses(left, self.steps)}
+            self._schedules[gait] = tuple((p not in right_off, p not in left_off)
+                                          for p in range(PULSES_PER_CYCLE))
+        return self._schedules[gait]
 
-    def cycle(self, turn: int) -> tuple:
-        """The 29 frames of gait `turn` (0 = stand still, 16 = straight, see Gene.msg)."""
-        turn = genes.check_turn(turn)
-        if turn not in self._cycles:
-            if turn == genes.TURN_STAND_STILL:
+    def cycle(self, gait: int) -> tuple:
+        """The 29 frames of gait code `gait` (0 = stand still, 16 = straight, see Gene.msg;
+        at speed level s, gait + 32 * s: genes.gait_code)."""
+        gait = genes.check_gait(gait)
+        if gait not in self._cycles:
+            if gait == genes.TURN_STAND_STILL:
                 frames = (self.stand_still,) * PULSES_PER_CYCLE
             else:
                 frames = []
                 previous = self.base_cycle[-1]  # the rest pose the cycle starts from
-                for servos, steps in zip(self.base_cycle, self.schedule(turn)):
+                for servos, steps in zip(self.base_cycle, self.schedule(gait)):
                     for side_steps, side in zip(steps, (RIGHT_MASK, LEFT_MASK)):
                         if not side_steps:
                             servos = (servos & ~side) | (previous & side)  # holds its last
                     frames.append(servos)
                     previous = servos
                 frames = tuple(frames)
-            self._cycles[turn] = frames
-        return self._cycles[turn]
+            self._cycles[gait] = frames
+        return self._cycles[gait]
+
+    def lift_pulses(self, gait: int) -> tuple:
+        """(right, left): the pulses on which a side's stepping feet are lifted, summed over
+        the cycle's steps (the straight gait at speed 0: 6 per step, 12)."""
+        cycle = self.cycle(gait)
+        out = []
+        for side in (RIGHT_LEGS, LEFT_LEGS):
+            total = 0
+            for start, length in self.steps:
+                pulses = [(start + k) % PULSES_PER_CYCLE for k in range(length)]
+                stepping = [leg for leg in side if any(
+                    self.base_cycle[p] & servo_mask(leg, VERTICAL) for p in pulses)]
+                total += sum(1 for p in pulses
+                             if any(cycle[p] & servo_mask(leg, VERTICAL) for leg in stepping))
+            out.append(total)
+        return tuple(out)
 
 
 _TOP_KEYS = {'stand_still': 'a 12-character bit string', 'activations': 'a list'}

@@ -1,5 +1,6 @@
 """The frame encoder: the paper's bit layout, the 29-pulse tripod cycle, turns, the YAML table."""
 import copy
+import hashlib
 import pathlib
 
 import pytest
@@ -121,9 +122,57 @@ def test_stand_still(table):
     assert table.cycle(genes.TURN_STAND_STILL) == (table.stand_still,) * 29
     assert table.stand_still & frames.VERTICAL_MASK == 0
     assert table.schedule(0) == ((False, False),) * 29
-    for bad in (32, -1, 2.5):
-        with pytest.raises(ValueError, match='0..31'):
+    for bad in (128, -1, 2.5):
+        with pytest.raises(ValueError, match=r'0\.\.127'):
             table.cycle(bad)
+    with pytest.raises(ValueError, match='stand still is gait 0 at every speed'):
+        table.cycle(32)
+
+
+# every gait's 29 frames at speed 0 as frames.py built them before speed levels existed
+SPEED_ZERO_FRAMES_SHA256 = 'ab6b21a2ff964bc64b77be75045ed859eb17b9ab22bf0310f24d9ecee128f584'
+
+
+def test_speed_zero_keeps_every_gaits_frames(table):
+    frames_ = [table.cycle(genes.gait_code(t, 0)) for t in range(genes.TURN_MAX + 1)]
+    assert hashlib.sha256(repr(frames_).encode()).hexdigest() == SPEED_ZERO_FRAMES_SHA256
+
+
+def test_frames_at_every_speed_keep_the_cycles_structure(table):
+    """Legs return to where they began, the tripods alternate (never both lifted, three feet
+    always down), and every leg gets SPEED_PULSES fewer pulses of motion per level."""
+    tripod_a = frames.legs_mask((0, 3, 4), (VERTICAL,))
+    tripod_b = frames.legs_mask((1, 2, 5), (VERTICAL,))
+    for turn in range(1, genes.TURN_MAX + 1):
+        for speed in range(genes.SPEED_LEVELS):
+            gait = genes.gait_code(turn, speed)
+            cycle = table.cycle(gait)
+            assert len(cycle) == frames.PULSES_PER_CYCLE
+            assert cycle[-1] == table.base_cycle[-1], (turn, speed)   # back where it began
+            assert not any(f & tripod_a and f & tripod_b for f in cycle), (turn, speed)
+            b_first = [p for p, f in enumerate(cycle) if f & tripod_b]
+            a_first = [p for p, f in enumerate(cycle) if f & tripod_a]
+            if b_first and a_first:
+                assert max(b_first) < min(a_first)   # B steps, then A
+            right, left = frames.side_dropped(gait)
+            base_right, base_left = genes.side_pulses(turn)
+            assert (right, left) == (29 - base_right + 2 * speed, 29 - base_left + 2 * speed)
+            moving = [sum(1 for go in table.schedule(gait) if go[k]) for k in (0, 1)]
+            assert moving == [29 - right, 29 - left]
+
+
+def test_lift_pulses_of_every_gait_and_speed(table):
+    """The rule doc/hardware.md states: a side keeps max(0, 12 - its dropped pulses) lift
+    pulses, so the outer side of any turn keeps at least 12 - 2 * SPEED_MAX = 6."""
+    for turn in range(1, genes.TURN_MAX + 1):
+        for speed in range(genes.SPEED_LEVELS):
+            gait = genes.gait_code(turn, speed)
+            lifts = table.lift_pulses(gait)
+            assert lifts == tuple(max(0, 12 - d) for d in frames.side_dropped(gait))
+            assert max(lifts) >= 12 - genes.SPEED_PULSES * genes.SPEED_MAX
+    assert table.lift_pulses(16) == (12, 12)
+    assert table.lift_pulses(genes.gait_code(16, 3)) == (6, 6)
+    assert table.lift_pulses(genes.gait_code(1, 0)) == (12, 0)
 
 
 def test_dropped_pulses_open_each_step(table):

@@ -8,10 +8,11 @@ Per gait (and stand-still): several repetitions, each from rest. Each repetition
 cycle is the gait's first cycle from rest; the others are its steady cycles: distance along the
 cycle's mean heading, turn, and lateral drift, with their spread. Then, unless the paper's
 two-column form is asked for, the first cycles after other gaits (transitions) by a design of
-runs (TRANSITION_DESIGNS; doc/lab.md, "Calibration's cost in robot time"). The result is a gait
-table that servobot_sim loads. Warnings: stand-still drift, a left turn that turns right (or
-the reverse), turns not monotone in sharpness; and the left/right asymmetry, a sign of a wrong
-trim or servo polarity.
+runs (TRANSITION_DESIGNS; doc/lab.md, "Calibration's cost in robot time"). With speed levels
+(`speed_codes`), every gait is measured at each level too, and the table gains its speed axis.
+The result is a gait table that servobot_sim loads. Warnings: stand-still drift, a left turn
+that turns right (or the reverse), turns not monotone in sharpness; and the left/right
+asymmetry, a sign of a wrong trim or servo polarity.
 
 This module is the measurement logic and needs no ROS: `Source` classes deliver the poses (the
 in-process lab here; a tracker topic, tape-measure prompts and the lab's services in
@@ -69,8 +70,14 @@ def steady_cycles(boundaries, drop=1):
     return [cycle_motion(a, b) for a, b in zip(boundaries[drop:], boundaries[drop + 1:])]
 
 
+def speed_codes(gaits, speeds=(0,)):
+    """The gait codes of `gaits` (turns) at each of `speeds`: stand-still (0) only once."""
+    return [genes.gait_code(t, s) for s in speeds for t in gaits
+            if not (t == genes.TURN_STAND_STILL and s)]
+
+
 def expand(sequence):
-    """The gait of every cycle of a sequence [(turn, repetitions)]."""
+    """The gait of every cycle of a sequence [(gait, repetitions)]."""
     return [turn for turn, repetitions in sequence for _ in range(repetitions)]
 
 
@@ -82,6 +89,7 @@ def transition_runs(design, gaits):
     if design not in TRANSITION_DESIGNS:
         raise ValueError(f'transitions = {design!r} must be one of '
                          f'{", ".join(TRANSITION_DESIGNS)}')
+    gaits = [g for g in gaits if genes.gait_speed(g) == 0]   # measured at speed 0 only
     if design == 'none':
         return []
     previous = TRANSITION_NODES if design == 'nodes' else range(1, genes.TURN_MAX + 1)
@@ -194,17 +202,23 @@ class Calibration:
     form: str = 'full'
     design: str = 'nodes'
 
-    def rows(self):
+    @property
+    def speeds(self):
+        """The speed levels measured, in order."""
+        return sorted({genes.gait_speed(g) for g in self.results})
+
+    def rows(self, speed=0):
         """[{gait, distance, turn, lateral, distance_sd, turn_sd, lateral_sd, cycles} and the
         first cycle from rest (first_distance, first_turn, first_lateral) where measured] for
-        gaits 1..31 measured."""
+        gaits 1..31 measured at speed level `speed`."""
         out = []
-        for gait in range(1, genes.TURN_MAX + 1):
-            if gait not in self.results:
+        for turn in range(1, genes.TURN_MAX + 1):
+            code = genes.gait_code(turn, speed)
+            if code not in self.results:
                 continue
-            result = self.results[gait]
+            result = self.results[code]
             s = result.stats()
-            row = {'gait': gait, 'distance': s.distance, 'turn': s.turn, 'lateral': s.lateral,
+            row = {'gait': turn, 'distance': s.distance, 'turn': s.turn, 'lateral': s.lateral,
                    'distance_sd': s.distance_sd, 'turn_sd': s.turn_sd,
                    'lateral_sd': s.lateral_sd, 'cycles': result.cycles}
             first = result.first_stats()
@@ -215,7 +229,11 @@ class Calibration:
         return out
 
     def warnings(self):
-        return check_table(self.rows(), self.results.get(genes.TURN_STAND_STILL))
+        out = check_table(self.rows(), self.results.get(genes.TURN_STAND_STILL))
+        for speed in self.speeds:
+            if speed:
+                out += [f'speed {speed}: {w}' for w in check_table(self.rows(speed))]
+        return out
 
     def asymmetry(self):
         return asymmetry(self.rows())
@@ -223,11 +241,20 @@ class Calibration:
     def table(self, description=None):
         """The gait table document (servobot_sim's format) of a full calibration: every term
         (form 'full'), or the paper's two columns and their spread (form 'paper')."""
-        rows = self.rows()
+        full = self.form == 'full'
+        speeds = self.speeds
+        if speeds not in ([0], list(range(genes.SPEED_LEVELS))):
+            raise ValueError(f'a gait table holds speed 0, or every speed level 0..'
+                             f'{genes.SPEED_MAX}; measured: {speeds}')
+        levels = [self._table_rows(speed, full) for speed in speeds]
+        return self._document(description, full, levels)
+
+    def _table_rows(self, speed, full):
+        rows = self.rows(speed)
         if len(rows) != genes.TURN_MAX:
             missing = sorted(set(range(1, genes.TURN_MAX + 1)) - {r['gait'] for r in rows})
-            raise ValueError(f'a gait table needs all 31 gaits; not measured: {missing}')
-        full = self.form == 'full'
+            at = f' at speed {speed}' if speed else ''
+            raise ValueError(f'a gait table needs all 31 gaits{at}; not measured: {missing}')
         table_rows = []
         for r in rows:
             row = {'gait': r['gait'], 'distance': _rounded(r['distance'], 0.0),
@@ -244,6 +271,9 @@ class Calibration:
                            first_turn=round(r['first_turn'], DECIMALS),
                            first_lateral=round(r['first_lateral'], DECIMALS))
             table_rows.append(row)
+        return table_rows
+
+    def _description(self, description, full):
         if description is None:
             description = (f'measured: robot {self.robot}, {self.source}, {self.repetitions} '
                            f'repetitions of {self.cycles} cycles from rest, first dropped')
@@ -251,13 +281,19 @@ class Calibration:
                 description = (f'measured: robot {self.robot}, {self.source}, every term: '
                                f'{self.repetitions} repetitions of {self.cycles} cycles from '
                                f'rest, transitions by the {self.design} design')
+            if self.speeds != [0]:
+                description += f', at speed levels 0..{genes.SPEED_MAX}'
+        return description
+
+    def _document(self, description, full, levels):
         calibration = {'robot': self.robot, 'source': self.source, 'tool': TOOL,
                        'repetitions': self.repetitions, 'cycles_per_repetition': self.cycles,
                        'dropped_cycles': 1}
         if full:
             calibration['transitions'] = self.design
         calibration.update(self.provenance)
-        out = {'description': description, 'calibration': calibration, 'gaits': table_rows}
+        out = {'description': self._description(description, full),
+               'calibration': calibration, 'gaits': levels[0]}
         if full and self.transitions:
             out['transitions'] = []
             for (before, gait), samples in sorted(self.transitions.items()):
@@ -267,6 +303,9 @@ class Calibration:
                     'distance': _rounded(s.distance, None if gait == 0 else 0.0),
                     'turn': round(s.turn, DECIMALS), 'lateral': round(s.lateral, DECIMALS),
                     'cycles': len(samples)})
+        if len(levels) > 1:
+            out['speeds'] = [{'speed': k, 'gaits': rows} for k, rows in enumerate(levels)
+                             if k]
         return out
 
 
@@ -373,6 +412,11 @@ HEADER_TERMS = """\
 # stand-still cycle that settles the legs); pairs not listed are interpolated (doc/model.md)
 #
 """
+HEADER_SPEEDS = """\
+# speeds: the same rows for each speed level 1..3, where every leg gets 2 pulses fewer per
+# level (doc/hardware.md, "Speed levels"); the rows above are speed 0
+#
+"""
 ROW_ORDER = ('gait', 'distance', 'turn', 'lateral', 'distance_sd', 'turn_sd', 'lateral_sd',
              'cycles', 'first_distance', 'first_turn', 'first_lateral')
 TRANSITION_ORDER = ('from', 'to', 'distance', 'turn', 'lateral', 'cycles')
@@ -382,6 +426,7 @@ def table_text(document, header_lines=()):
     """The YAML text of a gait table document, with the header and `header_lines` comments."""
     full = 'transitions' in document or any('lateral' in r for r in document['gaits'])
     lines = [HEADER.rstrip('\n')] + ([HEADER_TERMS.rstrip('\n')] if full else [])
+    lines += [HEADER_SPEEDS.rstrip('\n')] if 'speeds' in document else []
     lines += [f'# {line}'.rstrip() for line in header_lines]
     body = {'description': document['description'], 'calibration': document['calibration']}
     text = '\n'.join(lines) + '\n' + yaml.safe_dump(body, sort_keys=False, width=99)
@@ -392,6 +437,13 @@ def table_text(document, header_lines=()):
         text += f'{key}:\n'
         for item in items:
             text += '  - {' + ', '.join(f'{k}: {item[k]}' for k in order if k in item) + '}\n'
+    if 'speeds' in document:
+        text += 'speeds:\n'
+        for level in document['speeds']:
+            text += f'  - speed: {level["speed"]}\n    gaits:\n'
+            for item in level['gaits']:
+                text += ('      - {' + ', '.join(f'{k}: {item[k]}' for k in ROW_ORDER if k in item)
+                         + '}\n')
     return text
 
 
@@ -463,10 +515,10 @@ class LabSource(Source):
 
 
 def describe(sequence):
-    """A run's gaits for a message: '16' or '1 x2, 16, 31 x2, 16'."""
+    """A run's gaits for a message: '16' or '1 x2, 16, 31 x2, 16 at speed 2'."""
     if len(sequence) == 1:
-        return str(sequence[0][0])
-    return ', '.join(f'{t}' if r == 1 else f'{t} x{r}' for t, r in sequence)
+        return genes.gait_label(sequence[0][0])
+    return ', '.join(genes.gait_label(g) + ('' if r == 1 else f' x{r}') for g, r in sequence)
 
 
 def check_counts(repetitions, cycles):
@@ -480,9 +532,10 @@ def check_counts(repetitions, cycles):
 
 
 def check_gaits(gaits, field='gaits'):
+    """Distinct gait codes (genes.gait_code: the turns 0..31 at speed 0)."""
     out = []
     for g in gaits:
-        out.append(genes.check_turn(g, field))
+        out.append(genes.check_gait(g, field))
     if not out or len(set(out)) != len(out):
         raise ValueError(f'{field} must list distinct gait indices 0..31')
     return out
@@ -628,7 +681,8 @@ def format_result(result):
     first = result.first_stats()
     start = '' if first is None else (f'; from rest {first.distance:.2f} units, '
                                       f'{first.turn:+.2f} deg')
-    return (f'gait {result.gait:2d}: {s.distance:7.3f} +- {s.distance_sd:5.3f} units, '
+    return (f'gait {genes.gait_label(result.gait):>2}: {s.distance:7.3f} +- '
+            f'{s.distance_sd:5.3f} units, '
             f'{s.turn:+8.3f} +- {s.turn_sd:5.3f} deg per cycle (lateral {s.lateral:+.2f}'
             f'{start}; {result.cycles} cycles)')
 
@@ -663,7 +717,8 @@ def write_table(calibration, path, header_lines=()):
 def progress_settings(options, gaits, start, mode):
     return {'robot': options.robot, 'gaits': list(gaits), 'repetitions': options.repetitions,
             'cycles': options.cycles, 'mode': mode, 'start': [round(v, 6) for v in start],
-            'form': options.form, 'transitions': options.transitions}
+            'form': options.form, 'transitions': options.transitions,
+            'speeds': sorted({genes.gait_speed(g) for g in gaits})}
 
 
 def header_lines(calibration, command=None):
@@ -721,8 +776,10 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
               f'{len(done.get("transitions", {}))} transitions already measured', flush=True)
     design = 'none' if options.form == 'paper' else options.transitions
     n, placements, minutes = robot_time(gaits, options.repetitions, options.cycles, design)
+    speeds = sorted({genes.gait_speed(g) for g in gaits})
+    at = '' if speeds == [0] else f', speed levels {",".join(map(str, speeds))}'
     print(f'calibrate: {n} gait cycles in {placements} runs from a placement: about '
-          f'{minutes:.0f} min of robot time (form {options.form}, transitions {design})',
+          f'{minutes:.0f} min of robot time (form {options.form}, transitions {design}{at})',
           flush=True)
     try:
         source, info = source_factory()

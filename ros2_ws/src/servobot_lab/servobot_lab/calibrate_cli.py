@@ -9,6 +9,7 @@ import math
 import os
 import sys
 
+from servobot_sim import genes
 from servobot_sim.units import to_metres, to_units
 
 from .calibrate import (
@@ -22,6 +23,7 @@ from .calibrate import (
     check_gaits,
     lab_source,
     measure,
+    speed_codes,
 )
 
 
@@ -53,6 +55,10 @@ def build_parser():
     parser.add_argument('--gaits', default='0..31',
                         help='gaits to measure, e.g. 0..31 (default) or 1,16,31; a table is '
                              'written only when all of 1..31 were measured')
+    parser.add_argument('--speeds', default='0',
+                        help=f'speed levels to measure every gait at: 0 (default) or '
+                             f'0..{genes.SPEED_MAX} (the speed axis of the table, about 2.5 '
+                             'times the robot time of form paper)')
     parser.add_argument('--repetitions', type=int, default=REPETITIONS,
                         help=f'runs per gait, each from rest (default {REPETITIONS})')
     parser.add_argument('--cycles', type=int, default=CYCLES,
@@ -95,14 +101,31 @@ def build_parser():
 
 
 def check_options(options):
-    """Validated (gaits, start) from parsed options; ValueError names the option."""
+    """Validated (gaits, start) from parsed options, the gaits as codes at every --speeds
+    level (calibrate.speed_codes); ValueError names the option."""
     try:
-        gaits = check_gaits(_parse_range(options.gaits), '--gaits')
+        turns = [genes.check_turn(t, '--gaits') for t in _parse_range(options.gaits)]
+        gaits = check_gaits(turns, '--gaits')
     except ValueError as exc:
         if 'invalid literal' in str(exc):
             raise ValueError(f'--gaits = {options.gaits!r} must be indices 0..31 like 0..31 or '
                              '1,16,31') from None
         raise
+    try:
+        speeds = [genes.check_speed(s, '--speeds') for s in _parse_range(options.speeds)]
+    except ValueError as exc:
+        if 'invalid literal' in str(exc):
+            raise ValueError(f'--speeds = {options.speeds!r} must be speed levels like 0 or '
+                             f'0..{genes.SPEED_MAX}') from None
+        raise
+    if not speeds or len(set(speeds)) != len(speeds):
+        raise ValueError(f'--speeds = {options.speeds!r} must list distinct speed levels '
+                         f'0..{genes.SPEED_MAX}')
+    if max(speeds) and not options.in_process:
+        # GaitCommand and RunGaits carry a turn only, so far: a speed cannot reach a bridge
+        raise ValueError(f'--speeds = {options.speeds!r}: speed levels are measured '
+                         '--in-process only, until the gait messages carry a speed')
+    gaits = speed_codes(gaits, sorted(speeds))
     try:
         check_counts(options.repetitions, options.cycles)
     except ValueError as exc:

@@ -534,28 +534,36 @@ class GaitRun:
 
 
 def check_gait_sequence(gaits, field='gaits', max_genes=64):
-    """[(turn, repetitions)] with turn 0..31 and repetitions 1..31; ValueError names the gene."""
+    """[(gait, repetitions)] with gait a code (genes.gait_code: the turn 0..31 at speed 0) and
+    repetitions 1..31, from such pairs or from Gene messages (turn, repetitions, speed);
+    ValueError names the gene."""
     if isinstance(gaits, (str, bytes)) or not hasattr(gaits, '__len__'):
-        raise ValueError(f'{field} must be a list of (turn, repetitions) pairs')
+        raise ValueError(f'{field} must be a list of (gait, repetitions) pairs')
     if not 1 <= len(gaits) <= max_genes:
         raise ValueError(f'{field} must hold 1..{max_genes} genes, got {len(gaits)}')
     out = []
     for i, gene in enumerate(gaits):
-        try:
-            turn, repetitions = (gene.turn, gene.repetitions) if hasattr(gene, 'turn') else gene
-        except (TypeError, ValueError):
-            raise ValueError(f'{field}[{i}] must be a (turn, repetitions) pair, '
-                             f'got {gene!r}') from None
-        turn = genes.check_turn(turn, f'{field}[{i}].turn')
+        if hasattr(gene, 'turn'):
+            turn = genes.check_turn(gene.turn, f'{field}[{i}].turn')
+            gait = genes.gait_code(turn, genes.check_speed(getattr(gene, 'speed', 0),
+                                                           f'{field}[{i}].speed'))
+            repetitions = gene.repetitions
+        else:
+            try:
+                gait, repetitions = gene
+            except (TypeError, ValueError):
+                raise ValueError(f'{field}[{i}] must be a (gait, repetitions) pair, '
+                                 f'got {gene!r}') from None
+            gait = genes.check_gait(gait, f'{field}[{i}].gait')
         repetitions = genes.check_repetitions(repetitions, f'{field}[{i}].repetitions')
         if repetitions == 0:
             raise ValueError(f'{field}[{i}].repetitions = 0 is out of range 1..31')
-        out.append((turn, repetitions))
+        out.append((gait, repetitions))
     return out
 
 
 def run_gaits(lab, robot, gaits, rest_legs=False, pulse_s=None):
-    """Run `gaits` [(turn, repetitions)] on one lab robot in-process, the other standing; the
+    """Run `gaits` [(gait, repetitions)] on one lab robot in-process, the other standing; the
     lab's state moves on with it. Stops early if something leaves the arena."""
     gaits = check_gait_sequence(gaits)
     pulse_s = fast_pulse_s() if pulse_s is None else check_finite(pulse_s, 'pulse_s')
@@ -612,9 +620,10 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
         if name not in lab.robots:
             raise ValueError(f'genes_{name}: robot {name} is not in this lab')
         chromosome = genes.validate_genes(given[name], f'genes_{name}')
-        if chromosome.shape != genes.GENOME_SHAPE:
+        layout = genes.layout_of(chromosome)
+        if chromosome.shape != layout.shape:
             raise ValueError(f'genes_{name} must be one chromosome of shape '
-                             f'{genes.GENOME_SHAPE}, got {chromosome.shape}')
+                             f'{layout.shape}, got {chromosome.shape}')
         controllers[name] = genes.CycleController(chromosome)
     cfg = lab.config.arena
     steps_max = cfg.max_steps if max_steps is None else max_steps
@@ -654,15 +663,15 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
                         touched[n] = True
                         controllers[n].touch_box()
                 if p == 0:
-                    turns = {n: controllers[n].next_gait() for n in names}
-                    cycles = {n: solo.gait_table.cycle(turns[n]) for n in names}
+                    ran = {n: controllers[n].next_gait() for n in names}   # gait codes
+                    cycles = {n: solo.gait_table.cycle(ran[n]) for n in names}
                 solo.pulse_both({n: cycles[n][p] for n in names}, pulse_s)
                 if solo.ended:
                     break
             steps += 1
             for n in names:
                 record[n].append(solo.robots[n].pose)
-                gaits[n].append(turns[n])
+                gaits[n].append(ran[n])
                 contact[n].append(touched[n])
                 endurance[n].append(solo.robots[n].endurance)
                 cycle[n].append(controllers[n].cycle)

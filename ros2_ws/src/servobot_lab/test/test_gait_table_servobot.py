@@ -80,3 +80,22 @@ def test_the_full_table_is_the_same_robot_with_every_term():
             assert set(old) == set(new)
             for field, value in old.items():
                 assert abs(value - new[field]) <= tolerance, (key, old, field, new[field])
+
+
+def test_the_speed_table_is_the_same_robot_at_every_speed_level():
+    """servobot_speed regenerates within the rounding at every level, and its speed 0 is
+    servobot's."""
+    path = CONFIG / 'gait_table_servobot_speed.yaml'
+    doc = yaml.safe_load(path.read_text())
+    assert '--form paper --speeds 0..3 -o' in path.read_text()
+    assert doc['gaits'] == yaml.safe_load(TABLE.read_text())['gaits']
+    cal = doc['calibration']
+    again = calibrate.calibrate_lab(
+        cal['robot'], cal['repetitions'], cal['cycles_per_repetition'], form='paper',
+        gaits=calibrate.speed_codes(calibrate.GAITS, range(genes.SPEED_LEVELS))).table()
+    assert [s['speed'] for s in again['speeds']] == [1, 2, 3]
+    tolerance = calibrate.REGENERATE_TOLERANCE
+    for old_level, new_level in zip(doc['speeds'], again['speeds']):
+        for old, new in zip(old_level['gaits'], new_level['gaits']):
+            for key in ('distance', 'turn', 'distance_sd', 'turn_sd'):
+                assert abs(old[key] - new[key]) <= tolerance, (old_level['speed'], old, new)

@@ -32,7 +32,8 @@ SERIAL_BELOW = 8  # smaller batches skip the thread pool: its wake-up costs more
 # kernel_helpers.py or genes.py's constants then recompiles instead of loading a stale kernel.
 _SOURCES = [inspect.getsource(f) for f in kernel_helpers.KERNEL_HELPERS]
 _SOURCES.append(repr((genes.GENES_PER_CYCLE, genes.CYCLES, genes.TURN, genes.REPETITIONS,
-                      genes.APPROACH, genes.PUSH, genes.REPETITIONS_MAX,
+                      genes.APPROACH, genes.PUSH, genes.REPETITIONS_MAX, genes.SPEED,
+                      genes.TURN_MAX,
                       kernel_helpers.AXIS_NONE, arena_config.STAGE_APPROACH,
                       kernel_helpers.MASK32, execution_noise.NOISE_BITS)))
 _SALT = int(hashlib.sha256('\0'.join(_SOURCES).encode()).hexdigest()[:15], 16)
@@ -66,8 +67,10 @@ _noise_draw = _compile(_k.noise_draw, inline=True, mix32=_mix32)
 
 def _make_expand(salt):
     def expand_cycles(chromosomes):
-        """(k, 2, 9, 2) chromosomes -> each cycle's gait sequence (k, 2, 279) and length."""
+        """(k, 2, 9, F) chromosomes -> each cycle's sequence of gait codes (k, 2, 279) and
+        length (genes.gait_code: a gene's speed field, if its layout has one)."""
         k = chromosomes.shape[0]
+        speed = chromosomes.shape[3] > genes.SPEED
         sequence = np.zeros((k, genes.CYCLES, SEQUENCE_MAX), np.uint8)
         length = np.zeros((k, genes.CYCLES), np.int64)
         if salt < 0:
@@ -76,9 +79,11 @@ def _make_expand(salt):
             for c in range(genes.CYCLES):
                 n = 0
                 for g in range(genes.GENES_PER_CYCLE):
-                    turn = chromosomes[j, c, g, genes.TURN]
+                    code = chromosomes[j, c, g, genes.TURN]
+                    if speed and code != 0:
+                        code += (genes.TURN_MAX + 1) * chromosomes[j, c, g, genes.SPEED]
                     for _ in range(chromosomes[j, c, g, genes.REPETITIONS]):
-                        sequence[j, c, n] = turn
+                        sequence[j, c, n] = code
                         n += 1
                 length[j, c] = n
         return sequence, length
@@ -280,7 +285,8 @@ def reference_state(arena):
 class BatchEvaluator:
     """Evaluate many trials at once with the compiled kernel.
 
-    Chromosomes are uint8 arrays (N, 2, 9, 2) (a single (2, 9, 2) chromosome is broadcast).
+    Chromosomes are uint8 arrays (N, 2, 9, F) of one layout (genes.Layout; a single (2, 9, F)
+    chromosome is broadcast); the speed layout needs tables with a speed axis.
     With index arrays, genes are populations and trial i pairs genes_a[index_a[i]] with
     genes_b[index_b[i]], so all k^2 pairs need no copies. `trials` counts trials evaluated.
 
@@ -347,8 +353,8 @@ class BatchEvaluator:
             raise ValueError('stage 2 needs both genes_a and genes_b')
         if stage == arena_config.STAGE_APPROACH and (genes_a is None) == (genes_b is None):
             raise ValueError('stage 1 runs one robot alone: give exactly one of genes_a, genes_b')
-        side_a = _side(genes_a, index_a, 'genes_a', 'index_a')
-        side_b = _side(genes_b, index_b, 'genes_b', 'index_b')
+        side_a = _side(genes_a, index_a, 'genes_a', 'index_a', self.tables)
+        side_b = _side(genes_b, index_b, 'genes_b', 'index_b', self.tables)
         n = _batch_size(side_a, side_b)
         seq_a, len_a, idx_a = self._prepare(side_a, n)
         seq_b, len_b, idx_b = self._prepare(side_b, n)
@@ -406,17 +412,19 @@ def _trial_ids(trial_ids, n):
     return np.ascontiguousarray(ids, dtype=np.int64)
 
 
-def _side(chromosomes, index, field, index_field):
+def _side(chromosomes, index, field, index_field, tables):
     if chromosomes is None:
         if index is not None:
             raise ValueError(f'{index_field} given without {field}')
         return None
     chromosomes = genes.validate_genes(chromosomes, field)
+    layout = genes.layout_of(chromosomes)
+    gait_tables.check_tables_run(tables, layout, field)
     if chromosomes.ndim == 3:
         chromosomes = chromosomes[np.newaxis]
     elif chromosomes.ndim != 4:
-        raise ValueError(f'{field} must have shape (N, 2, 9, 2) or (2, 9, 2), '
-                         f'got {chromosomes.shape}')
+        raise ValueError(f'{field} must have shape (N, {", ".join(map(str, layout.shape))}) or '
+                         f'{layout.shape}, got {chromosomes.shape}')
     chromosomes = np.ascontiguousarray(chromosomes)
     if chromosomes.shape[0] == 0:
         raise ValueError(f'{field} holds no chromosomes')

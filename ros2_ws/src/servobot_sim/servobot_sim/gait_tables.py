@@ -2,7 +2,9 @@
 paper's table holds them, optionally with their measured spread and the terms a robot's motion
 needs beyond the paper's two columns (doc/model.md, "What the gait table leaves out"): the
 sideways drift (lateral), the first cycle from rest, and the first cycle after another gait
-(transitions). Named tables live in this package's config/. No numba, no rclpy.
+(transitions). A table may also hold a speed axis: the rows of every gait at each speed level
+(doc/model.md, "Speed levels"). Named tables live in this package's config/. No numba, no
+rclpy.
 """
 import dataclasses
 import datetime
@@ -24,14 +26,17 @@ GAITS = genes.TURN_MAX            # gaits in a table; gait 0 (stand still) is im
 # Gait tables by name: config/<file> of this package. The default is one name, so switching
 # every user of the default table (sim node, evolver, renderer) is one line.
 GAIT_TABLES = {'ideal': 'gait_table_ideal.yaml', 'servobot': 'gait_table_servobot.yaml',
-               'servobot_full': 'gait_table_servobot_full.yaml'}
+               'servobot_full': 'gait_table_servobot_full.yaml',
+               'servobot_speed': 'gait_table_servobot_speed.yaml'}
 DEFAULT_GAIT_TABLE = 'servobot'   # measured on lab robot A, as the paper measured its robot
 ROBOT_GAIT_TABLE = 'servobot_full'   # the same robot with every term: for runs meant for robots
+SPEED_GAIT_TABLE = 'servobot_speed'  # the same robot's two columns at every speed level
 
 FIRST_KEYS = ('first_distance', 'first_turn', 'first_lateral')
 ROW_KEYS = ('gait', 'distance', 'turn', 'lateral', 'distance_sd', 'turn_sd', 'lateral_sd',
             'cycles') + FIRST_KEYS
-TABLE_KEYS = ('description', 'calibration', 'gaits', 'transitions')
+TABLE_KEYS = ('description', 'calibration', 'gaits', 'transitions', 'speeds')
+SPEED_KEYS = ('speed', 'gaits')
 TRANSITION_KEYS = ('from', 'to', 'distance', 'turn', 'lateral', 'cycles')
 # The terms beyond the paper's two columns, each of which a table may hold or not.
 TERMS = ('lateral', 'first', 'transitions')
@@ -60,11 +65,16 @@ class GaitTable:
     `lateral`, `lateral_sd` (units to the left of the cycle's mean heading, per cycle);
     `first` (32, 3): distance, turn, lateral of each gait's first cycle from rest (row 0 zeros);
     `transitions`: {(from, to): Transition}, the first cycle of `to` right after `from`.
+
+    The speed axis (`speeds`, None = the table has none): one table per speed level 1..3, each
+    with the rows of gaits 1..31 at that level (no transitions: those are measured at speed 0
+    and hold at every level). Methods that take a gait take its code (genes.gait_code); a
+    table without the axis knows the codes of speed 0 only, the turns.
     """
 
     def __init__(self, distance, turn, source='', distance_sd=None, turn_sd=None, cycles=None,
                  description='', calibration=None, *, lateral=None, lateral_sd=None,
-                 first=None, transitions=None):
+                 first=None, transitions=None, speeds=None):
         self.distance = np.asarray(distance, dtype=np.float64).copy()
         self.turn = np.asarray(turn, dtype=np.float64).copy()
         if self.distance.shape != (GAITS + 1,) or self.turn.shape != (GAITS + 1,):
@@ -98,6 +108,7 @@ class GaitTable:
             for gait in range(1, GAITS + 1):
                 check_motion(*self.first[gait], f'gaits[{gait - 1}].first')
         self.transitions = check_transitions(transitions or {})
+        self.speeds = check_speeds(speeds)
         self.source = str(source)
         self.description = str(description)
         self.calibration = _check_calibration(calibration)
@@ -108,6 +119,34 @@ class GaitTable:
             array.flags.writeable = False
         self._levels = {}
         self._deltas = None
+
+    @property
+    def has_speed(self):
+        """True if the table holds every gait at every speed level."""
+        return self.speeds is not None
+
+    @property
+    def codes(self):
+        """Gait codes the table knows: 32 (the turns at speed 0), or all 128 with speeds."""
+        return genes.GAIT_CODES if self.has_speed else GAITS + 1
+
+    def at_speed(self, speed):
+        """The table of speed level `speed` (0: this one, its speed-0 rows)."""
+        speed = genes.check_speed(speed)
+        if speed == 0:
+            return self
+        if not self.has_speed:
+            raise ValueError(f'gait table {self.source}: has no speed axis (speed {speed} '
+                             'asked)')
+        return self.speeds[speed - 1]
+
+    def _row(self, gait):
+        gait = genes.check_gait(gait)
+        if gait >= self.codes:
+            raise ValueError(f'gait {gait} (turn {genes.gait_turn(gait)} at speed '
+                             f'{genes.gait_speed(gait)}): gait table {self.source} has no '
+                             'speed axis')
+        return self.at_speed(genes.gait_speed(gait)), genes.gait_turn(gait)
 
     @property
     def terms(self):
@@ -130,11 +169,24 @@ class GaitTable:
             lateral=self.lateral if 'lateral' in keep and self.has_lateral else None,
             lateral_sd=self.lateral_sd if 'lateral' in keep and self.has_lateral else None,
             first=self.first if 'first' in keep else None,
-            transitions=self.transitions if 'transitions' in keep else None)
+            transitions=self.transitions if 'transitions' in keep else None,
+            speeds=None if self.speeds is None else
+            tuple(t.with_terms(*(keep - {'transitions'})) for t in self.speeds))
+
+    def without_speeds(self):
+        """This table's speed-0 rows and terms, with no speed axis."""
+        return GaitTable(
+            self.distance, self.turn, self.source, self.distance_sd, self.turn_sd, self.cycles,
+            self.description, self.calibration,
+            lateral=self.lateral if self.has_lateral else None,
+            lateral_sd=self.lateral_sd if self.has_lateral else None, first=self.first,
+            transitions=self.transitions)
 
     def steady(self, gait):
-        """(distance, turn, lateral) of a steady gait cycle of `gait`."""
-        return (float(self.distance[gait]), float(self.turn[gait]), float(self.lateral[gait]))
+        """(distance, turn, lateral) of a steady gait cycle of gait code `gait`."""
+        table, turn = self._row(gait)
+        return (float(table.distance[turn]), float(table.turn[turn]),
+                float(table.lateral[turn]))
 
     def first_cycle(self, previous, gait):
         """(distance, turn, lateral) of a cycle of `gait` right after `previous` (0: from rest
@@ -144,10 +196,26 @@ class GaitTable:
         return (steady[0] + float(d), steady[1] + float(t), steady[2] + float(lat))
 
     def transition_deltas(self):
-        """(32, 32, 3): per (previous gait, gait), how the cycle's distance, turn and lateral
-        differ from the gait's steady cycle. doc/model.md, "What the gait table leaves out",
-        gives the rule for pairs a calibration did not measure: linear in the previous gait's
-        index between the measured previous gaits and the gait itself (0, steady)."""
+        """(codes, codes, 3): per (previous gait, gait), how the cycle's distance, turn and
+        lateral differ from the gait's steady cycle. doc/model.md, "What the gait table leaves
+        out", gives the rule for pairs a calibration did not measure: linear in the previous
+        gait's index between the measured previous gaits and the gait itself (0, steady).
+        With speeds ("Speed levels"): the first cycle from rest is each level's own; after
+        another gait, the difference measured at speed 0 between their turns."""
+        if self._deltas is None and self.has_speed:
+            turns = self.without_speeds().transition_deltas()
+            code = np.arange(genes.GAIT_CODES)
+            deltas = turns[code[:, None] % (GAITS + 1), code[None, :] % (GAITS + 1)].copy()
+            for speed in range(1, genes.SPEED_LEVELS):
+                table = self.speeds[speed - 1]
+                rows = slice(speed * (GAITS + 1) + 1, (speed + 1) * (GAITS + 1))
+                deltas[0, rows] = 0.0
+                if table.first is not None:
+                    steady = np.stack([table.distance, table.turn, table.lateral], axis=1)
+                    deltas[0, rows] = table.first[1:] - steady[1:]
+            deltas[code, code] = 0.0
+            deltas.flags.writeable = False
+            self._deltas = deltas
         if self._deltas is None:
             deltas = np.zeros((GAITS + 1, GAITS + 1, 3))
             steady = np.stack([self.distance, self.turn, self.lateral], axis=1)
@@ -172,7 +240,7 @@ class GaitTable:
 
     def transition_arrays(self):
         """The kernel's form of transition_deltas: (distance, lateral, cos, sin) of each
-        (previous, gait), cos and sin of half the turn's difference: arrays (32, 32)."""
+        (previous, gait), cos and sin of half the turn's difference: arrays (codes, codes)."""
         deltas = self.transition_deltas()
         half = np.radians(deltas[..., 1]) / 2.0
         cos = np.array([[math.cos(h) for h in row] for row in half])
@@ -181,12 +249,12 @@ class GaitTable:
 
     @classmethod
     def from_rows(cls, rows, source='rows', field='gaits', description='', calibration=None,
-                  transitions=None):
+                  transitions=None, speeds=None):
         """A table from 31 rows for gaits 1..31: (distance, turn) pairs or mappings with keys
         distance, turn and optionally gait (which must then be the row's gait index),
         distance_sd, turn_sd, cycles, lateral, lateral_sd and first_distance, first_turn,
         first_lateral (lateral and the first cycle: on every row or none). transitions: the
-        list of a table file's `transitions` mappings."""
+        list of a table file's `transitions` mappings; speeds: its `speeds` list."""
         if isinstance(rows, (str, bytes, dict)) or not hasattr(rows, '__len__'):
             raise ValueError(f'{field} must be a list of {GAITS} gaits (indices 1..{GAITS}), '
                              f'got {type(rows).__name__}')
@@ -252,7 +320,8 @@ class GaitTable:
                    lateral=columns['lateral'] if has_lateral else None,
                    lateral_sd=columns['lateral_sd'] if has_lateral else None,
                    first=first if groups['first'] else None,
-                   transitions=transitions_from_list(transitions))
+                   transitions=transitions_from_list(transitions),
+                   speeds=speeds_from_list(speeds, source))
 
     @classmethod
     def from_dict(cls, data, source='table'):
@@ -274,7 +343,7 @@ class GaitTable:
             raise ValueError(f'description must be a string, got {description!r}')
         return cls.from_rows(data['gaits'], source=source, description=description,
                              calibration=data.get('calibration'),
-                             transitions=data.get('transitions'))
+                             transitions=data.get('transitions'), speeds=data.get('speeds'))
 
     def rows(self):
         """[(distance, turn)] of gaits 1..31."""
@@ -283,6 +352,18 @@ class GaitTable:
     def to_dict(self):
         """The table as the mapping of a gait table file (from_dict reads it back). A term the
         table lacks writes no key, so a two-column table's file (and sha256) is as before."""
+        out = {'description': self.description}
+        if self.calibration:
+            out['calibration'] = dict(self.calibration)
+        out['gaits'] = self._gait_rows()
+        if self.transitions:
+            out['transitions'] = transitions_to_list(self.transitions)
+        if self.speeds is not None:
+            out['speeds'] = [{'speed': k, 'gaits': t._gait_rows()}
+                             for k, t in enumerate(self.speeds, start=1)]
+        return out
+
+    def _gait_rows(self):
         gaits = []
         for g in range(1, GAITS + 1):
             row = {'gait': g, 'distance': float(self.distance[g]), 'turn': float(self.turn[g])}
@@ -299,13 +380,7 @@ class GaitTable:
             if self.first is not None:
                 row.update(zip(FIRST_KEYS, map(float, self.first[g])))
             gaits.append(row)
-        out = {'description': self.description}
-        if self.calibration:
-            out['calibration'] = dict(self.calibration)
-        out['gaits'] = gaits
-        if self.transitions:
-            out['transitions'] = transitions_to_list(self.transitions)
-        return out
+        return gaits
 
     @property
     def sha256(self):
@@ -316,12 +391,14 @@ class GaitTable:
     @property
     def has_spread(self):
         """True if some gait has a measured spread (distance_sd, turn_sd or lateral_sd > 0)."""
-        return bool(self.distance_sd.any() or self.turn_sd.any() or self.lateral_sd.any())
+        return bool(self.distance_sd.any() or self.turn_sd.any() or self.lateral_sd.any()
+                    or any(t.has_spread for t in self.speeds or ()))
 
     def motion_levels(self, noise=0.0):
-        """Per gait (rows 0..31), the quantised motion of one steady gait cycle under execution
-        noise `noise` (a multiple of the table's spread): arrays distance, cos_half, sin_half,
-        lateral of shape (32, levels). Without noise (or spread) there is one level: the table.
+        """Per gait code (rows 0..codes - 1), the quantised motion of one steady gait cycle
+        under execution noise `noise` (a multiple of the table's spread): arrays distance,
+        cos_half, sin_half, lateral of shape (codes, levels). Without noise (or spread) there
+        is one level: the table.
 
         With noise, level i of a gait is its mean plus noise * sd * z_i, where z_i are the
         NOISE_LEVELS equiprobable quantiles of a standard normal (midpoints of equal-probability
@@ -329,6 +406,18 @@ class GaitTable:
         turns to -180..180 degrees. Level lookups need no libm at run time.
         """
         noise = float(noise)
+        if noise not in self._levels and self.has_speed:
+            # each level's rows at its codes; a speed level's row 0 (stand still) is never run
+            width = 1 if not noise_on(noise, (self,)) else len(normal_levels())
+            tables = (self.without_speeds(),) + self.speeds
+            parts = [t.motion_levels(noise) if noise_on(noise, (self,)) and t.has_spread
+                     else tuple(np.broadcast_to(a, (GAITS + 1, width))
+                                for a in t.motion_levels(0.0)) for t in tables]
+            arrays = tuple(np.ascontiguousarray(np.concatenate([p[k] for p in parts]))
+                           for k in range(4))
+            for a in arrays:
+                a.flags.writeable = False
+            self._levels[noise] = arrays
         if noise not in self._levels:
             if not noise_on(noise, (self,)):
                 arrays = (self.distance[:, None], self.cos_half[:, None],
@@ -356,14 +445,16 @@ class GaitTable:
                                   'lateral_sd'))
                 and self.terms == other.terms
                 and (self.first is None or np.array_equal(self.first, other.first))
-                and self.transitions == other.transitions)
+                and self.transitions == other.transitions
+                and self.speeds == other.speeds)
 
     __hash__ = None
 
     def __repr__(self):
         terms = f', terms={",".join(self.terms)}' if self.terms else ''
+        speeds = ', speeds' if self.has_speed else ''
         return (f'GaitTable(source={self.source!r}, '
-                f'straight={self.distance[genes.TURN_STRAIGHT]}{terms})')
+                f'straight={self.distance[genes.TURN_STRAIGHT]}{terms}{speeds})')
 
 
 def half_turns(turn):
@@ -490,6 +581,57 @@ def transitions_from_list(items, field='transitions'):
         raise ValueError(str(exc)) from None
 
 
+def check_speeds(speeds, field='speeds'):
+    """None, or the tables of speed levels 1..3 as a tuple; each a GaitTable without
+    transitions or a speed axis of its own."""
+    if speeds is None:
+        return None
+    speeds = tuple(speeds)
+    if len(speeds) != genes.SPEED_MAX:
+        raise ValueError(f'{field} must hold every speed level 1..{genes.SPEED_MAX}, got '
+                         f'{len(speeds)}')
+    for level, table in enumerate(speeds, start=1):
+        name = f'{field}[speed {level}]'
+        if not isinstance(table, GaitTable):
+            raise ValueError(f'{name} must be a GaitTable, got {type(table).__name__}')
+        if table.transitions or table.speeds is not None:
+            raise ValueError(f'{name}: transitions are measured at speed 0 only, and a speed '
+                             'level has no speed axis of its own')
+    return speeds
+
+
+def speeds_from_list(items, source='table', field='speeds'):
+    """The speed tables of a table file's `speeds` list: [{speed: 1..3, gaits: [31 rows]}],
+    every level once, in order; ValueError naming the entry."""
+    if items is None:
+        return None
+    if isinstance(items, (str, bytes, dict)) or not hasattr(items, '__len__'):
+        raise ValueError(f'{field} must be a list of {{speed, gaits}} mappings, one per speed '
+                         f'level 1..{genes.SPEED_MAX}, got {type(items).__name__}')
+    if len(items) != genes.SPEED_MAX:
+        raise ValueError(f'{field} must list every speed level 1..{genes.SPEED_MAX} once, got '
+                         f'{len(items)} entries')
+    out = []
+    for i, item in enumerate(items):
+        name = f'{field}[{i}]'
+        if not isinstance(item, dict):
+            raise ValueError(f'{name} must be a mapping with keys {", ".join(SPEED_KEYS)}')
+        unknown = sorted(str(k) for k in set(item) - set(SPEED_KEYS))
+        if unknown:
+            raise ValueError(f'{name}.{unknown[0]} is not a known key; allowed: '
+                             f'{", ".join(SPEED_KEYS)}')
+        for key in SPEED_KEYS:
+            if key not in item:
+                raise ValueError(f'{name}.{key} is missing')
+        speed = item['speed']
+        if isinstance(speed, bool) or speed != i + 1:
+            raise ValueError(f'{name}.speed = {speed!r}: list the speed levels 1..'
+                             f'{genes.SPEED_MAX} in order, expected {i + 1}')
+        out.append(GaitTable.from_rows(item['gaits'], source=f'{source} speed {speed}',
+                                       field=f'{name}.gaits'))
+    return tuple(out)
+
+
 def transitions_to_list(transitions):
     out = []
     for (before, gait), t in sorted(transitions.items()):
@@ -587,12 +729,23 @@ def robot_tables(table=None):
     return a, b
 
 
+def check_tables_run(tables, layout, field='genes'):
+    """A chromosome of `layout` runs on these tables (a speed layout needs every table's speed
+    axis); ValueError names the field and the table."""
+    if genes.layout_named(layout).speed:
+        for name, table in zip(ROBOTS, tables):
+            if not table.has_speed:
+                raise ValueError(f'{field}: layout speed runs gaits at speed levels 1..'
+                                 f'{genes.SPEED_MAX}, but the gait table of robot {name} '
+                                 f'({table.source}) has no speed axis')
+
+
 @dataclasses.dataclass(frozen=True)
 class MotionArrays:
     """The kernel's motion tables of both robots. Steady cycles: distance, cos_half, sin_half,
-    lateral, each (2, 32, levels), and the level mask (0 without noise). First cycles (a gait
-    right after another, or from rest): their differences from the steady cycle, as
-    GaitTable.transition_arrays gives them, each (2, 32, 32) [robot, previous, gait];
+    lateral, each (2, codes, levels), and the level mask (0 without noise). First cycles (a
+    gait right after another, or from rest): their differences from the steady cycle, as
+    GaitTable.transition_arrays gives them, each (2, codes, codes) [robot, previous, gait];
     `transitions` is 1 if either table holds first-cycle terms (0: the kernel skips them)."""
 
     distance: np.ndarray
@@ -611,12 +764,18 @@ def motion_arrays(tables, noise):
     """MotionArrays of both robots' tables under execution noise `noise`."""
     levels = [t.motion_levels(noise) for t in tables]
     width = max(lv[0].shape[1] for lv in levels)
+    codes = max(t.codes for t in tables)   # a robot's table without speeds: zeros above 31
     steady = []
     for part in range(4):
-        stack = np.empty((2, GAITS + 1, width), np.float64)
+        stack = np.zeros((2, codes, width), np.float64)
         for r, lv in enumerate(levels):
-            stack[r] = np.broadcast_to(lv[part], (GAITS + 1, width))
+            stack[r, :lv[part].shape[0]] = np.broadcast_to(lv[part], (lv[part].shape[0], width))
         steady.append(stack)
-    first = [np.stack(parts) for parts in zip(*(t.transition_arrays() for t in tables))]
+    first = []
+    for k, parts in enumerate(zip(*(t.transition_arrays() for t in tables))):
+        stack = np.full((2, codes, codes), 1.0 if k == 2 else 0.0)   # k 2: cos of no change
+        for r, part in enumerate(parts):
+            stack[r, :part.shape[0], :part.shape[1]] = part
+        first.append(stack)
     on = any(t.first is not None or t.transitions for t in tables)
     return MotionArrays(*steady, width - 1, *(np.ascontiguousarray(a) for a in first), int(on))

@@ -23,7 +23,7 @@ from .arena_config import (
     robot_name,
 )
 from .execution_noise import NOISE_BITS, NOISE_MASK, check_noise_key
-from .gait_tables import GaitTable, motion_arrays, robot_tables
+from .gait_tables import GaitTable, check_tables_run, motion_arrays, robot_tables
 from .kernel_helpers import (
     first_cycle,
     move,
@@ -151,7 +151,8 @@ class ArenaModel:
     """The arena with robots 'a' and 'b' and the box; `step()` advances one gait cycle.
 
     A robot with genes runs a genes.CycleController; a present robot without genes walks the
-    gait it is given in `step(gaits={'a': turn})` (stand still if none). Stage 1 runs one robot
+    gait it is given in `step(gaits={'a': gait})`, a gait code (genes.gait_code; stand still if
+    none). Stage 1 runs one robot
     alone (the other is absent: it does not exist in the trial); by default the one with genes.
     Stage 2 runs both.
 
@@ -201,6 +202,7 @@ class ArenaModel:
                     raise ValueError(f'genes_{name}: robot {name} is absent in this trial')
                 checked = genes.validate_genes(given[name], f'genes_{name}')
                 controller = genes.CycleController(checked)
+                check_tables_run(self.tables, controller.layout, f'genes_{name}')
             self.robots[name] = Robot(name, name in present, self.config.start(name),
                                       controller)
         self.reset()
@@ -248,7 +250,7 @@ class ArenaModel:
     def step(self, gaits=None):
         """Advance one gait cycle of every present robot and return the new ArenaSnapshot.
 
-        gaits: {robot: gait index 0..31} for present robots without genes (GaitCommand mode).
+        gaits: {robot: gait code} for present robots without genes (GaitCommand mode).
         """
         self.advance(gaits)
         return self.snapshot()
@@ -321,7 +323,12 @@ class ArenaModel:
             if r.controller is not None:
                 raise ValueError(f'gaits[{name}]: robot {name} runs its genes; gait commands '
                                  f'drive only a robot without genes')
-            commands[name] = genes.check_turn(gait, f'gaits[{name}]')
+            gait = genes.check_gait(gait, f'gaits[{name}]')
+            if gait >= self.tables[r.index].codes:
+                raise ValueError(f'gaits[{name}] = {gait} (turn {genes.gait_turn(gait)} at '
+                                 f'speed {genes.gait_speed(gait)}): the gait table of robot '
+                                 f'{name} has no speed axis')
+            commands[name] = gait
         return commands
 
     def fitness(self):

@@ -15,9 +15,11 @@ Schema (every key except the robots' is optional; no other key is allowed)::
     fitness: 15210.5          # as evaluated when written, informational
     generation: 4999          # informational
     partner_scheme: pal       # informational (Team.SCHEME_*)
+    layout: paper             # the chromosomes' layout (genes.LAYOUTS); absent: paper. In
+                              # layout speed each gene is [turn, repetitions, speed 0..3]
 
 In stage 1 exactly one robot is given (the other key omitted or null): the partner is absent.
-In stage 2 both are required.
+In stage 2 both are required, in one layout.
 """
 import dataclasses
 import math
@@ -30,7 +32,15 @@ import numpy as np
 import yaml
 
 from servobot_sim import yaml_files
-from servobot_sim.genes import APPROACH, PUSH, genes_from_cycles, validate_genes
+from servobot_sim.genes import (
+    APPROACH,
+    PAPER,
+    PUSH,
+    genes_from_cycles,
+    layout_named,
+    layout_of,
+    validate_genes,
+)
 
 STAGE_APPROACH = 1
 STAGE_TEAM = 2
@@ -38,12 +48,13 @@ STAGES = (STAGE_APPROACH, STAGE_TEAM)
 ROBOTS = ('robot_a', 'robot_b')
 ROBOT_IDS = {'robot_a': 0, 'robot_b': 1}  # Chromosome.ROBOT_A / ROBOT_B
 CYCLE_KEYS = ('approach_cycle', 'push_cycle')
-TOP_KEYS = ('stage',) + ROBOTS + ('fitness', 'generation', 'partner_scheme')
+TOP_KEYS = ('stage',) + ROBOTS + ('fitness', 'generation', 'partner_scheme', 'layout')
 
 
 @dataclasses.dataclass
 class TeamSpec:
-    """Two chromosomes (uint8 (2, 9, 2) arrays, None = robot absent) and the trial's stage."""
+    """Two chromosomes (uint8 (2, 9, fields) arrays of one layout, None = robot absent) and the
+    trial's stage."""
 
     genes_a: Optional[np.ndarray]
     genes_b: Optional[np.ndarray]
@@ -55,7 +66,13 @@ class TeamSpec:
     def __post_init__(self):
         check_team(self.genes_a, self.genes_b, self.stage)
         self.genes_a = None if self.genes_a is None else validate_genes(self.genes_a, 'robot_a')
-        self.genes_b = None if self.genes_b is None else validate_genes(self.genes_b, 'robot_b')
+        self.genes_b = None if self.genes_b is None else validate_genes(
+            self.genes_b, 'robot_b', None if self.genes_a is None else layout_of(self.genes_a))
+
+    @property
+    def layout(self):
+        """The chromosomes' genes.Layout."""
+        return layout_of(self.genes_a if self.genes_a is not None else self.genes_b)
 
 
 def check_team(genes_a, genes_b, stage, field: str = 'team') -> None:
@@ -103,7 +120,11 @@ def team_from_dict(data) -> TeamSpec:
     stage = data.get('stage', STAGE_TEAM)
     if isinstance(stage, bool) or stage not in STAGES:
         raise ValueError(f'stage = {stage!r} must be 1 or 2')
-    genes = {name: _robot_from_dict(data.get(name), name) for name in ROBOTS}
+    layout = data.get('layout', '')
+    if not isinstance(layout, str):
+        raise ValueError(f'layout must be a string (paper or speed), got {layout!r}')
+    genes = {name: _robot_from_dict(data.get(name), name, layout_named(layout, 'layout'))
+             for name in ROBOTS}
     fitness = data.get('fitness')
     if fitness is not None:
         if isinstance(fitness, bool) or not isinstance(fitness, (int, float)):
@@ -117,10 +138,16 @@ def team_from_dict(data) -> TeamSpec:
     if scheme is not None and not isinstance(scheme, str):
         raise ValueError(f'partner_scheme must be a string, got {scheme!r}')
     check_team(genes['robot_a'], genes['robot_b'], stage, field='team')
+    layout = layout_named(data.get('layout', ''), 'layout')
+    for name in ROBOTS:
+        if genes[name] is not None and genes[name].shape[-1] != len(layout.fields):
+            raise ValueError(f'{name}: genes of {genes[name].shape[-1]} fields, but layout = '
+                             f'{layout.name} has {len(layout.fields)} '
+                             f'({", ".join(layout.field_names)})')
     return TeamSpec(genes['robot_a'], genes['robot_b'], stage, fitness, generation, scheme)
 
 
-def _robot_from_dict(entry, name):
+def _robot_from_dict(entry, name, layout=PAPER):
     if entry is None:
         return None
     if not isinstance(entry, dict):
@@ -131,31 +158,32 @@ def _robot_from_dict(entry, name):
         raise ValueError(f'{name}: unknown key {unknown[0]!r} '
                          f'(allowed: {", ".join(CYCLE_KEYS)})')
     cycles = []
+    shape = f'[{", ".join(layout.field_names)}]'
     for key in CYCLE_KEYS:
         if key not in entry:
-            raise ValueError(f'{name}.{key} is missing (9 [turn, repetitions] genes)')
+            raise ValueError(f'{name}.{key} is missing (9 {shape} genes)')
         cycle = entry[key]
         if not isinstance(cycle, list):
-            raise ValueError(f'{name}.{key} must be a list of 9 [turn, repetitions] genes, '
+            raise ValueError(f'{name}.{key} must be a list of 9 {shape} genes, '
                              f'got {type(cycle).__name__}')
         for i, gene in enumerate(cycle):
-            if not isinstance(gene, (list, tuple)) or len(gene) != 2:
-                raise ValueError(f'{name}.{key}[{i}] must be a [turn, repetitions] pair, '
-                                 f'got {gene!r}')
-            for part, value in zip(('turn', 'repetitions'), gene):
+            if not isinstance(gene, (list, tuple)) or len(gene) != len(layout.fields):
+                raise ValueError(f'{name}.{key}[{i}] must be a {shape} gene (layout '
+                                 f'{layout.name}), got {gene!r}')
+            for (part, bits), value in zip(layout.fields, gene):
                 # YAML gives 3.0 for "3.0": only true integers are genes
                 if isinstance(value, bool) or not isinstance(value, int):
-                    raise ValueError(f'{name}.{key}[{i}].{part} must be an integer 0..31, '
-                                     f'got {value!r}')
+                    raise ValueError(f'{name}.{key}[{i}].{part} must be an integer '
+                                     f'0..{(1 << bits) - 1}, got {value!r}')
         cycles.append(cycle)
-    return genes_from_cycles(cycles[0], cycles[1], field=name)
+    return genes_from_cycles(cycles[0], cycles[1], field=name, layout=layout)
 
 
 def team_to_dict(team: TeamSpec) -> dict:
     out = {'stage': int(team.stage)}
     for name, genes in zip(ROBOTS, (team.genes_a, team.genes_b)):
         if genes is not None:
-            out[name] = {key: [[int(t), int(r)] for t, r in genes[cycle]]
+            out[name] = {key: [[int(v) for v in gene] for gene in genes[cycle]]
                          for key, cycle in zip(CYCLE_KEYS, (APPROACH, PUSH))}
     if team.fitness is not None and math.isfinite(team.fitness):
         out['fitness'] = float(team.fitness)
@@ -163,6 +191,8 @@ def team_to_dict(team: TeamSpec) -> dict:
         out['generation'] = int(team.generation)
     if team.partner_scheme:
         out['partner_scheme'] = str(team.partner_scheme)
+    if team.layout != PAPER:   # a paper team's file is as before layouts
+        out['layout'] = team.layout.name
     return out
 
 
@@ -234,6 +264,9 @@ def team_to_msg(team: TeamSpec):
     # lazy: the messages need a ROS install, the rest of this module does not
     from servobot_msgs.msg import Chromosome, Gene, Team
 
+    if team.layout != PAPER:
+        raise ValueError(f'team: layout {team.layout.name} cannot be sent as a Team message '
+                         'yet (its Gene has no speed field): run it in-process')
     msg = Team()
     msg.stage = int(team.stage)
     msg.fitness = math.nan if team.fitness is None else float(team.fitness)

@@ -426,7 +426,9 @@ def test_gait_commands_only_for_robots_without_genes():
     m = ArenaModel(classic(), IDEAL, chromosome([(STRAIGHT, 1)]), None, stage=2)
     with pytest.raises(ValueError, match=r'gaits\[a\]'):
         m.step({'a': STRAIGHT})
-    with pytest.raises(ValueError, match=r'gaits\[b\].*0\.\.31'):
+    with pytest.raises(ValueError, match=r'gaits\[b\].*0\.\.127'):
+        m.step({'b': 200})
+    with pytest.raises(ValueError, match=r'gaits\[b\] = 40 \(turn 8 at speed 1\).*no speed axis'):
         m.step({'b': 40})
     m.step({'b': STRAIGHT})
     assert m.b.y == 15.0 and m.a.x == 15.0
