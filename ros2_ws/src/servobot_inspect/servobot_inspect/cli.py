@@ -1,10 +1,14 @@
-"""`inspect`: list, echo, record and play topics on a machine without ros2cli or rosbag2.
+"""`inspect`: list, echo, record, play and serve topics, call services, publish and send action
+goals on a machine without ros2cli or rosbag2.
 
     inspect list                          topics and their types
     inspect echo /generation_stats        each message as YAML, like `ros2 topic echo`
     inspect record -o run1 --all          a rosbag2 bag (MCAP) that survives Ctrl-C and kill -9
     inspect play run1                     the bag published back with its original timing
     inspect serve                         a Foxglove WebSocket server on 127.0.0.1:8765
+    inspect call /robot_a/stop std_srvs/srv/Trigger           like `ros2 service call`
+    inspect pub -1 /estop std_msgs/msg/Bool "{data: true}"    like `ros2 topic pub`
+    inspect send_goal /run_team servobot_msgs/action/RunTeam "{...}" --feedback
 
 Bad input prints one line on stderr and exits with code 2.
 """
@@ -54,6 +58,16 @@ def positive_int(text):
     return value
 
 
+def non_negative_int(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f'must be an integer >= 0, got {text!r}')
+    return value
+
+
 def port_number(text):
     try:
         value = int(text)
@@ -74,7 +88,8 @@ def flush_interval(text):
 def build_parser():
     parser = _Parser(
         prog='inspect',
-        description='List, echo, record (rosbag2 MCAP) and play ROS 2 topics without ros2cli.',
+        description='List, echo, record (rosbag2 MCAP), play and serve ROS 2 topics; call '
+                    'services, publish, send action goals: without ros2cli.',
         epilog='Each verb has its own --help. Bad input: one line on stderr, exit code 2.')
     verbs = parser.add_subparsers(dest='verb', required=True, metavar='VERB',
                                   parser_class=_Parser)
@@ -161,6 +176,60 @@ def build_parser():
                         'address, e.g. 0.0.0.0, exposes every served topic to the network')
     p.add_argument('--port', type=port_number, default=8765,
                    help='TCP port (default: %(default)s; 0 picks a free one)')
+
+    p = verbs.add_parser(
+        'call', help='call a service once and print the response',
+        description='Call SERVICE (type TYPE, e.g. std_srvs/srv/Trigger) once with the request '
+                    'VALUES (YAML, e.g. "{start_time: {sec: 5}}"; default: the request\'s '
+                    'defaults) and print the response as YAML, like `ros2 service call`.')
+    p.add_argument('service', metavar='SERVICE')
+    p.add_argument('type', metavar='TYPE')
+    p.add_argument('values', nargs='?', default='', metavar='VALUES')
+    p.add_argument('--timeout', type=non_negative, default=10.0, metavar='SECONDS',
+                   help='how long to wait for the server, and then for its answer; 0 waits '
+                        'forever (default: %(default)s)')
+
+    p = verbs.add_parser(
+        'pub', help='publish a message to a topic',
+        description='Publish the message VALUES (YAML, e.g. "{data: true}") of type TYPE on '
+                    'TOPIC, like `ros2 topic pub`: at --rate until Ctrl-C, or --once / --times '
+                    'N, which first wait for a matching subscriber and, when reliable, for '
+                    'every subscriber to acknowledge the message.')
+    p.add_argument('topic', metavar='TOPIC')
+    p.add_argument('type', metavar='TYPE')
+    p.add_argument('values', nargs='?', default='', metavar='VALUES')
+    p.add_argument('-1', '--once', action='store_true', help='publish one message, then exit')
+    p.add_argument('-t', '--times', type=positive_int, metavar='N',
+                   help='publish N messages, then exit')
+    p.add_argument('-r', '--rate', type=positive, default=1.0, metavar='HZ',
+                   help='messages per second (default: %(default)s)')
+    p.add_argument('-w', '--wait-matching-subscriptions', type=non_negative_int, metavar='N',
+                   help='first wait until N subscriptions match (default: 1 with --once or '
+                        '--times, else 0)')
+    p.add_argument('--timeout', type=non_negative, default=10.0, metavar='SECONDS',
+                   help='how long to wait for the subscriptions and the acknowledgements; 0 '
+                        'waits forever (default: %(default)s)')
+    p.add_argument('--qos-reliability', choices=('reliable', 'best_effort'),
+                   default='reliable', help='(default: %(default)s)')
+    p.add_argument('--qos-durability', choices=('volatile', 'transient_local'),
+                   default='volatile', help='(default: %(default)s)')
+    p.add_argument('--qos-depth', type=positive_int, default=10, metavar='N',
+                   help='(default: %(default)s)')
+
+    p = verbs.add_parser(
+        'send_goal', help='send an action goal, print its feedback and result',
+        description='Send the goal VALUES (YAML) to ACTION (type TYPE, e.g. '
+                    'servobot_msgs/action/RunTeam), print the feedback (with --feedback) and '
+                    'the result, like `ros2 action send_goal`. Ctrl-C cancels the goal. Exit 0 '
+                    'if the goal succeeded, 1 if it was rejected, aborted or canceled.')
+    p.add_argument('action', metavar='ACTION')
+    p.add_argument('type', metavar='TYPE')
+    p.add_argument('values', nargs='?', default='', metavar='VALUES')
+    p.add_argument('-f', '--feedback', action='store_true', help='print each feedback message')
+    p.add_argument('--timeout', type=non_negative, default=10.0, metavar='SECONDS',
+                   help='how long to wait for the server and for it to accept the goal (the '
+                        'goal itself runs as long as it takes); 0 waits forever '
+                        '(default: %(default)s)')
     return parser
 
 
@@ -192,8 +261,14 @@ def _run_serve(args, ros_args):
     return run_serve(args, ros_args)
 
 
+def _run_operate(args, ros_args):
+    from servobot_inspect import operate
+    return getattr(operate, f'run_{args.verb}')(args, ros_args)
+
+
 VERBS = {'list': _run_list, 'echo': _run_echo, 'record': _run_record, 'play': _run_play,
-         'serve': _run_serve}
+         'serve': _run_serve, 'call': _run_operate, 'pub': _run_operate,
+         'send_goal': _run_operate}
 
 
 def main(argv=None):

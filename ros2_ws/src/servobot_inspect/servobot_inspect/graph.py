@@ -11,6 +11,7 @@ from rclpy.executors import SingleThreadedExecutor
 from rclpy.expand_topic_name import expand_topic_name
 from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
+from rclpy.signals import SignalHandlerOptions
 from rclpy.topic_or_service_is_hidden import topic_or_service_is_hidden
 from rclpy.validate_full_topic_name import validate_full_topic_name
 
@@ -18,10 +19,11 @@ from servobot_inspect.errors import DefinitionError, InspectError
 from servobot_inspect.names import normalize_type
 
 
-def message_class(msgtype):
-    """The generated Python class of 'pkg/msg/Type' (importlib on `pkg.msg`)."""
+def message_class(msgtype, kind=None):
+    """The generated Python class of 'pkg/msg/Type' (importlib on `pkg.msg`); of a service
+    ('pkg/srv/Type') or an action ('pkg/action/Type') with kind 'srv' or 'action'."""
     try:
-        package, namespace, name = normalize_type(msgtype).split('/')
+        package, namespace, name = normalize_type(msgtype, kind).split('/')
     except ValueError as err:
         raise InspectError(str(err)) from None
     try:
@@ -125,9 +127,11 @@ def playback_qos(offered):
 
 
 @contextlib.contextmanager
-def ros_session(verb, ros_args):
-    """rclpy initialised with the command line's ROS arguments, a hidden node and an executor."""
-    rclpy.init(args=ros_args)
+def ros_session(verb, ros_args, own_signals=False):
+    """rclpy initialised with the command line's ROS arguments, a hidden node and an executor.
+    own_signals: Ctrl-C raises KeyboardInterrupt and leaves the context up (a goal to cancel)."""
+    options = {'signal_handler_options': SignalHandlerOptions.NO} if own_signals else {}
+    rclpy.init(args=ros_args, **options)
     node = None
     try:
         # hidden name, no /rosout publisher: the tool stays out of what it inspects
@@ -142,15 +146,16 @@ def ros_session(verb, ros_args):
         rclpy.try_shutdown()
 
 
-def resolve_topic(node, topic):
-    """The fully qualified name of `topic` for `node`; InspectError if it is not a topic name."""
+def resolve_topic(node, topic, what='topic'):
+    """The fully qualified name of `topic` for `node` (a topic, service or action name);
+    InspectError if it is not such a name."""
     try:
         name = expand_topic_name(topic, node.get_name(), node.get_namespace())
         validate_full_topic_name(name)   # expanding lets some through, e.g. '//x'
         return name
     except (ValueError, RuntimeError, NameValidationException) as err:
         reason = str(err).splitlines()[0].rstrip(':')
-        raise InspectError(f"'{topic}' is not a valid topic name: {reason}".split(', at /')[0]) \
+        raise InspectError(f"'{topic}' is not a valid {what} name: {reason}".split(', at /')[0]) \
             from None
 
 
