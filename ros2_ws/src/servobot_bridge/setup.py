@@ -30,6 +30,7 @@ setup(
             'stamp_emulator = servobot_bridge.emulator:main',
             'stamp_firmware = servobot_bridge.servo_config:main',
             'deploy = servobot_bridge.deploy_node:main',
+            'estop = servobot_bridge.estop_node:main',
         ],
     },
 )

@@ -21,6 +21,7 @@
   <test_depend>python3-websockets</test_depend>
   <test_depend>std_msgs</test_depend>
   <test_depend>geometry_msgs</test_depend>
+  <test_depend>std_srvs</test_depend>
   <test_depend>servobot_msgs</test_depend>
 
   <export>

@@ -11,7 +11,7 @@ from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 import yaml
 
-from servobot_inspect.msgyaml import from_yaml, to_plain
+from servobot_inspect.msgyaml import from_yaml
 from servobot_msgs.action import RunTeam
 from servobot_testing.cli import assert_one_line_error
 from servobot_testing.graph import TestGraph
@@ -121,10 +121,12 @@ def test_pub_once_without_a_subscriber_says_so():
 
 @pytest.mark.slow
 def test_send_goal_prints_every_feedback_and_the_result(tmp_path):
-    from servobot_sim import team_io
-    team = team_io.load_team_yaml(TEAM_FILE)
-    goal = RunTeam.Goal(team=team_io.team_to_msg(team), max_steps=12, from_start_poses=True)
-    values = yaml.safe_dump(to_plain(goal), default_flow_style=True, width=10**9)
+    team = yaml.safe_load(TEAM_FILE.read_text())   # the evolver's team file, genes [turn, reps]
+    goal = {'max_steps': 12, 'from_start_poses': True, 'team': {'stage': 2, **{
+        robot: {'robot': index, **{cycle: [{'turn': t, 'repetitions': r} for t, r in genes]
+                                   for cycle, genes in team[robot].items()}}
+        for index, robot in enumerate(('robot_a', 'robot_b'))}}}
+    values = yaml.safe_dump(goal, default_flow_style=True, width=10**9)
     log = open(tmp_path / 'sim.log', 'w')
     sim = subprocess.Popen([str(SIM)], stdout=log, stderr=subprocess.STDOUT)
     try:
