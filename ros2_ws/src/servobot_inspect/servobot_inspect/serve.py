@@ -9,6 +9,7 @@ subscribed transient-local too, and their last messages are kept: a client that 
 later gets them at once.
 
 Binds 127.0.0.1 unless --host names another address; no ROS message goes anywhere else.
+Clients may speak the protocol as foxglove.sdk.v1 or foxglove.websocket.v1 (subprotocols.py).
 """
 import ipaddress
 import re
@@ -30,6 +31,7 @@ from servobot_inspect.graph import (
     subscription_qos,
 )
 from servobot_inspect.msgdefs import DefinitionStore
+from servobot_inspect.subprotocols import SUBPROTOCOLS, Front
 
 DISCOVERY_PERIOD = 0.5   # seconds between graph scans for new topics
 SUBSCRIPTION_DEPTH = 100
@@ -148,17 +150,25 @@ def run_serve(args, ros_args):
             topics = None if args.all else sorted({resolve_topic(node, t) for t in args.topics})
             bridge = Bridge(node, foxglove, definitions, topics, exclude, args.include_hidden)
             try:
-                server = foxglove.start_server(name='servobot inspect serve', host=host,
-                                               port=args.port, server_listener=bridge)
-            except Exception as err:  # the SDK raises its own error for a busy port
+                # the SDK's server on a loopback port of its own, behind the front (both
+                # names of the protocol, subprotocols.py) on the port asked for
+                server = foxglove.start_server(name='servobot inspect serve', host='127.0.0.1',
+                                               port=0, server_listener=bridge)
+            except Exception as err:  # the SDK raises its own error
+                raise InspectError(f'cannot start the Foxglove server: {err}') from None
+            try:
+                front = Front(host, args.port, server.port, _say).start()
+            except OSError as err:
+                server.stop()
                 raise InspectError(f'cannot serve on {host}:{args.port}: {err}') from None
             try:
-                where = f'ws://{host}:{server.port}'
+                where = f'ws://{host}:{front.port}'
                 _say(f'Foxglove WebSocket server on {where} (open connection: Foxglove '
-                     f'WebSocket, {where}); Ctrl-C stops')
+                     f'WebSocket, {where}; subprotocol {" or ".join(SUBPROTOCOLS)}); Ctrl-C '
+                     'stops')
                 if not is_loopback(host):
                     _say(f'warning: {host} is not loopback: every machine that reaches '
-                         f'{host}:{server.port} sees every served topic')
+                         f'{host}:{front.port} sees every served topic')
                 bridge.discover()
                 node.create_timer(DISCOVERY_PERIOD, bridge.discover)
                 while not stop.is_set():
@@ -168,6 +178,7 @@ def run_serve(args, ros_args):
             except (KeyboardInterrupt, ExternalShutdownException):
                 pass
             finally:
+                front.stop()
                 server.stop()
     finally:
         signal.signal(signal.SIGTERM, previous)

@@ -1,7 +1,8 @@
 """`inspect serve` against the real evolver, seen by a WebSocket client speaking the Foxglove
-protocol (subprotocol foxglove.sdk.v1): advertised channels with ros2msg schemas, subscription,
-binary message frames decoded with Foxglove's own ros2msg decoder (mcap_ros2) from the
-advertised schema only, and the latched best team for a client that comes late.
+protocol (subprotocol foxglove.sdk.v1; against a test publisher, each name the protocol goes
+by: foxglove.sdk.v1 and foxglove.websocket.v1): advertised channels with ros2msg schemas,
+subscription, binary message frames decoded with Foxglove's own ros2msg decoder (mcap_ros2)
+from the advertised schema only, and the latched best team for a client that comes late.
 The server binds 127.0.0.1 (its default) on a free port; nothing leaves loopback.
 """
 import json
@@ -15,11 +16,13 @@ import sys
 import threading
 import time
 
+from geometry_msgs.msg import PoseStamped
 from mcap_ros2._dynamic import generate_dynamic
 import pytest
 from websockets.sync.client import connect
 import yaml
 
+from servobot_testing.graph import TestGraph
 from servobot_testing.processes import stop_process
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
@@ -61,10 +64,10 @@ class Lines:
 class Client:
     """The Foxglove WebSocket protocol, client side, just what the test needs."""
 
-    def __init__(self, uri):
-        self._connection = connect(uri, subprotocols=[SUBPROTOCOL], open_timeout=30)
+    def __init__(self, uri, subprotocol=SUBPROTOCOL):
+        self._connection = connect(uri, subprotocols=[subprotocol], open_timeout=30)
         self.ws = self._connection.__enter__()
-        assert self.ws.subprotocol == SUBPROTOCOL
+        assert self.ws.subprotocol == subprotocol
         self.channels = {}   # topic -> advertised channel
         self.decoders = {}
         self.subscriptions = {}
@@ -171,6 +174,33 @@ def test_serve_bridges_generation_stats_and_the_latched_best_team(tmp_path):
     assert not any('Traceback' in line for line in server.lines)
 
 
+@pytest.mark.parametrize('subprotocol', ['foxglove.sdk.v1', 'foxglove.websocket.v1'])
+def test_each_name_of_the_protocol_connects_and_gets_messages(subprotocol):
+    graph = TestGraph('serve_subprotocol_test')
+    publisher = graph.node.create_publisher(PoseStamped, '/serve_test/pose', 10)
+    pose = PoseStamped()
+    pose.header.frame_id = 'arena'
+    pose.pose.position.x = 1.25
+    graph.node.create_timer(0.1, lambda: publisher.publish(pose))
+    graph.spin_in_background()
+    server = Lines([str(INSPECT), 'serve', '/serve_test/pose', '--port', '0'])
+    try:
+        match = server.wait_for(r'Foxglove WebSocket server on ws://(127\.0\.0\.1):(\d+)')
+        server.wait_for(r'serving /serve_test/pose ')
+        client = Client(f'ws://{match.group(1)}:{match.group(2)}', subprotocol)
+        try:
+            client.subscribe('/serve_test/pose')
+            client.read(lambda: client.messages.get('/serve_test/pose'), 60)
+            got = client.messages['/serve_test/pose'][0][1]
+            assert got.header.frame_id == 'arena' and got.pose.position.x == 1.25
+        finally:
+            client.close()
+    finally:
+        code = server.stop()
+        graph.close()
+    assert code == 0 and not any('Traceback' in line for line in server.lines), server.lines
+
+
 @pytest.mark.parametrize('args,words', [
     (['--host', 'example'], "--host 'example' is not an IP address"),
     (['--port', '70000'], 'must be a port number in 0..65535'),
@@ -198,6 +228,10 @@ def test_the_foxglove_layout_shows_the_arena_and_plots_real_fields():
     panels = layout['configById']
     (three_d,) = [c for k, c in panels.items() if k.startswith('3D!')]
     assert three_d['followTf'] == 'arena' and '/arena_markers' in three_d['topics']
+    # the sim's, the virtual lab's and a camera tracker's poses (servobot_sim.ros_names)
+    for prefix in ('', '/lab', '/tracker'):
+        for what in ('robot_a', 'robot_b', 'box'):
+            assert three_d['topics'][f'{prefix}/{what}/pose']['visible'], (prefix, what)
     msg = (INSTALL / 'servobot_msgs' / 'share' / 'servobot_msgs' / 'msg' /
            'GenerationStats.msg').read_text()
     fields = {line.split()[1] for line in msg.splitlines()
