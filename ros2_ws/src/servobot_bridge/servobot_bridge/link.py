@@ -38,6 +38,7 @@ from . import protocol
 from .commands import Frame
 
 READY_TIMEOUT = 0.25   # s without a READY before the link counts as 'stamp_silent'
+RETRY_LOG_INTERVAL = 10.0   # s: re-sent frames are logged as one count per interval
 FINAL_TRIES = 3        # stop(): stand-still frames sent, or READY waits in vain, at most
 READY_MARGIN = 0.008   # s: a READY older than LISTEN_MS minus this (and the latency) waits
 POLL = 0.01            # s: longest blocking read, so stop() is seen promptly
@@ -45,6 +46,39 @@ SPIN = 0.001           # s before a deadline spent polling the clock instead of 
 LATE = 0.002           # s after its deadline a frame counts as late
 LOCK_DIRS = ('/run/lock', '/var/lock')   # UUCP lock files, as minicom and screen use them
 STATES_ERROR = ('disconnected', 'busy', 'fault', 'dead')
+
+
+class RetryLog:
+    """Re-sent frames, logged so that they never drown the rest: the first of a quiet spell
+    as it is, then one line a `interval` with their count and why ("12 frames re-sent in the
+    last 10 s: 11 missed by the Stamp, 1 rejected")."""
+
+    def __init__(self, interval=RETRY_LOG_INTERVAL):
+        self.interval = interval
+        self._since = None   # start of the current window; None: quiet
+        self._why = collections.Counter()
+
+    def retry(self, why, message, now):
+        """A frame goes again (`why`: a short reason); the line to log now, or None."""
+        if self._since is None:
+            self._since = now
+            return f'{message} (more re-sends are counted, one line per {self.interval:g} s)'
+        self._why[why] += 1
+        return self.flush(now)
+
+    def flush(self, now):
+        """The count of the window once it is over (None if not over, or nothing to say)."""
+        if self._since is None or now - self._since < self.interval:
+            return None
+        count = sum(self._why.values())
+        if not count:
+            self._since = None
+            return None
+        why = ', '.join(f'{n} {reason}' for reason, n in self._why.most_common())
+        line = f'{count} frame{"s" * (count != 1)} re-sent in the last {now - self._since:.0f} ' \
+               f's: {why}'
+        self._since, self._why = now, collections.Counter()
+        return line
 
 
 class StampLink:
@@ -88,6 +122,7 @@ class StampLink:
         self._error_t = None
         self._fault_t = None
         self._last_logged = None
+        self._retry_log = RetryLog()
 
     # --- control
     def start(self):
@@ -151,6 +186,16 @@ class StampLink:
         if message != self._last_logged:  # one log line per distinct error, not per retry
             self._last_logged = message
             self._event('warn', message)
+
+    def _retry(self, why, message):
+        """A frame goes again: in the stats at once, in the log as RetryLog says."""
+        now = self.clock()
+        with self._lock:
+            self._stats['last_error'] = message
+            self._error_t = now
+        line = self._retry_log.retry(why, message, now)
+        if line is not None:
+            self._event('warn', line)
 
     def _fault(self, exc, state='fault'):
         """An exception nothing expected: say where, in the state, the stats and the log."""
@@ -367,21 +412,26 @@ class StampLink:
             self._seq = (seq + 1) % protocol.SEQ_MODULO
             self._count('frames_sent')
             self._state('up')
+            line = self._retry_log.flush(self.clock())
+            if line is not None:
+                self._event('warn', line)
             if self.on_frame is not None:
                 self._callback(self.on_frame, frame, t_sent)
             return
         self._count('retries')
         if flags & protocol.READY_BOOT:
-            self._error(f'Stamp restarted before frame seq {seq} was acknowledged: sending '
-                        'it again')
+            self._retry('after a Stamp restart', f'Stamp restarted before frame seq {seq} was '
+                        'acknowledged: sending it again')
         elif flags & protocol.READY_REJECTED:
             self._count('rejected')
-            self._error(f'Stamp rejected frame seq {seq} (framing or checksum): sending again')
+            self._retry('rejected (framing or checksum)', f'Stamp rejected frame seq {seq} '
+                        '(framing or checksum): sending again')
         elif flags & protocol.READY_MISSED:
             self._count('missed')
-            self._error(f'Stamp missed frame seq {seq}: sending again')
+            self._retry('missed by the Stamp', f'Stamp missed frame seq {seq}: sending again')
         else:
-            self._error(f'no ACK of frame seq {seq} in the status: sending again')
+            self._retry('not acknowledged', f'no ACK of frame seq {seq} in the status: '
+                        'sending again')
 
     def _final_stand_still(self):
         """Ctrl-C: leave the robot standing. Up to FINAL_TRIES sends of a stand-still frame,

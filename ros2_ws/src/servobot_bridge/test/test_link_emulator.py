@@ -24,7 +24,7 @@ from servobot_bridge import protocol
 from servobot_bridge.commands import Commander
 from servobot_bridge.emulator import BouncingOpen
 from servobot_bridge.frames import load_gait_table
-from servobot_bridge.link import StampLink, diagnostic_level
+from servobot_bridge.link import RetryLog, StampLink, diagnostic_level
 from servobot_testing.cli import assert_one_line_error
 from servobot_testing.waiting import wait_until
 
@@ -284,7 +284,8 @@ def test_link_survives_garbage_on_both_lines(emulator, table):
     commander.run_gait(9, 4, time.monotonic())
     # a second writer on the PC side of the line, opened first: an open resets the Stamp (DTR)
     noise = RawPc(emulator.slave_path)
-    link, _ = run_link(emulator, table, commander)
+    events = []
+    link, _ = run_link(emulator, table, commander, events)
     try:
         assert emulator.wait_frames(10, 30.0)
         for _ in range(5):   # noise every 4 pulses of the Stamp
@@ -297,6 +298,9 @@ def test_link_survives_garbage_on_both_lines(emulator, table):
         link.stop()
     stats = link.stats()
     assert stats['garbage_bytes'] >= 5 * 4
+    # each re-send is counted, and only the first of the spell is a line of its own
+    resends = [e for e in events if 'sending again' in e or 'sending it again' in e]
+    assert len(resends) == min(stats['retries'], 1), (stats['retries'], events)
     # garbage never becomes an executed frame: the walk is intact, pulse for pulse
     expected = list(table.cycle(9)) * 4
     executed = [s for s in servos_of(emulator) if s != table.stand_still]
@@ -689,3 +693,17 @@ def test_with_a_16ms_adapter_the_link_degrades_as_the_readme_says(stamp, table, 
     assert stats['late_frames'] > 0, 'statuses wait for the adapter: some frames go late'
     periods = [b.t_sync - a.t_sync for a, b in zip(emu.frames[20:199], emu.frames[21:200])]
     assert statistics.median(periods) > protocol.PULSE_PERIOD   # a lower bound: load only adds
+
+
+def test_re_sent_frames_are_logged_as_a_count_per_interval():
+    log = RetryLog(interval=10.0)
+    first = log.retry('missed by the Stamp', 'Stamp missed frame seq 3: sending again', 100.0)
+    assert first.startswith('Stamp missed frame seq 3: sending again (more re-sends are')
+    lines = [log.retry('missed by the Stamp', f'seq {k}', 100.0 + k * 0.5) for k in range(1, 12)]
+    assert lines == [None] * 11   # within the interval: counted, not logged
+    assert log.retry('rejected (framing or checksum)', 'seq 20', 109.0) is None
+    assert log.flush(109.9) is None
+    assert log.flush(110.0) == ('12 frames re-sent in the last 10 s: 11 missed by the Stamp, '
+                                '1 rejected (framing or checksum)')
+    assert log.flush(120.0) is None   # a quiet interval: the next re-send is a line again
+    assert log.retry('missed by the Stamp', 'seq 40', 121.0).startswith('seq 40')
