@@ -275,7 +275,10 @@ class StampBridge(Node):
 
     def _on_link_event(self, level, message):
         if not self.context.ok():   # after Ctrl-C rosout is gone; the console is not
-            print(f'[{level.upper()}] [stamp_bridge]: {message}', file=sys.stderr)
+            # the logger's name (robot_a.stamp_bridge) and the robot, as the node's lines say
+            robot = '' if f'robot {self.robot}' in message else f'robot {self.robot}: '
+            print(f'[{level.upper()}] [{self.get_logger().name}]: {robot}{message}',
+                  file=sys.stderr)
             return
         if level == 'error':   # one call site per severity: rclpy requires it
             self.get_logger().error(message)
@@ -301,10 +304,11 @@ class StampBridge(Node):
         link.stop()
         self.link = None
         if link.final_stand_still_sent:
-            self._on_link_event('info', 'sent a stand-still frame; port closed')
+            self._on_link_event('info', f'sent robot {self.robot} a stand-still frame; port '
+                                        'closed')
         else:
-            self._on_link_event('warn', 'could not send a stand-still frame (no Stamp); '
-                                        'port closed')
+            self._on_link_event('warn', f'could not send a stand-still frame to robot '
+                                        f'{self.robot} (no Stamp); port closed')
         super().destroy_node()
 
 

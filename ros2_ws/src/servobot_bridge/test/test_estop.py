@@ -1,7 +1,7 @@
 """`estop on|off|status`: each bridge's state read from its diagnostics (no ROS), then the
 installed executable against two dry-run bridges: on stands both and they report it, off
 releases them, status prints both; no bridge on the graph exits 1 naming the domain; bad input
-exits 2 with one line."""
+exits 2 with one line. And a bridge stopped with Ctrl-C names its robot to its last line."""
 import pathlib
 import subprocess
 
@@ -84,3 +84,19 @@ def test_on_off_and_status_against_two_bridges(processes):
     proc = run_estop('off', '--timeout', TIMEOUT)
     assert proc.returncode == 0 and proc.stdout.count('e-stop released') == 2, \
         proc.stdout + proc.stderr
+
+
+@pytest.mark.slow
+def test_a_bridge_names_its_robot_to_its_last_line(processes):
+    """Ctrl-C: the lines after rclpy's shutdown carry the node's logger name and the robot."""
+    bridge = processes.start(BRIDGE + ['--dry-run', '--robot', 'b', '--ros-args', '-r',
+                                       '__ns:=/robot_b'], 'bridge_b')
+    assert run_estop('status', '--timeout', TIMEOUT).returncode == 0   # up and reporting
+    processes.stop_all()
+    assert bridge.returncode == 0
+    tail = [line for line in processes.log('bridge_b').splitlines()
+            if line.startswith('[') and 'dry run' not in line]
+    late = [line for line in tail if 'port closed' in line or 'link stopped' in line]
+    assert late, tail
+    for line in late:
+        assert '[robot_b.stamp_bridge]' in line and 'robot b' in line, line
