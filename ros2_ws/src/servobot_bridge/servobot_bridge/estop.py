@@ -14,6 +14,9 @@ from . import bridge_diagnostics
 ACTIONS = ('on', 'off', 'status')
 BRIDGE_NODE = 'stamp_bridge'   # the bridges' node name (each in its robot's namespace)
 TIMEOUT_DEFAULT = 10.0   # s: discovery (up to ~3 s on loopback) and a diagnostics period (1 s)
+# s after the first bridge's report: a diagnostics period (1 s) and room for discovering the
+# other bridges' processes, unless --bridges says how many to wait for
+SETTLE = 2.5
 EXIT_OK, EXIT_UNHEARD, EXIT_USAGE = 0, 1, 2
 
 
@@ -46,7 +49,20 @@ def build_parser():
     parser.add_argument('--timeout', type=_timeout, default=TIMEOUT_DEFAULT, metavar='SECONDS',
                         help='how long to wait for the bridges to confirm (default: '
                              '%(default)s)')
+    parser.add_argument('--bridges', type=_count, metavar='N',
+                        help='wait until N bridges reported (default: every bridge seen on the '
+                             f'graph within {SETTLE:g} s of the first report)')
     return parser
+
+
+def _count(text):
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if not 1 <= value <= 2:
+        raise argparse.ArgumentTypeError(f'must be 1 or 2 (the robots a and b), got {text!r}')
+    return value
 
 
 @dataclasses.dataclass
@@ -100,8 +116,8 @@ class Tally:
         return self.wanted is None or state.estop is self.wanted
 
     def done(self, bridges_on_graph):
-        """True once at least one bridge, and as many as the graph holds, reported the wanted
-        state."""
+        """True once at least one bridge, and as many as the graph holds (an int), reported the
+        wanted state."""
         ok = [s for s in self.states.values() if self.confirmed(s)]
         return bool(ok) and len(ok) == len(self.states) and len(ok) >= bridges_on_graph
 

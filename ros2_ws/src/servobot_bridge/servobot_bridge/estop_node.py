@@ -36,19 +36,29 @@ def press(node, executor, args):
     if tally.wanted is not None:
         publisher = node.create_publisher(Bool, ros_names.ESTOP_TOPIC, ros_layer.COMMANDS)
     heard = 0   # subscribers the e-stop was published to
-    deadline = time.monotonic() + args.timeout
+    start = time.monotonic()
+    deadline, first = start + args.timeout, None
+
+    def expected():
+        if args.bridges:
+            return args.bridges
+        settled = first is not None and time.monotonic() - first >= estop.SETTLE
+        return _bridges_on_graph(node) if settled else len(tally.states) + 1
+
     while time.monotonic() < deadline:
         if publisher is not None and publisher.get_subscription_count() > heard:
             heard = publisher.get_subscription_count()
             publisher.publish(Bool(data=tally.wanted))
-        if tally.done(_bridges_on_graph(node)):
+        if first is None and tally.states:
+            first = time.monotonic()
+        if tally.done(expected()):
             break
         executor.spin_once(timeout_sec=0.1)
     if publisher is not None:
         publisher.wait_for_all_acked(Duration(seconds=1.0))
     for line in tally.lines():
         print(line, flush=True)
-    bridges = _bridges_on_graph(node)
+    bridges = args.bridges or _bridges_on_graph(node)
     if not tally.done(bridges):
         print(f'estop {args.action}: ' + tally.failure(
             args.action, args.timeout, bridges, os.environ.get('ROS_DOMAIN_ID')),

@@ -55,6 +55,7 @@ def test_done_when_every_bridge_on_the_graph_reports_the_wanted_state():
     (['maybe'], "argument ACTION: invalid choice: 'maybe'"),
     ([], 'the following arguments are required: ACTION'),
     (['on', '--timeout', '0'], 'argument --timeout: must be a number of seconds in (0, 600]'),
+    (['on', '--bridges', '3'], 'argument --bridges: must be 1 or 2'),
 ])
 def test_bad_input_is_one_line_and_exit_2(args, words):
     assert_one_line_error(run_estop(*args), words)
@@ -72,16 +73,16 @@ def test_on_off_and_status_against_two_bridges(processes):
     for robot in 'ab':
         processes.start(BRIDGE + ['--dry-run', '--robot', robot, '--ros-args', '-r',
                                   f'__ns:=/robot_{robot}'], f'bridge_{robot}')
-    proc = run_estop('on', '--timeout', TIMEOUT)
+    proc = run_estop('on', '--timeout', TIMEOUT, '--bridges', '2')
     assert proc.returncode == 0, proc.stdout + proc.stderr
     lines = proc.stdout.splitlines()
     assert [line.split(' (')[0] for line in lines] == ['robot a', 'robot b']
     assert all('e-stop ENGAGED' in line for line in lines), proc.stdout
     for robot in 'ab':   # each bridge heard it itself
         assert 'e-stop engaged (/estop)' in processes.log(f'bridge_{robot}')
-    proc = run_estop('status', '--timeout', TIMEOUT)
+    proc = run_estop('status', '--timeout', TIMEOUT, '--bridges', '2')
     assert proc.returncode == 0 and proc.stdout.count('e-stop ENGAGED') == 2, proc.stdout
-    proc = run_estop('off', '--timeout', TIMEOUT)
+    proc = run_estop('off', '--timeout', TIMEOUT, '--bridges', '2')
     assert proc.returncode == 0 and proc.stdout.count('e-stop released') == 2, \
         proc.stdout + proc.stderr
 
