@@ -34,18 +34,11 @@ from pal_evolver.evaluator import make_evaluator
 from pal_evolver.evolution import Evolution
 from pal_evolver.robots import RobotsUnavailableError, TrialInterruptedError
 from pal_evolver.run_files import team_genes
-from servobot_msgs.msg import Chromosome, Gene, GenerationStats, Team
+from servobot_msgs.msg import Chromosome, GenerationStats, Team
 from servobot_sim.ros_layer import LATCHED, float_range, integer_range
 from servobot_sim.ros_names import BEST_TEAM_TOPIC, GENERATION_STATS_TOPIC
 from servobot_sim.ros_params import unknown_parameter_error
-
-
-def _check_layout(config):
-    # best_team and RunTeam carry Gene messages, which have no speed field yet
-    if config['layout'] != 'paper':
-        raise ValueError(f"layout = {config['layout']!r}: the node publishes teams as "
-                         "servobot_msgs/Team, whose genes carry no speed yet: run it with "
-                         '--no-ros')
+from servobot_sim.team_io import chromosome_to_msg
 
 
 class ConfigError(ValueError):
@@ -109,11 +102,6 @@ class EvolveNode(Node):
                 raise ConfigError('')
             try:
                 self._declare(evolution.config, must_match=True)
-                try:
-                    _check_layout(evolution.config)
-                except ValueError as exc:
-                    cli.fail('evolve', exc)
-                    raise ConfigError(str(exc)) from None
             except ConfigError:
                 evolution.close()
                 raise
@@ -127,7 +115,6 @@ class EvolveNode(Node):
                      if getattr(args, flag, None) is not None}
             values = self._declare(base, fixed=flags, given=given)
             config = config_mod.absolute_paths(config_mod.validate(values))
-            _check_layout(config)
             output = args.output or cli.default_output(config)
             evolution = Evolution(config, make_evaluator(config), output,
                                   robots=self.robots)
@@ -255,12 +242,9 @@ class EvolveNode(Node):
         genes = team_genes(team)
         for robot, name, g in ((Chromosome.ROBOT_A, 'robot_a', genes[0]),
                                (Chromosome.ROBOT_B, 'robot_b', genes[1])):
-            c = getattr(msg, name)
-            c.robot, c.id = robot, max(0, int(team[name]['id']))
             own = team[name]['fitness']
-            c.fitness = float(own) if own is not None else math.nan
-            c.approach_cycle = [Gene(turn=int(t), repetitions=int(n)) for t, n in g[0]]
-            c.push_cycle = [Gene(turn=int(t), repetitions=int(n)) for t, n in g[1]]
+            setattr(msg, name, chromosome_to_msg(g, robot, max(0, int(team[name]['id'])),
+                                                 float(own) if own is not None else math.nan))
         msg.fitness, msg.stage = float(team['fitness']), int(team['stage'])
         msg.generation, msg.partner_scheme = int(team['generation']), team['partner_scheme']
         self.team_pub.publish(msg)

@@ -24,7 +24,7 @@ from std_srvs.srv import Trigger
 
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, GaitCycle, Team
 from servobot_msgs.srv import StartRun
-from servobot_sim import gait_command, ros_layer, ros_names, team_trial
+from servobot_sim import gait_command, genes, ros_layer, ros_names, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 
 from . import bridge_diagnostics, bridge_options, protocol
@@ -125,13 +125,14 @@ class StampBridge(Node):
     def _on_gait_command(self, msg):
         now = time.monotonic()
         try:
-            outcome = self.commander.run_gait(msg.turn, msg.repetitions, now)
+            outcome = self.commander.run_gait(msg.turn, msg.repetitions, now, msg.speed)
         except ValueError as exc:
             self._reject('gait_command', exc)
             return
-        repeats = self._gait_log.line((msg.turn, msg.repetitions, outcome), now)
+        repeats = self._gait_log.line((msg.turn, msg.speed, msg.repetitions, outcome), now)
         if repeats is not None:
-            self.get_logger().info(f'gait_command: gait {msg.turn} for {msg.repetitions} '
+            gait = genes.gait_label(genes.gait_code(msg.turn, msg.speed))
+            self.get_logger().info(f'gait_command: gait {gait} for {msg.repetitions} '
                                    f'cycles: {GAIT_OUTCOMES[outcome]}'
                                    f'{gait_command.resend_suffix(repeats)}')
 
@@ -256,11 +257,12 @@ class StampBridge(Node):
         msg.robot = self.robot_id
         msg.servos = frame.servos
         msg.pulse = frame.pulse
-        msg.gait = frame.gait
+        msg.gait, msg.speed = genes.gait_turn(frame.gait), genes.gait_speed(frame.gait)
         self.frame_pub.publish(msg)
         for start in frame.cycle_starts:
             cycle = GaitCycle(robot=self.robot_id, run=start.run, step=start.step,
-                              gait=start.gait, cycle=start.cycle,
+                              gait=genes.gait_turn(start.gait),
+                              speed=genes.gait_speed(start.gait), cycle=start.cycle,
                               scheduled=self._scheduled(start),
                               offset_pulses=start.offset_pulses,
                               dropped_pulses=min(start.dropped_pulses, 255),

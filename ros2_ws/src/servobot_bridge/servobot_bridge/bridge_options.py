@@ -143,7 +143,9 @@ def chromosome_genes(chromosome, robot, field):
         other = 'ab'[chromosome.robot]
         raise ValueError(f'{field}.robot = {chromosome.robot} is robot {other}; this '
                          f'bridge drives robot {robot}')
-    return genes.genes_from_cycles(chromosome.approach_cycle, chromosome.push_cycle, field)
+    layout = genes.layout_named(chromosome.layout, f'{field}.layout')
+    return genes.genes_from_cycles(chromosome.approach_cycle, chromosome.push_cycle, field,
+                                   layout)
 
 
 def start_request(request, robot, now, ros_now):

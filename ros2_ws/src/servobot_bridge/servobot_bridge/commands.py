@@ -157,8 +157,9 @@ class Commander:
             self.max_steps = check_max_steps(value)
 
     # --- direct commands
-    def run_gait(self, turn, repetitions, now: float) -> str:
-        """A GaitCommand, by servobot_sim.gait_command's rule; returns its outcome (ValueError).
+    def run_gait(self, turn, repetitions, now: float, speed=0) -> str:
+        """A GaitCommand (gait `turn` at speed level `speed`), by servobot_sim.gait_command's
+        rule; returns its outcome (ValueError).
 
         While the e-stop is engaged a command other than repetitions 0 is refused (ValueError).
         """
@@ -168,8 +169,9 @@ class Commander:
             if self._estop and repetitions != 0:
                 genes.check_turn(turn, 'gait_command.turn')
                 genes.check_repetitions(repetitions, 'gait_command.repetitions')
+                genes.check_speed(speed, 'gait_command.speed')
                 raise ValueError('e-stop engaged: gait_command refused until /estop is released')
-            outcome = self._gait.command(turn, repetitions, running)
+            outcome = self._gait.command(turn, repetitions, running, speed=speed)
             if outcome == gait_command.STOP:
                 self._stop('cancelled by a gait command with 0 repetitions')
             elif outcome == gait_command.START:
@@ -318,8 +320,9 @@ class Commander:
     # --- internals (lock held)
     def _check_genes(self, chromosome, field):
         chromosome = genes.validate_genes(chromosome, field)
-        if chromosome.shape != genes.GENOME_SHAPE:
-            raise ValueError(f'{field} must have shape {genes.GENOME_SHAPE}, '
+        layout = genes.layout_of(chromosome)
+        if chromosome.shape != layout.shape:
+            raise ValueError(f'{field} must have shape {layout.shape}, '
                              f'got {chromosome.shape}')
         return chromosome
 

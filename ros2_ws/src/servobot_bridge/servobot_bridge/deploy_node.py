@@ -29,7 +29,7 @@ from std_srvs.srv import Trigger
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle, PlanarPose
 from servobot_msgs.srv import PlaceLab, StartRun
-from servobot_sim import ros_layer, ros_names, team_trial
+from servobot_sim import genes, ros_layer, ros_names, team_trial
 from servobot_sim.poses import yaw_of
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.team_trial import seconds_of
@@ -155,7 +155,8 @@ class Deploy(Node):
             self.create_subscription(
                 GaitCycle, ros_names.bridge_name(robot, ros_names.BRIDGE_GAIT_CYCLE),
                 lambda msg, r=robot: runner.on_gait_cycle(
-                    r, msg.run, msg.step, msg.gait, msg.offset_pulses, msg.skipped, msg.last,
+                    r, msg.run, msg.step, genes.gait_code(msg.gait, msg.speed),
+                    msg.offset_pulses, msg.skipped, msg.last,
                     seconds_of(msg.header.stamp)),
                 ros_layer.STREAM, callback_group=group)
             self.create_subscription(

@@ -344,3 +344,23 @@ def test_cycles_have_enough_repeated_frames_to_make_up_the_tolerance(table):
         repeats = [p for p in range(2, PULSES_PER_CYCLE - 1)
                    if frames[p] == frames[p - 1] == frames[p - 2]]
         assert len(repeats) >= ALIGN_TOLERANCE_PULSES, gait
+
+
+def test_gait_commands_and_runs_at_a_speed_level(table):
+    """A GaitCommand's speed and a speed-layout chromosome send that level's frames; the
+    frames and cycle starts carry the gait code (bridge_node splits it into gait and speed)."""
+    commander = Commander(table)
+    assert commander.run_gait(20, 1, 0.0, speed=3) == gait_command.START
+    frames = take(commander, 29)
+    slow = genes.gait_code(20, 3)
+    assert [f.servos for f in frames] == list(table.cycle(slow)) != list(table.cycle(20))
+    assert {f.gait for f in frames} == {slow}
+    with pytest.raises(ValueError, match=r'gait_command\.speed = 4 is out of range 0\.\.3'):
+        commander.run_gait(16, 1, 0.0, speed=4)
+    genome = genes.genes_from_cycles([(16, 2, 2), (20, 1, 0)] + [(0, 0, 0)] * 7,
+                                     [(16, 1, 1)] + [(0, 0, 0)] * 8, layout='speed')
+    commander = Commander(table, max_steps=3)
+    started(commander, genome)
+    frames = Driver(commander).take(29 * 3)
+    assert [f.gait for f in frames[::29]] == [80, 80, 20]
+    assert [f.servos for f in frames] == [s for g in (80, 80, 20) for s in table.cycle(g)]

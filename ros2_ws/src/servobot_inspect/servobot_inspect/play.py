@@ -1,4 +1,10 @@
-"""The `play` verb: a bag's raw CDR published back with its recorded timing and QoS."""
+"""The `play` verb: a bag's raw CDR published back with its recorded timing and QoS.
+
+A topic whose recorded definition is not the installed one (a bag from before a field was
+added) is read by the definition stored in the bag and published as the installed type: each
+field the two share is copied, a field the bag lacks keeps its default (`Upgrade`).
+"""
+import importlib
 import pathlib
 import sys
 import time
@@ -9,7 +15,9 @@ from rclpy.executors import ExternalShutdownException
 from rclpy.qos import ReliabilityPolicy
 from rosbags.rosbag2 import Reader
 from rosbags.rosbag2.errors import ReaderError
+from rosbags.typesys import Stores, get_types_from_idl, get_types_from_msg, get_typestore
 
+from servobot_inspect import msgdefs
 from servobot_inspect.bag import METADATA
 from servobot_inspect.graph import (
     InspectError,
@@ -71,6 +79,16 @@ def run_play(args, ros_args):
                 _say(f'skipping {topic}: {err}')
         if not classes:
             raise InspectError(f'nothing to play in {args.bag}')
+        upgrades = {}
+        store = msgdefs.DefinitionStore()
+        for topic, msg_class in classes.items():
+            connection = by_topic[topic][0]
+            installed = store.installed_hash(connection.msgtype)
+            if installed is not None and connection.digest != installed:
+                upgrades[topic] = Upgrade(connection, msg_class)
+                _say(f'{topic}: recorded as an older {connection.msgtype}; its messages are '
+                     'read by the definition in the bag and played as the installed type '
+                     '(fields it lacks keep their defaults)')
         with ros_session('play', ros_args) as (node, executor):
             publishers = {}
             for topic, msg_class in classes.items():
@@ -88,14 +106,60 @@ def run_play(args, ros_args):
                 for topic in awaited:
                     _say(f'waiting for a subscriber on {topic}')
                     spin_until(executor, outputs[topic].get_subscription_count, None)
-                return _play(args, reader, by_topic, publishers, executor)
+                return _play(args, reader, by_topic, publishers, executor, upgrades)
             except (KeyboardInterrupt, ExternalShutdownException):
                 return 0
     finally:
         reader.close()
 
 
-def _play(args, reader, by_topic, publishers, executor):
+class Upgrade:
+    """Bytes of a recorded definition -> a message of the installed class."""
+
+    def __init__(self, connection, msg_class):
+        self.typestore = get_typestore(Stores.EMPTY)
+        data = connection.msgdef.data
+        if str(connection.msgdef.format).endswith('IDL'):
+            self.typestore.register(get_types_from_idl(data))
+        else:
+            self.typestore.register(get_types_from_msg(data, connection.msgtype))
+        self.msgtype = connection.msgtype
+        self.msg_class = msg_class
+
+    def __call__(self, data):
+        old = self.typestore.deserialize_cdr(data, self.msgtype)
+        return _copy(old, self.msg_class())
+
+
+def _copy(old, new):
+    """`new` (an rclpy message) with every field it shares with `old` (a rosbags one)."""
+    for name in new.get_fields_and_field_types():
+        if not hasattr(old, name):
+            continue
+        value, target = getattr(old, name), getattr(new, name)
+        if hasattr(target, 'get_fields_and_field_types'):
+            setattr(new, name, _copy(value, type(target)()))
+        elif isinstance(target, list) and len(value) and hasattr(value[0], '__dataclass_fields__'):
+            setattr(new, name, [_copy(v, _element_class(new, name)()) for v in value])
+        elif hasattr(value, 'tolist'):
+            setattr(new, name, value.tolist() if not hasattr(target, 'dtype')
+                    else value.astype(target.dtype))
+        else:
+            setattr(new, name, value)
+    return new
+
+
+def _element_class(msg, field):
+    """The message class of a sequence field's elements."""
+    kind = msg.get_fields_and_field_types()[field]
+    inner = kind[kind.index('<') + 1:kind.rindex('>')] if '<' in kind else kind.rstrip('[]')
+    inner = inner.split(',')[0]
+    package, name = inner.split('/')
+    return getattr(importlib.import_module(f'{package}.msg'), name)
+
+
+def _play(args, reader, by_topic, publishers, executor, upgrades=None):
+    upgrades = upgrades or {}
     executor.spin_once(timeout_sec=0)
     time.sleep(args.delay)  # discovery: let subscribers match before the first message
     connections = [c for topic in publishers for c in by_topic[topic]]
@@ -109,7 +173,8 @@ def _play(args, reader, by_topic, publishers, executor):
             time.sleep(min(left, 0.05))
             if not rclpy.ok():
                 return 0
-        publishers[connection.topic].publish(data)
+        upgrade = upgrades.get(connection.topic)
+        publishers[connection.topic].publish(data if upgrade is None else upgrade(data))
         count += 1
     for publisher in publishers.values():
         if publisher.qos_profile.reliability == ReliabilityPolicy.RELIABLE:

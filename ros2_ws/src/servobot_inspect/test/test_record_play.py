@@ -375,3 +375,56 @@ def test_kill_9_keeps_every_message_older_than_one_second(procs, tmp_path):
                 msg = reader.deserialize(raw, connection.msgtype)
                 i = msg.header.stamp.sec - make('arena', 0).header.stamp.sec
                 assert same(to_plain(msg), to_plain(make('arena', i)))
+
+
+OLD_BAG = HERE / 'data' / 'bag_before_speed'   # recorded before Gene.speed and its kin existed
+
+
+def test_a_bag_from_before_the_speed_fields_plays_as_the_installed_types(procs, ros_context):
+    """The bag's Team and ArenaState were recorded by older definitions: play reads them by
+    the definitions stored in the bag and publishes the installed types, every shared field
+    as recorded and the new ones (Gene.speed, Chromosome.layout, RobotState.speed) at their
+    defaults; a topic whose type did not change goes out byte for byte."""
+    node, got = sink(ros_context, KINDS)
+    executor = SingleThreadedExecutor(context=ros_context)
+    executor.add_node(node)
+    try:
+        player = procs([str(INSPECT), 'play', str(OLD_BAG), '--delay', '0.5',
+                        '--wait-for', *[KINDS[k][0] for k in KINDS]])
+        while player.popen.poll() is None:
+            executor.spin_once(timeout_sec=0.05)
+        wait_until(lambda: executor.spin_once(timeout_sec=0.05) or
+                   sum(t == '/arena_state' for t, _, _ in got) >= 10, 30.0,
+                   'the bag\'s 10 arena states')
+        assert player.finish() == 0, player.err
+    finally:
+        node.destroy_node()
+    err = '\n'.join(player.err)
+    assert 'recorded as an older servobot_msgs/msg/Team' in err
+    assert 'older geometry_msgs' not in err
+    teams = [decode_raw('team', raw) for t, raw, _ in got if t == '/elite_team']
+    assert teams
+    for team in teams:
+        assert any(_same_but_new(to_plain(make('team', i)), team) for i in range(40))
+    for robot in ('robot_a', 'robot_b'):
+        assert teams[-1][robot]['layout'] == ''
+        assert all(g['speed'] == 0 for g in teams[-1][robot]['approach_cycle'])
+    states = [decode_raw('arena', raw) for t, raw, _ in got if t == '/arena_state']
+    assert [s['robot_a']['speed'] for s in states] == [0] * len(states)
+    for s in states:
+        assert any(_same_but_new(to_plain(make('arena', i)), s) for i in range(40))
+    poses = [raw for t, raw, _ in got if t == '/robot_a/pose']
+    stored = [raw for _, raw in bag_messages(OLD_BAG)['pose']]
+    assert set(poses) <= set(stored) and poses
+
+
+NEW_FIELDS = {'speed', 'layout'}
+
+
+def _same_but_new(made, played):
+    """`played` equals `made` on every field but the new ones (which `made` has set too)."""
+    if isinstance(made, dict):
+        return all(k in NEW_FIELDS or _same_but_new(v, played[k]) for k, v in made.items())
+    if isinstance(made, list):
+        return len(made) == len(played) and all(map(_same_but_new, made, played))
+    return made == played or (made != made and played != played)   # NaN == NaN

@@ -121,10 +121,6 @@ def check_options(options):
     if not speeds or len(set(speeds)) != len(speeds):
         raise ValueError(f'--speeds = {options.speeds!r} must list distinct speed levels '
                          f'0..{genes.SPEED_MAX}')
-    if max(speeds) and not options.in_process:
-        # GaitCommand and RunGaits carry a turn only, so far: a speed cannot reach a bridge
-        raise ValueError(f'--speeds = {options.speeds!r}: speed levels are measured '
-                         '--in-process only, until the gait messages carry a speed')
     gaits = speed_codes(gaits, sorted(speeds))
     try:
         check_counts(options.repetitions, options.cycles)

@@ -29,7 +29,7 @@ from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPo
 
 from servobot_msgs.msg import ActivationFrame, GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
-from servobot_sim import ros_layer, ros_names
+from servobot_sim import genes, ros_layer, ros_names
 from servobot_sim.poses import yaw_of
 from servobot_sim.units import to_metres, to_units
 
@@ -70,7 +70,8 @@ class CalibrateNode(Node):
 
     # --- plumbing
     def _on_frame(self, msg):
-        self.frames.append((_seconds(msg.header.stamp), msg.pulse, msg.gait))
+        self.frames.append((_seconds(msg.header.stamp), msg.pulse,
+                            genes.gait_code(msg.gait, msg.speed)))
         del self.frames[:-5000]
 
     def _on_pose(self, msg):
@@ -121,7 +122,9 @@ class CalibrateNode(Node):
 
     def run_in_lab(self, sequence):
         request = RunGaits.Request(robot=self.robot, rest_legs=True,
-                                   gaits=[Gene(turn=t, repetitions=r) for t, r in sequence])
+                                   gaits=[Gene(turn=genes.gait_turn(g), repetitions=r,
+                                               speed=genes.gait_speed(g))
+                                          for g, r in sequence])
         response = self.call(self.run_client, request, 'lab/run_gaits')
         if not response.success:
             raise RuntimeError(f'lab/run_gaits refused: {response.message}')
@@ -148,7 +151,7 @@ class CalibrateNode(Node):
         return self.run_gait_sequence([(gait, cycles)])
 
     def run_gait_sequence(self, sequence):
-        """Run a sequence [(turn, repetitions)] from rest, gait after gait with no stand-still
+        """Run a sequence [(gait, repetitions)] from rest, gait after gait with no stand-still
         between them; the stamps of its cycle boundaries. Each next GaitCommand is sent while
         the previous command's last cycle runs, so it takes over at that cycle's end (the
         GaitCommand rule, servobot_sim.gait_command)."""
@@ -166,18 +169,19 @@ class CalibrateNode(Node):
                 return [], []
             return [f for f in after[first:] if f[1] == 0], after[first:]
 
-        def publish(turn, repetitions):
-            msg = GaitCommand(turn=turn, repetitions=repetitions)
+        def publish(gait, repetitions):
+            msg = GaitCommand(turn=genes.gait_turn(gait), repetitions=repetitions,
+                              speed=genes.gait_speed(gait))
             msg.header.stamp = self.get_clock().now().to_msg()
             self.gait_pub.publish(msg)
 
         publish(*sequence[0])
-        for i, (turn, repetitions) in enumerate(sequence[1:]):
+        for i, (gait, repetitions) in enumerate(sequence[1:]):
             # the previous command's last cycle has started: the next one follows it
             self.spin_until(lambda i=i: len(cycle_starts()[0]) >= ends[i], self.timeout
                             + (ends[i] + 2) * 29 * 0.05, f'gait cycle {ends[i]} of the run '
                             f'{calibrate.describe(sequence)} from the bridge')
-            publish(turn, repetitions)
+            publish(gait, repetitions)
         result = []
 
         def done():

@@ -29,7 +29,7 @@ from servobot_bridge.emulator import StampEmulator
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import GaitCycle
 from servobot_msgs.srv import PlaceLab, RunGaits
-from servobot_sim import ros_layer, ros_names, team_trial
+from servobot_sim import genes, ros_layer, ros_names, team_trial
 from servobot_sim.ros_params import unknown_parameter_error
 from servobot_sim.team_trial import pose_msg, seconds_of
 from servobot_sim.units import to_units
@@ -246,7 +246,8 @@ class VirtualLab(Node):
             stamp = (start + Duration(seconds=k * cycle_s)).to_msg()
             response.robot_path.append(pose_msg(pose, stamp))
             response.box_path.append(pose_msg((box[0], box[1], 0.0), stamp))
-        response.gaits_run = list(run.gaits)
+        response.gaits_run = [genes.gait_turn(g) for g in run.gaits]
+        response.speeds_run = [genes.gait_speed(g) for g in run.gaits]
         response.box_contact = list(run.contact)
         response.robot_contact = list(run.robot_contact)
         response.end_reason = run.end_reason
@@ -263,8 +264,8 @@ class VirtualLab(Node):
         request = goal_handle.request
         try:
             team, steps = team_trial.check_goal(request)
-            for name, genes in (('a', team.genes_a), ('b', team.genes_b)):
-                if genes is not None and name not in self.lab.robots:
+            for name, chromosome in (('a', team.genes_a), ('b', team.genes_b)):
+                if chromosome is not None and name not in self.lab.robots:
                     raise ValueError(f'team.robot_{name}: robot {name} is not in this lab '
                                      f'(--robots {",".join(self.lab.robots)})')
         except ValueError as exc:

@@ -185,14 +185,6 @@ def run_cli(*args, cwd=None):
                           capture_output=True, text=True, timeout=120, cwd=cwd)
 
 
-def test_speeds_reach_a_bridge_only_once_the_gait_messages_carry_them():
-    from servobot_lab import calibrate_cli
-    options = calibrate_cli.build_parser().parse_args(['--fast', '--speeds', '0..3'])
-    with pytest.raises(ValueError, match=r"--speeds = '0\.\.3': speed levels are measured "
-                                         '--in-process only'):
-        calibrate_cli.check_options(options)
-
-
 @pytest.mark.parametrize('args, message', [
     (['--gaits', '1..40'], '--gaits = 32 is out of range 0..31'),
     (['--gaits', '16', '--speeds', '0..4'], '--speeds = 4 is out of range 0..3'),

@@ -1,6 +1,7 @@
 """The virtual lab's core: placement, contact through servobot_sim, endurance, the bumper, the
 arena's edge, in-process gait runs and team trials, the tracker's view."""
 import math
+import types
 
 import numpy as np
 import pytest
@@ -167,10 +168,15 @@ def test_run_gaits_says_in_which_cycle_the_robot_ran_into_the_other(lab):
 
 @pytest.mark.parametrize('gaits, message', [
     ([], r'gaits must hold 1..64 genes, got 0'),
-    ([(40, 1)], r'gaits\[0\].turn = 40 is out of range 0..31'),
+    ([(200, 1)], r'gaits\[0\].gait = 200 is out of range 0..127'),
+    ([(32, 1)], r'gaits\[0\].gait = 32: stand still is gait 0 at every speed'),
+    ([types.SimpleNamespace(turn=40, repetitions=1, speed=0)],
+     r'gaits\[0\].turn = 40 is out of range 0..31'),
+    ([types.SimpleNamespace(turn=16, repetitions=1, speed=5)],
+     r'gaits\[0\].speed = 5 is out of range 0..3'),
     ([(16, 1), (16, 0)], r'gaits\[1\].repetitions = 0 is out of range 1..31'),
     ([(16, 32)], r'gaits\[0\].repetitions = 32 is out of range 0..31'),
-    ([16], r'gaits\[0\] must be a \(turn, repetitions\) pair'),
+    ([16], r'gaits\[0\] must be a \(gait, repetitions\) pair'),
     ('16', 'gaits must be a list'),
 ])
 def test_run_gaits_refuses_bad_sequences(lab, gaits, message):

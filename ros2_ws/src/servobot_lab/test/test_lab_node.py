@@ -13,6 +13,7 @@ import yaml
 
 from servobot_msgs.msg import GaitCommand, Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
+from servobot_sim import genes
 from servobot_sim.poses import yaw_of
 from servobot_sim.ros_layer import TRACKER
 from servobot_testing.cli import assert_one_line_error
@@ -148,13 +149,16 @@ def test_calibrate_fast_measures_through_the_labs_service(rig):
                                                      rest_legs=True), CALL).success
     proc = subprocess.run([sys.executable, '-m', 'servobot_lab.calibrate_cli', '--fast',
                            '--robot', 'b', '--gaits', '16,31', '--repetitions', '2',
-                           '--cycles', '4', '-o', str(tmp / 'fast.yaml')],
+                           '--cycles', '4', '--speeds', '0,3', '-o', str(tmp / 'fast.yaml')],
                           capture_output=True, text=True, timeout=120, cwd=tmp)
     assert proc.returncode == 0, proc.stdout + proc.stderr
-    truth = calibrate.calibrate_lab('b', repetitions=2, cycles=4, gaits=(16, 31))
-    for gait in (16, 31):
-        line = next(x for x in proc.stdout.splitlines() if x.startswith(f'gait {gait}:'))
-        d, t = float(line.split()[2]), float(line.split()[6])
+    # the speed levels cross lab/run_gaits as Gene.speed
+    codes = calibrate.speed_codes((16, 31), (0, 3))
+    truth = calibrate.calibrate_lab('b', repetitions=2, cycles=4, gaits=codes)
+    for gait in codes:
+        label = genes.gait_label(gait)
+        line = next(x for x in proc.stdout.splitlines() if x.startswith(f'gait {label}:'))
+        d, t = (float(v) for v in line.split(':', 1)[1].split()[0:5:4])
         d0, d_sd, t0, t_sd = truth.results[gait].stats()[:4]
         # the running lab's feet have walked before: other slip draws, the same robot
         assert abs(d - d0) < 3 * d_sd + 0.05 and abs(t - t0) < 3 * t_sd + 0.1, line

@@ -15,3 +15,4 @@ uint8 robot              # Chromosome.ROBOT_A or Chromosome.ROBOT_B
 uint16 servos            # The twelve servo bits, 0..4095 (see layout above)
 uint8 pulse              # Index of this frame within its gait cycle, 0..28
 uint8 gait               # Gait index of the cycle this frame belongs to, 0..31 (as Gene.turn)
+uint8 speed              # Its speed level, 0..3 (as Gene.speed)

@@ -8,6 +8,8 @@ uint8 ROBOT_A=0          # starts at (10, 5) facing +x; alone it scores by movin
 uint8 ROBOT_B=1          # starts at (5, 10) facing +y; alone it scores by moving the box in +x
 uint8 GENES_PER_CYCLE=9
 uint8 CYCLES=2
+string LAYOUT_PAPER="paper"   # the paper's gene: turn and repetitions (speed is 0)
+string LAYOUT_SPEED="speed"   # each gene also runs its gait at its speed level
 
 uint8 robot              # ROBOT_A or ROBOT_B
 uint32 id                # Index of this individual in its population, 0..population_size-1
@@ -15,3 +17,5 @@ Gene[] approach_cycle    # Genes run before the first box contact; GENES_PER_CYC
 Gene[] push_cycle        # Genes run after the first box contact; GENES_PER_CYCLE genes
 float64 fitness          # Fitness of this individual as last evaluated; stage 1: box coordinate
                          # 0..250 units, stage 2: team fitness 0..15625; NaN if not evaluated
+string layout            # One of LAYOUT_*; "" = LAYOUT_PAPER. A receiver refuses a layout it
+                         # cannot run, and a gene speed other than 0 in the paper's layout

@@ -4,3 +4,4 @@
 std_msgs/Header header   # Stamp: when the command was issued
 uint8 turn               # Gait index 0..31, as in Gene (0 = stand still, 16 = straight)
 uint8 repetitions        # Gait cycles to run, 0..31; 0 cancels the current command (stand still)
+uint8 speed              # Speed level 0..3 (Gene.speed); 0 = the gait as the paper runs it

@@ -7,6 +7,7 @@
 #   16         straight: both sides get all 29 pulses of the gait cycle
 #   17 .. 31   right turns, gentlest (17) to sharpest (31): the right legs (0, 2, 4) get fewer pulses
 # The inner side of a turn gets PULSES_PER_CYCLE - |turn - TURN_STRAIGHT| pulses (28 .. 14).
+# Speed level s (Chromosome layout "speed"): every leg gets SPEED_PULSES * s fewer pulses more.
 
 uint8 TURN_STAND_STILL=0
 uint8 TURN_SHARPEST_LEFT=1
@@ -17,6 +18,9 @@ uint8 TURN_SHARPEST_RIGHT=31
 uint8 TURN_MAX=31
 uint8 REPETITIONS_MAX=31
 uint8 PULSES_PER_CYCLE=29
+uint8 SPEED_MAX=3
+uint8 SPEED_PULSES=2
 
 uint8 turn         # Gait index, 0..31 (see mapping above)
 uint8 repetitions  # Gait cycles to run this gene, 0..31; a gene with 0 repetitions is skipped
+uint8 speed        # Speed level 0..SPEED_MAX of the gait; 0 in the paper's layout

@@ -17,4 +17,5 @@ uint8 cycle              # CYCLE_APPROACH or CYCLE_PUSH
 uint8 gene               # Index of the gene now running within the cycle, 0..8
 uint8 repetition         # Gait cycles of the current gene already run, 0..30
 uint8 turn               # Gait index of the last gait cycle run, 0..31 (as Gene.turn)
+uint8 speed              # Its speed level, 0..3 (as Gene.speed)
 bool box_contact         # True if the robot touched the box in this step

@@ -1,14 +1,15 @@
 """The one rule for GaitCommands, used by the sim node and by stamp_bridge (pure: no rclpy).
 
-A GaitCommand asks for gait `turn` for `repetitions` gait cycles. A teleop republishes its command
+A GaitCommand asks for gait `turn` at speed level `speed` (a gait code, genes.gait_code) for
+`repetitions` gait cycles. A teleop republishes its command
 several times a second, so a command must never restart the gait cycle that is running:
 
 - Nothing running (the robot stands): the command starts at once with its first gait cycle.
 - A gait cycle running: it always finishes, and the command's `repetitions` gait cycles follow it.
-  With the same turn that is seamless: the robot keeps its place in the cycle and the count
-  restarts from the new value, so a command re-sent faster than a gait cycle keeps the robot
-  walking and the last one still ends, `repetitions` cycles after the cycle it arrived in. A
-  different turn takes over at the end of the running gait cycle.
+  With the same gait (turn and speed) that is seamless: the robot keeps its place in the cycle
+  and the count restarts from the new value, so a command re-sent faster than a gait cycle
+  keeps the robot walking and the last one still ends, `repetitions` cycles after the cycle it
+  arrived in. A different gait takes over at the end of the running gait cycle.
 - repetitions 0 stops at once (the robot stands on the next pulse, or the next sim step).
 
 Both nodes work at gait-cycle resolution through `GaitCommandRule`: `command()` when a message
@@ -19,8 +20,8 @@ per-message log lines of both.
 from . import genes
 
 START = 'start'   # nothing was running: call next_cycle() now for the command's first cycle
-KEEP = 'keep'     # the same turn is running: it keeps its place, the count restarts
-NEXT = 'next'     # another turn is running: this one takes over at the end of its gait cycle
+KEEP = 'keep'     # the same gait is running: it keeps its place, the count restarts
+NEXT = 'next'     # another gait is running: this one takes over at the end of its gait cycle
 STOP = 'stop'     # repetitions 0: stand at once
 
 
@@ -31,36 +32,39 @@ class GaitCommandRule:
         self.clear()
 
     def clear(self):
-        self.turn = None        # the command's gait; None = no command
+        self.gait = None        # the command's gait code; None = no command
         self.cycles_left = 0    # its gait cycles not yet started
 
     @property
     def active(self) -> bool:
-        return self.turn is not None and self.cycles_left > 0
+        return self.gait is not None and self.cycles_left > 0
 
-    def command(self, turn, repetitions, running_turn=None, field='gait_command') -> str:
-        """A GaitCommand arrived; `running_turn` is the gait of the running cycle (None: none).
+    def command(self, turn, repetitions, running_gait=None, field='gait_command',
+                speed=0) -> str:
+        """A GaitCommand arrived; `running_gait` is the gait code of the running cycle (None:
+        none).
 
         Returns START, KEEP, NEXT or STOP. ValueError (naming `field`) for a turn or repetitions
-        out of 0..31; the state is then unchanged.
+        out of 0..31 or a speed out of 0..3; the state is then unchanged.
         """
         turn = genes.check_turn(turn, f'{field}.turn')
         repetitions = genes.check_repetitions(repetitions, f'{field}.repetitions')
+        gait = genes.gait_code(turn, genes.check_speed(speed, f'{field}.speed'))
         if repetitions == 0:
             self.clear()
             return STOP
-        self.turn, self.cycles_left = turn, repetitions
-        if running_turn is None:
+        self.gait, self.cycles_left = gait, repetitions
+        if running_gait is None:
             return START
-        return KEEP if turn == running_turn else NEXT
+        return KEEP if gait == running_gait else NEXT
 
     def next_cycle(self):
-        """Gait of the gait cycle that starts now, or None once the command is over."""
+        """Gait code of the gait cycle that starts now, or None once the command is over."""
         if not self.active:
             self.clear()
             return None
         self.cycles_left -= 1
-        return self.turn
+        return self.gait
 
 
 class ResendLog:

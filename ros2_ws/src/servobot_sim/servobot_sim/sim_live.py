@@ -106,8 +106,8 @@ class LiveArena:
                 self._log.info(f'robot_{name}: gait command timed out after {timeout:g} s; '
                                'standing')
                 command = self._commands[name] = None
-            turn = None if command is None else command.rule.next_cycle()
-            gaits[name] = genes.TURN_STAND_STILL if turn is None else turn
+            gait = None if command is None else command.rule.next_cycle()
+            gaits[name] = genes.TURN_STAND_STILL if gait is None else gait
             if command is not None and not command.rule.active:
                 self._commands[name] = None
         return gaits
@@ -123,7 +123,7 @@ class LiveArena:
 
     # ---------------------------------------------------------------- a GaitCommand
 
-    def command(self, name, turn, repetitions):
+    def command(self, name, turn, repetitions, speed=0):
         """Robot `name`'s GaitCommand arrived: taken by the rule of gait_command.py, or ignored
         with a warning (a bad turn or repetitions, throttled; a reason it cannot run, once per
         trial)."""
@@ -131,6 +131,12 @@ class LiveArena:
             turn = genes.check_turn(turn, f'robot_{name}/gait_command turn')
             repetitions = genes.check_repetitions(repetitions,
                                                   f'robot_{name}/gait_command repetitions')
+            gait = genes.gait_code(turn, genes.check_speed(speed,
+                                                           f'robot_{name}/gait_command speed'))
+            if gait >= self.model.tables[arena_config.ROBOTS.index(name)].codes:
+                raise ValueError(f'robot_{name}/gait_command speed = {speed}: the gait table '
+                                 'has no speed axis (gait_table: a table with one, such as '
+                                 'servobot_speed)')
         except ValueError as error:   # one line per distinct error, then every 5 s at most
             repeats = self._bad_commands.line((name, str(error)), self.clock.now())
             if repeats is not None:
@@ -150,8 +156,8 @@ class LiveArena:
         command = self._commands[name]
         if command is None:
             command = Command(gait_command.GaitCommandRule(), 0.0)
-        running = command.rule.turn if self._commands[name] is not None else None
-        if command.rule.command(turn, repetitions, running) == gait_command.STOP:
+        running = command.rule.gait if self._commands[name] is not None else None
+        if command.rule.command(turn, repetitions, running, speed=speed) == gait_command.STOP:
             self._commands[name] = None  # cancels: the robot stands
             return
         if not self._any_command():

@@ -10,7 +10,7 @@ from std_msgs.msg import ColorRGBA
 from visualization_msgs.msg import Marker, MarkerArray
 
 from servobot_msgs.msg import ArenaState, RobotState
-from servobot_sim import team_trial
+from servobot_sim import genes, team_trial
 from servobot_sim.units import to_metres
 
 FRAME = team_trial.FRAME
@@ -55,7 +55,8 @@ def robot_state(snapshot, name, stamp):
     msg.cycle = int(robot.cycle)
     msg.gene = int(robot.gene)
     msg.repetition = int(robot.repetition)
-    msg.turn = int(robot.gait)
+    msg.turn = genes.gait_turn(robot.gait)
+    msg.speed = genes.gait_speed(robot.gait)
     msg.box_contact = bool(robot.box_contact)
     return msg
 

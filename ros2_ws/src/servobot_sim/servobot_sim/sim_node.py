@@ -153,7 +153,7 @@ class SimNode(Node):
 
     def _on_gait_command(self, name, msg):
         with self._lock:
-            self._live.command(name, msg.turn, msg.repetitions)
+            self._live.command(name, msg.turn, msg.repetitions, msg.speed)
 
     def _on_team(self, msg):
         try:

@@ -237,7 +237,8 @@ def team_from_msg(msg, field: str = 'team') -> TeamSpec:
     """Convert a servobot_msgs/Team (read by attribute); ValueError naming the field.
 
     A robot whose cycles are both empty is absent (stage 1 only). A present robot's
-    Chromosome.robot must say which robot it is.
+    Chromosome.robot must say which robot it is, and its Chromosome.layout ('' = paper) how
+    to read its genes; both robots have one layout.
     """
     stage = int(msg.stage)
     if stage not in STAGES:
@@ -252,7 +253,12 @@ def team_from_msg(msg, field: str = 'team') -> TeamSpec:
         if int(chromosome.robot) != ROBOT_IDS[name]:
             raise ValueError(f'{field}.{name}.robot = {int(chromosome.robot)} must be '
                              f'{ROBOT_IDS[name]} (Chromosome.ROBOT_{name[-1].upper()})')
-        genes.append(genes_from_cycles(approach, push, field=f'{field}.{name}'))
+        layout = layout_named(getattr(chromosome, 'layout', ''), f'{field}.{name}.layout')
+        genes.append(genes_from_cycles(approach, push, field=f'{field}.{name}', layout=layout))
+    if genes[0] is not None and genes[1] is not None \
+            and layout_of(genes[0]) != layout_of(genes[1]):
+        raise ValueError(f'{field}.robot_b.layout = {layout_of(genes[1]).name!r}: a team has '
+                         f'one layout, robot_a has {layout_of(genes[0]).name!r}')
     check_team(genes[0], genes[1], stage, field=field)
     fitness = float(msg.fitness) if math.isfinite(msg.fitness) else None
     return TeamSpec(genes[0], genes[1], stage, fitness, int(msg.generation),
@@ -262,22 +268,29 @@ def team_from_msg(msg, field: str = 'team') -> TeamSpec:
 def team_to_msg(team: TeamSpec):
     """A servobot_msgs/Team of `team`; an absent robot gets empty cycles (imports the msgs)."""
     # lazy: the messages need a ROS install, the rest of this module does not
-    from servobot_msgs.msg import Chromosome, Gene, Team
+    from servobot_msgs.msg import Team
 
-    if team.layout != PAPER:
-        raise ValueError(f'team: layout {team.layout.name} cannot be sent as a Team message '
-                         'yet (its Gene has no speed field): run it in-process')
     msg = Team()
     msg.stage = int(team.stage)
     msg.fitness = math.nan if team.fitness is None else float(team.fitness)
     msg.generation = int(team.generation or 0)
     msg.partner_scheme = team.partner_scheme or ''
     for name, genes in zip(ROBOTS, (team.genes_a, team.genes_b)):
-        chromosome = Chromosome(robot=ROBOT_IDS[name], fitness=math.nan)
-        if genes is not None:
-            chromosome.approach_cycle = [Gene(turn=int(t), repetitions=int(r))
-                                         for t, r in genes[APPROACH]]
-            chromosome.push_cycle = [Gene(turn=int(t), repetitions=int(r))
-                                     for t, r in genes[PUSH]]
-        setattr(msg, name, chromosome)
+        setattr(msg, name, chromosome_to_msg(genes, ROBOT_IDS[name]))
     return msg
+
+
+def chromosome_to_msg(genes, robot, index=0, fitness=math.nan):
+    """A servobot_msgs/Chromosome of `genes` (None: empty cycles, an absent robot)."""
+    from servobot_msgs.msg import Chromosome, Gene  # lazy, as team_to_msg
+
+    chromosome = Chromosome(robot=int(robot), id=int(index), fitness=float(fitness))
+    if genes is not None:
+        layout = layout_of(genes)
+        chromosome.layout = layout.name
+        cycles = []
+        for cycle in (APPROACH, PUSH):
+            cycles.append([Gene(turn=int(g[0]), repetitions=int(g[1]),
+                                speed=int(g[2]) if layout.speed else 0) for g in genes[cycle]])
+        chromosome.approach_cycle, chromosome.push_cycle = cycles
+    return chromosome

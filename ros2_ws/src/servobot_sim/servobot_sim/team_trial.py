@@ -11,7 +11,7 @@ import math
 
 import numpy as np
 
-from servobot_sim import arena_config, genes, kernel_helpers, model, team_io
+from servobot_sim import arena_config, gait_tables, genes, kernel_helpers, model, team_io
 from servobot_sim.poses import yaw_of, yaw_quaternion
 from servobot_sim.units import to_metres, to_units
 
@@ -69,7 +69,14 @@ def trial_config(config, max_steps):
 def predicted_fitness(team, max_steps, config=None, tables=None) -> float:
     """The simulator's fitness of `team` (TeamSpec) for a trial of `max_steps` from the start
     poses, on `config` (ArenaConfig; None = the default arena) and `tables` (None = the default
-    gait table): the scalar reference model, which the evolver's batch kernel equals."""
+    gait table; for a team of the speed layout, gait_tables.SPEED_GAIT_TABLE): the scalar
+    reference model, which the evolver's batch kernel equals. NaN for a speed-layout team on
+    tables without a speed axis: they cannot predict it."""
+    if team.layout.speed:
+        tables = gait_tables.robot_tables(gait_tables.SPEED_GAIT_TABLE if tables is None
+                                          else tables)
+        if not all(t.has_speed for t in tables):
+            return math.nan
     result = model.run_trial(team.genes_a, team.genes_b, stage=team.stage,
                              config=trial_config(config, max_steps), table=tables)
     return float(result.fitness)
@@ -215,7 +222,10 @@ def result_msg(result_cls, record):
         setattr(result, field, [pose_msg(row[name], t) for row, t in
                                 zip(record.rows, times) if name in row])
     for name in ('a', 'b'):
-        setattr(result, f'robot_{name}_gaits', [int(g) for g in record.gaits.get(name, ())])
+        ran = record.gaits.get(name, ())
+        setattr(result, f'robot_{name}_gaits', [genes.gait_turn(g) for g in ran])
+        if any(genes.gait_speed(g) for g in ran):   # the paper's layout: empty, as before
+            setattr(result, f'robot_{name}_speeds', [genes.gait_speed(g) for g in ran])
         setattr(result, f'robot_{name}_contact',
                 [bool(c) for c in record.contact.get(name, ())])
     return result
@@ -268,6 +278,13 @@ def trial_from_result(result, genes_a, genes_b, feedback_contact=None):
         # read back from the log on every resume
         ran = [genes.check_turn(g, f'result.robot_{robot}_gaits[{k}]')
                for k, g in enumerate(getattr(result, f'robot_{robot}_gaits', ()))]
+        speeds = list(getattr(result, f'robot_{robot}_speeds', ()))
+        if speeds:
+            if len(speeds) != len(ran):
+                raise ValueError(f'result.robot_{robot}_speeds holds {len(speeds)} entries, '
+                                 f'robot_{robot}_gaits {len(ran)}: one per gait cycle each')
+            ran = [genes.gait_code(g, genes.check_speed(s, f'result.robot_{robot}_speeds[{k}]'))
+                   for k, (g, s) in enumerate(zip(ran, speeds))]
         if len(ran) == steps:
             gaits[robot] = ran
         elif contact[robot]:

@@ -192,3 +192,57 @@ def test_the_kernel_runs_the_speed_layout_at_its_pace(config):
     seq, length = batch.expand_cycles(one[None])
     assert length[0, 0] == 5 and (seq[0, 0, :5] == genes.gait_code(16, 3)).all()
     assert ev.run(one[None], None, stage=1).steps[0] > 0
+
+
+def test_messages_carry_the_layout_and_each_genes_speed(rng):
+    speed = speed_genes(rng, bench.random_genes(rng, 2))
+    team = team_io.TeamSpec(speed[0], speed[1], fitness=3.0, generation=4)
+    msg = team_io.team_to_msg(team)
+    assert msg.robot_a.layout == 'speed'
+    assert [g.speed for g in msg.robot_b.push_cycle] == speed[1][genes.PUSH, :, 2].tolist()
+    back = team_io.team_from_msg(msg)
+    assert np.array_equal(back.genes_a, speed[0]) and np.array_equal(back.genes_b, speed[1])
+    paper = team_io.team_to_msg(team_io.TeamSpec(speed[0][..., :2], speed[1][..., :2]))
+    assert paper.robot_a.layout == 'paper'
+    paper.robot_a.layout = ''   # as every message from before layouts
+    assert team_io.team_from_msg(paper).layout is genes.PAPER
+    paper.robot_a.approach_cycle[3].speed = 2
+    with pytest.raises(ValueError, match=r'team\.robot_a\.approach_cycle\[3\]\.speed = 2: a '
+                                         'speed level needs the speed layout'):
+        team_io.team_from_msg(paper)
+    msg.robot_b.layout = 'paper'
+    with pytest.raises(ValueError, match=r'team\.robot_b\.approach_cycle\[0\] must be|'
+                                         r'team\.robot_b\.approach_cycle\[\d\]\.speed'):
+        team_io.team_from_msg(msg)
+    msg.robot_b.layout = 'fast'
+    with pytest.raises(ValueError, match=r"team\.robot_b\.layout = 'fast' is not a "
+                                         'chromosome layout'):
+        team_io.team_from_msg(msg)
+
+
+def test_a_trials_record_splits_gait_codes_into_gaits_and_speeds():
+    from servobot_msgs.action import RunTeam
+    from servobot_sim import team_trial
+    rows = [{'a': (10.0 + k, 5.0, 0.0), 'b': (5.0, 10.0 + k, 1.57), 'box': (125.0, 125.0)}
+            for k in range(4)]
+    record = team_trial.TeamTrial('max_steps', fitness=0.0, predicted_fitness=0.0, steps=3,
+                                  rows=rows, gaits={'a': [16, 80, 0], 'b': [16, 16, 16]},
+                                  contact={'a': [False] * 3, 'b': [False] * 3})
+    result = team_trial.result_msg(RunTeam.Result, record)
+    assert list(result.robot_a_gaits) == [16, 16, 0]
+    assert list(result.robot_a_speeds) == [0, 2, 0] and list(result.robot_b_speeds) == []
+    paper = genes.genes_from_cycles([(16, 9)] + [(0, 0)] * 8, [(0, 0)] * 9)
+    back = team_trial.trial_from_result(result, paper, paper)
+    assert back.gaits == {'a': [16, 80, 0], 'b': [16, 16, 16]}
+    result.robot_a_speeds = [0, 2]
+    with pytest.raises(ValueError, match=r'result\.robot_a_speeds holds 2 entries'):
+        team_trial.trial_from_result(result, paper, paper)
+
+
+def test_the_prediction_of_a_speed_team_needs_a_table_with_speeds(rng):
+    from servobot_sim import team_trial
+    speed = speed_genes(rng, bench.random_genes(rng, 2))
+    team = team_io.TeamSpec(speed[0], speed[1])
+    assert np.isnan(team_trial.predicted_fitness(team, 200, tables='servobot_full'))
+    expected = model.run_trial(speed[0], speed[1], table=gait_tables.SPEED_GAIT_TABLE).fitness
+    assert team_trial.predicted_fitness(team, 200) == expected
