@@ -266,7 +266,8 @@ class TrialRunner:
             return team_trial.TeamTrial(reason, f'{message}, before the trial started')
         if problem:
             return team_trial.refused(problem)
-        predicted = team_trial.predicted_fitness(team, steps, self.config, self.table)
+        predicted = (team_trial.predicted_fitness(team, steps, self.config, self.table)
+                     if goal.from_start_poses else math.nan)
         outcome = self._wait(lambda: not self._silent(), self.settings.tracker_timeout + 2.0)
         if outcome != 'ok':
             return self._not_started(outcome, predicted, self._tracker_silence())
@@ -274,7 +275,34 @@ class TrialRunner:
             record = self._place(predicted)
             if record is not None:
                 return record
-        return self._run(goal.team, steps, predicted, feedback)
+            return self._run(goal.team, steps, predicted, feedback)
+        # from where they stand: poses captured after the goal came (a placement just before
+        # it must not be judged on a sample taken before), a place they can start from
+        since = self.clock.now()
+        outcome = self._wait(lambda: self._tracked_since(since) is not None,
+                             self.settings.tracker_timeout + 2.0)
+        if outcome != 'ok':
+            return self._not_started(outcome, predicted, self._tracker_silence())
+        here = self._tracked_since(since)
+        try:
+            team_trial.check_start(here, self.config)
+        except ValueError as exc:
+            return team_trial.refused(f'from_start_poses false: {exc}')
+
+        def predict(start):   # from the poses tracked at the start (row 0), else from here
+            return team_trial.prediction_from(team, steps, start or here, self.config,
+                                              self.table)
+        predicted, _ = predict(here)
+        return self._run(goal.team, steps, predicted, feedback, predict)
+
+    def _tracked_since(self, t):
+        """{'a': (x, y, heading), 'b': ..., 'box': (x, y)} captured at or after `t`, or None."""
+        with self._lock:
+            samples = {e: self.view.first_after(e, t) for e in deploy.ENTITIES}
+        if any(sample is None for sample in samples.values()):
+            return None
+        return {e: sample.pose if e != 'box' else sample.pose[:2]
+                for e, sample in samples.items()}
 
     def _silent(self):
         with self._lock:
@@ -344,7 +372,9 @@ class TrialRunner:
         return self._not_started(outcome, predicted, f'the start poses were not reached within '
                                  f'{timeout:g} s: {wrong}', team_trial.END_REJECTED)
 
-    def _run(self, team, steps, predicted, feedback):
+    def _run(self, team, steps, predicted, feedback, predict=None):
+        """predict(start row) -> (predicted, why NaN): the prediction from where the trial
+        really started, in place of `predicted` (from_start_poses false)."""
         s = self.settings
         start = self.clock.now() + s.start_delay
         wait = max(s.start_delay - START_MARGIN, 0.1)
@@ -401,9 +431,12 @@ class TrialRunner:
         measured = self._measure(monitor, t_end, reason)
         with self._lock:
             publish(monitor.rows_ready(self.view, self.clock.now()))
+        why = ''
+        if predict is not None:
+            predicted, why = predict(monitor.rows[0] if monitor.rows else None)
+        summary = self._summary(monitor, reason, detail, measured, predicted, unanswered, t_end)
         return monitor.record(reason, t_end, measured, predicted,
-                              self._summary(monitor, reason, detail, measured, predicted,
-                                            unanswered, t_end))
+                              summary + (f'; {why}' if why else ''))
 
     def _measure(self, monitor, t_end, reason):
         """The fitness measurement: the first tracked poses `settle_time` after the end (the

@@ -605,7 +605,9 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
     closed the robot switches to its push cycle at its next gait cycle.
     Stage 2 (both chromosomes) scores the team, stage 1 (one) the robot alone with the other
     taken out of the arena for the trial. from_start_poses: place the paper's start poses first
-    (legs at rest, box at its start); else start from the lab as it stands.
+    (legs at rest, box at its start); else start from the lab as it stands (ValueError, and
+    nothing run, if a robot or the box stands outside the arena or at its edge:
+    team_trial.check_start).
     on_cycle(step, lab, contact): called after every gait cycle (contact: {name: its
     debounced bumper closed during the cycle}); should_stop(): polled at every cycle,
     True ends the trial early ('cancelled'). Fitness: the kernel's trial_fitness. Returns a
@@ -638,6 +640,9 @@ def run_team(lab, genes_a=None, genes_b=None, max_steps=None, from_start_poses=T
                                                                                        names[0])
         if from_start_poses:
             solo.reset()
+        else:   # one rule with the other servers: never a trial that cannot take a step
+            team_trial.check_start({**{n: solo.robots[n].pose for n in names},
+                                    'box': (solo.box_x, solo.box_y)}, cfg)
         record = {n: [solo.robots[n].pose] for n in names}
         record['box'] = [(solo.box_x, solo.box_y)]
         gaits = {n: [] for n in names}

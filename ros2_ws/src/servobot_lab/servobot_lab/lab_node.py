@@ -57,7 +57,8 @@ class RobotLink:
         self.emulator = StampEmulator(link=path, baud=baud,
                                       stand_still=node.lab.gait_table.stand_still,
                                       on_pulse=self.on_pulse,
-                                      bumper=lambda: node.lab.bumper(name))
+                                      bumper=lambda: node.lab.bumper(name),
+                                      robot=name)   # its firmware names its robot
 
     def on_pulse(self, pins, t):
         """The Stamp starts a servo pulse with `pins` at `t`: the lab walks every robot's held
@@ -269,7 +270,6 @@ class VirtualLab(Node):
                                      f'(--robots {",".join(self.lab.robots)})')
         except ValueError as exc:
             return team_trial.refused(str(exc))
-        predicted = team_trial.predicted_fitness(team, steps)
         t0 = self.get_clock().now().nanoseconds * 1e-9
         cycle_s = frames.PULSES_PER_CYCLE * self.pulse_s
 
@@ -278,15 +278,22 @@ class VirtualLab(Node):
             poses['box'] = poses['box'][:2]
             goal_handle.publish_feedback(team_trial.feedback_msg(
                 RunTeam.Feedback, step, poses, t0 + step * cycle_s, contact))
-        trial = lab_core.run_team(self.lab, team.genes_a, team.genes_b, max_steps=steps,
-                                  from_start_poses=request.from_start_poses,
-                                  pulse_s=self.pulse_s, on_cycle=feedback,
-                                  should_stop=lambda: goal_handle.is_cancel_requested)
+        try:
+            trial = lab_core.run_team(self.lab, team.genes_a, team.genes_b, max_steps=steps,
+                                      from_start_poses=request.from_start_poses,
+                                      pulse_s=self.pulse_s, on_cycle=feedback,
+                                      should_stop=lambda: goal_handle.is_cancel_requested)
+        except ValueError as exc:
+            return team_trial.refused(f'from_start_poses false: {exc}')
+        # the prediction from where the trial really started (row 0)
+        predicted, why = team_trial.prediction_from(
+            team, steps, None if request.from_start_poses else trial.rows[0])
         trial.predicted_fitness = predicted
         trial.times = [t0 + k * cycle_s for k in range(trial.steps + 1)]
         where = 'from the start poses' if request.from_start_poses else 'from where they stood'
         trial.message = (f'{trial.steps} gait cycles in-process {where}: {trial.end_reason}; '
-                         f'fitness {trial.fitness:.1f}, predicted {predicted:.1f}, '
+                         f'fitness {trial.fitness:.1f}, predicted {predicted:.1f}'
+                         f'{" (" + why + ")" if why else ""}, '
                          f'{trial.joint_pushes} joint pushes')
         return trial
 

@@ -21,6 +21,7 @@ from action_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 import pytest
 
+from servobot_bridge import deploy
 from servobot_msgs.msg import Gene, PlanarPose
 from servobot_msgs.srv import PlaceLab, RunGaits
 from servobot_sim import team_trial
@@ -178,3 +179,34 @@ def test_deploy_measures_what_the_lab_recorded_over_the_serial_path(lab):
     print(f'in-process, same placement: fitness {fast.fitness:.1f} (serial {result.fitness:.1f})'
           f'; predicted (default model, from the start poses) {result.predicted_fitness:.1f}')
     assert fast.success and fast.fitness > 0.0
+
+
+def test_the_prediction_is_made_from_where_the_trial_started(lab):
+    """Issue 19: from_start_poses false was predicted from the paper's start poses."""
+    team, _ = team_trial.check_goal(goal(max_steps=12))
+    for in_process in (True, False):
+        place(lab, robot_a=NEAR_BOX['a'], robot_b=NEAR_BOX['b'], box=START_POSES['box'])
+        status, result, _ = lab.result(lab.send(goal(max_steps=12, from_start_poses=False),
+                                                lab=in_process), TRIAL)
+        assert status == GoalStatus.STATUS_SUCCEEDED and result.success, result.message
+        rows = team_trial.trial_from_result(result, team.genes_a, team.genes_b).rows
+        # each server's model: the lab's the default table, deploy's the robots' table
+        model = (None, None) if in_process else deploy.load_model('', '')
+        expected = team_trial.predicted_fitness(team, 12, *model, start=rows[0])
+        assert expected > 0.0   # from the paper's start poses: 0, nobody reaches the box
+        # the tracked start went through metres and back: equal but for rounding
+        assert result.predicted_fitness == pytest.approx(expected, rel=1e-6), result.message
+
+
+def test_a_goal_from_where_the_team_cannot_run_is_refused_never_a_success(lab):
+    """Issue 19's reproduction: from_start_poses false from a place where the team could not
+    run came back success: true after 1 cycle, left_arena, predicted from the start poses."""
+    place(lab, robot_a=(0.01, 1.0, math.pi), robot_b=START_POSES['b'], box=START_POSES['box'])
+    for in_process in (True, False):
+        status, result, _ = lab.result(lab.send(goal(max_steps=12, from_start_poses=False),
+                                                lab=in_process), TRIAL)
+        assert status == GoalStatus.STATUS_ABORTED and not result.success, result.message
+        assert result.end_reason == 'rejected' and result.steps == 0
+        assert result.message.startswith('from_start_poses false: robot_a stands at (0.010, '
+                                         '1.000) m, too close to its edge to take a step')
+    place(lab, robot_a=START_POSES['a'])

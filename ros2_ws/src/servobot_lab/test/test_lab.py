@@ -205,6 +205,17 @@ def test_the_bumper_starts_the_push_cycle_at_the_next_gait_cycle(lab):
     assert trial.paths['box'][-1][0] > 125.0
 
 
+def test_a_trial_from_where_they_stand_at_the_edge_is_refused_and_runs_nothing(lab):
+    lab.place(robot_a=(1.0, 100.0, math.pi), rest_legs=True)   # 1 cm from the edge, facing out
+    team = chromosome([(16, 31)]), chromosome([(16, 31)])
+    before = lab.poses()
+    with pytest.raises(ValueError, match=r'robot_a stands at \(0.010, 1.000\) m, too close to '
+                       'its edge to take a step'):
+        lab_core.run_team(lab, *team, max_steps=5, from_start_poses=False)
+    assert lab.poses() == before and not lab.ended
+    assert lab_core.run_team(lab, *team, max_steps=1).steps == 1   # from the start poses: runs
+
+
 def test_a_stage_1_trial_takes_the_partner_out_of_the_arena(lab):
     before_b = lab.poses()['b']
     trial = lab_core.run_team(lab, genes_b=chromosome([(16, 31)]), max_steps=3)

@@ -237,6 +237,8 @@ class SimNode(Node):
             goal_handle.publish_feedback(team_trial.feedback_msg(RunTeam.Feedback, step, poses,
                                                                  t, contact))
         try:
+            if start is not None:
+                team_trial.check_start(start, s.config)
             return team_trial.run_model_trial(
                 team, steps, s.config, s.tables, start=start, t0=t0, on_cycle=feedback,
                 should_stop=lambda: goal_handle.is_cancel_requested)

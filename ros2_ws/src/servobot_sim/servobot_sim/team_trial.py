@@ -55,6 +55,31 @@ def check_goal(goal, stages=(team_io.STAGE_APPROACH, team_io.STAGE_TEAM)):
     return team, check_max_steps(int(goal.max_steps), 'max_steps')
 
 
+def check_start(poses, config=None):
+    """Refuse a trial whose robots or box stand outside the arena, or too close to its edge
+    to take a step: a robot's centre nearer an edge than its radius, the box's nearer than
+    half its side (either already overhangs the edge, and the first gait cycle would end the
+    trial left_arena). poses: {'a': (x, y[, heading]), 'b': ..., 'box': (x, y)}, arena units;
+    absent entities are not checked. ValueError naming the entity, its place and the range.
+    """
+    config = arena_config.ArenaConfig() if config is None else config
+    size = config.arena_size
+    for name in ENTITIES:
+        if name not in poses:
+            continue
+        x, y = (float(v) for v in poses[name][:2])
+        margin = config.half_box if name == 'box' else config.robot_diameter / 2
+        label = 'the box' if name == 'box' else f'robot_{name}'
+        if not (margin <= x <= size - margin and margin <= y <= size - margin):
+            edge = 'outside the arena' if kernel_helpers.outside(x, y, size) else \
+                'too close to its edge to take a step'
+            raise ValueError(
+                f'{label} stands at ({to_metres(x):.3f}, {to_metres(y):.3f}) m, '
+                f'{edge}: its centre must lie in {to_metres(margin):.3f}..'
+                f'{to_metres(size - margin):.3f} m on both axes (frame {FRAME}); place the '
+                'robots and the box inside, or send from_start_poses: true')
+
+
 def scorer_of(team) -> int:
     """Whose stage-1 score counts: 0 = robot A (its genes are given), 1 = robot B."""
     return 0 if team.genes_a is not None else 1
@@ -66,10 +91,15 @@ def trial_config(config, max_steps):
     return dataclasses.replace(config, max_steps=int(max_steps))
 
 
-def predicted_fitness(team, max_steps, config=None, tables=None) -> float:
+def predicted_fitness(team, max_steps, config=None, tables=None, start=None) -> float:
     """The simulator's fitness of `team` (TeamSpec) for a trial of `max_steps` from the start
     poses, on `config` (ArenaConfig; None = the default arena) and `tables` (None = the default
-    gait table): the scalar reference model, which the evolver's batch kernel equals."""
+    gait table): the scalar reference model, which the evolver's batch kernel equals.
+    start: the poses the trial really started from (run_model_trial's), else the paper's.
+    ValueError where the model cannot place them (a robot inside the box)."""
+    if start is not None:
+        return float(run_model_trial(team, max_steps, config, tables, start=start,
+                                     predicted=math.nan).fitness)
     result = model.run_trial(team.genes_a, team.genes_b, stage=team.stage,
                              config=trial_config(config, max_steps), table=tables)
     return float(result.fitness)
@@ -234,6 +264,15 @@ def feedback_msg(feedback_cls, step, poses, t, contact):
     return feedback
 
 
+def prediction_from(team, max_steps, start, config=None, tables=None):
+    """(predicted fitness, '' or why it is NaN) of a trial that started from `start` (None:
+    the paper's start poses), on the server's model."""
+    try:
+        return predicted_fitness(team, max_steps, config, tables, start), ''
+    except ValueError as exc:
+        return math.nan, f'no prediction from the poses it started at: {exc}'
+
+
 def refused(message, predicted=math.nan):
     """The record of a goal refused before it started (end_reason 'rejected')."""
     return TeamTrial(END_REJECTED, message, predicted_fitness=predicted)
@@ -342,8 +381,8 @@ def run_model_trial(team, max_steps, config=None, tables=None, start=None, t0=0.
         for name, robot in arena_model.robots.items():
             if robot.present and name in start:
                 arena_model.place_robot(name, *start[name])
-    if predicted is None:
-        predicted = predicted_fitness(team, max_steps, config, tables)
+    if predicted is None:   # from the poses it starts at, on the same model
+        predicted = predicted_fitness(team, max_steps, config, tables, start)
     record = TeamTrial(END_MAX_STEPS, predicted_fitness=predicted, worst_offset_pulses=-1,
                        stage=team.stage)
     record.add_row(model_poses(arena_model), t0)

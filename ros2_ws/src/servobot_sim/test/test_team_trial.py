@@ -110,8 +110,13 @@ def test_a_trial_from_given_poses_and_a_cancelled_one():
     start = {'a': (128.0, 100.0, math.pi / 2), 'b': (100.0, 128.0, 0.0), 'box': (125.0, 125.0)}
     record = team_trial.run_model_trial(team, 10, CLASSIC, 'ideal', start=start)
     assert record.rows[0] == {'a': start['a'], 'b': start['b'], 'box': start['box']}
-    assert record.predicted_fitness == team_trial.predicted_fitness(team, 10, CLASSIC, 'ideal')
-    assert record.fitness > 0.0 and record.fitness != record.predicted_fitness
+    # predicted from the poses it started at (issue 19), not from the paper's start poses
+    assert record.predicted_fitness == record.fitness > 0.0
+    assert record.predicted_fitness == team_trial.predicted_fitness(team, 10, CLASSIC, 'ideal',
+                                                                    start)
+    assert record.predicted_fitness != team_trial.predicted_fitness(team, 10, CLASSIC, 'ideal')
+    predicted, why = team_trial.prediction_from(team, 10, dict(start, a=(125.0, 125.0, 0.0)))
+    assert math.isnan(predicted) and 'lies inside the box' in why
     with pytest.raises(ValueError, match='lies inside the box'):
         team_trial.run_model_trial(team, 10, start=dict(start, a=(125.0, 125.0, 0.0)))
     polls = []
@@ -153,3 +158,19 @@ def test_team_io_round_trip_goal():
     msg = RunTeam.Goal(team=team_io.team_to_msg(spec), max_steps=3)
     team, steps = team_trial.check_goal(msg)
     assert np.array_equal(team.genes_a, spec.genes_a) and steps == 3
+
+
+def test_a_start_outside_the_arena_or_at_its_edge_is_refused_naming_the_entity():
+    config = arena_config.ArenaConfig()
+    team_trial.check_start({'a': config.start_a, 'b': config.start_b,
+                            'box': config.box_start})   # the paper's start poses: fine
+    for where, words in (
+            ({'a': (-4.0, 100.0, 0.0)}, 'robot_a stands at (-0.040, 1.000) m, outside the arena'),
+            ({'b': (100.0, 249.0, 0.0)}, 'robot_b stands at (1.000, 2.490) m, too close to its '
+                                         'edge to take a step'),
+            ({'box': (245.0, 125.0)}, 'the box stands at (2.450, 1.250) m, too close'),
+            ({'box': (125.0, 260.0)}, 'the box stands at (1.250, 2.600) m, outside')):
+        with pytest.raises(ValueError) as info:
+            team_trial.check_start(where, config)
+        assert words in str(info.value)
+        assert 'on both axes' in str(info.value)
