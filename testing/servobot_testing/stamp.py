@@ -53,9 +53,10 @@ class Stamp:
     """One stamp_emulator process; `link` is the symlink to its pty (give it to the PC)."""
 
     def __init__(self, folder, name='stamp', baud=9600, listen_ms=None, pulse_phase=None,
-                 adapter_latency=None, dtr_reset=True, servo_config=None):
+                 adapter_latency=None, dtr_reset=True, servo_config=None, robot=None):
         """adapter_latency: s (None: the emulator's 1 ms); servo_config: a dict as a robot's
-        servo config YAML holds it (None: the shipped default)."""
+        servo config YAML holds it (None: the shipped default); robot: the firmware's robot
+        id, 'a' or 'b' (None: firmware older than the id)."""
         self.folder = pathlib.Path(folder)
         self.folder.mkdir(parents=True, exist_ok=True)
         self.name = name
@@ -73,6 +74,8 @@ class Stamp:
             self.command += ['--adapter-latency-ms', repr(adapter_latency * 1000)]
         if not dtr_reset:
             self.command += ['--no-dtr-reset']
+        if robot is not None:
+            self.command += ['--robot', robot]
         if servo_config is not None:
             path = self.folder / f'{name}_servos.yaml'
             path.write_text(yaml.safe_dump(servo_config))
@@ -308,7 +311,7 @@ class _Stamps:
 def stamp(tmp_path):
     """A factory of emulated Stamps, each in its own process: stamp(name='stamp', baud=9600,
     listen_ms=None, pulse_phase=None, adapter_latency=None, dtr_reset=True,
-    servo_config=None) -> Stamp. All stopped at the end of the test."""
+    servo_config=None, robot=None) -> Stamp. All stopped at the end of the test."""
     stamps = _Stamps(tmp_path / 'stamps')
     yield stamps
     stamps.stop_all()

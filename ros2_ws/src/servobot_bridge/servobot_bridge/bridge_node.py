@@ -100,7 +100,8 @@ class StampBridge(Node):
                               self.gaits.stand_still, on_frame=self._on_frame_sent,
                               on_event=self._on_link_event, backoff_max=s.reconnect_backoff_max,
                               period=self.period, realtime_priority=s.realtime_priority,
-                              stop_bits=s.stop_bits, on_status=self._on_status)
+                              stop_bits=s.stop_bits, on_status=self._on_status,
+                              robot=s.robot)
         self.link.start()
         runs = '--run starts them' if s.run else 'the start service runs them'
         self.get_logger().info(
@@ -327,7 +328,8 @@ def main(args=None):
         if options.dry_run:
             servo = load_servo_config(options.servo_config, options.robot or 'a')
             emulators.append(StampEmulator(baud=options.baud or protocol.DEFAULT_BAUD,
-                                           servo_config=servo).start())
+                                           servo_config=servo,
+                                           robot=options.robot or 'a').start())
             options.port = emulators[0].slave_path
         try:
             node = StampBridge(options)

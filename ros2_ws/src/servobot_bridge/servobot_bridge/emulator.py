@@ -97,9 +97,16 @@ class StampEmulator:
                  lost_limit=protocol.LOST_LIMIT, pulse_phase=None, log_path=None,
                  realtime_priority=0, clock=time.monotonic, on_pulse=None, bumper=None,
                  instruction_s=protocol.STAMP_INSTRUCTION_S, dtr_reset=True,
-                 adapter_latency=LOW_LATENCY, servo_config=None, record_path=None):
+                 adapter_latency=LOW_LATENCY, servo_config=None, record_path=None,
+                 robot=None):
         self.link = os.path.abspath(link) if link else None
         self.baud = protocol.check_baud(baud)
+        # robot: the firmware's robot ('a', 'b'), reported while no frame is held; None: a
+        # firmware older than the robot id (it holds NO_SEQ there)
+        if robot is not None and robot not in protocol.ROBOT_IDS:
+            raise ValueError(f'robot = {robot!r} must be a, b or None')
+        self.robot = robot
+        self.idle_seq = protocol.NO_SEQ if robot is None else protocol.idle_seq(robot)
         if stand_still is None:
             stand_still = load_gait_table().stand_still
         self.stand_still = stand_still
@@ -463,7 +470,7 @@ class StampEmulator:
         """Init, then Main forever (until an _Event)."""
         self.counts['boots'] += 1
         self.servos, self.pins = self.stand_still, self.servo_config.pins(self.stand_still)
-        last_seq, flags, lost = protocol.NO_SEQ, protocol.READY_BOOT, 0
+        last_seq, flags, lost = self.idle_seq, protocol.READY_BOOT, 0
         self._busy(self.times['init'])
         while True:
             # Main: sample the bumper, send the status
@@ -471,7 +478,7 @@ class StampEmulator:
                 flags |= protocol.READY_BUMPER
                 self._busy(self.times['bumper_closed'])
             self._busy(self.times['status'])
-            self._serout(protocol.ack_byte(last_seq))
+            self._serout(protocol.status_ack(last_seq))
             self._serout(protocol.ready_byte(flags))
             flags = 0
             self._busy(self.times['listen'])
@@ -510,7 +517,7 @@ class StampEmulator:
                 self._busy(self.times['accept'] if modelled else 0.0)
             lost = min(lost, self.lost_limit)
             if lost >= self.lost_limit:
-                last_seq = protocol.NO_SEQ        # whatever comes next is a new activation
+                last_seq = self.idle_seq          # whatever comes next is a new activation
                 self._busy(self.times['stand_still'])
                 if self.servos != self.stand_still:
                     self.servos = self.stand_still   # the Stamp's own watchdog
@@ -689,6 +696,9 @@ def main(argv=None):
                         help='the run cable has no DTR: opening the port does not reset the Stamp')
     parser.add_argument('--servo-config', metavar='FILE',
                         help='servo config YAML of the robot (invert mask, pulse widths)')
+    parser.add_argument('--robot', choices=sorted(protocol.ROBOT_IDS),
+                        help="the firmware's robot, reported in its statuses while it holds "
+                             'no frame (default: none, as firmware older than the robot id)')
     parser.add_argument('--record', metavar='FILE',
                         help='write every event, frame, pulse and change of the counts as JSON '
                              'lines (for a test that runs the Stamp as its own process)')
@@ -731,7 +741,7 @@ def main(argv=None):
                                  adapter_latency=args.adapter_latency_ms / 1000,
                                  dtr_reset=not args.no_dtr_reset, servo_config=servo,
                                  record_path=args.record, listen_ms=args.listen_ms,
-                                 pulse_phase=args.pulse_phase,
+                                 pulse_phase=args.pulse_phase, robot=args.robot,
                                  bumper=(lambda: switch[0]) if args.control else None)
         emulator.start()
     except (ValueError, OSError) as exc:

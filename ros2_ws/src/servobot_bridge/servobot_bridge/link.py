@@ -45,7 +45,8 @@ POLL = 0.01            # s: longest blocking read, so stop() is seen promptly
 SPIN = 0.001           # s before a deadline spent polling the clock instead of sleeping
 LATE = 0.002           # s after its deadline a frame counts as late
 LOCK_DIRS = ('/run/lock', '/var/lock')   # UUCP lock files, as minicom and screen use them
-STATES_ERROR = ('disconnected', 'busy', 'fault', 'dead')
+STATES_ERROR = ('disconnected', 'busy', 'fault', 'dead', 'wrong_robot')
+WRONG_ROBOT_STATUSES = 2   # statuses in a row naming another robot: a swapped cable, not noise
 
 
 class RetryLog:
@@ -88,8 +89,12 @@ class StampLink:
                  backoff_initial=0.05, backoff_max=0.5, period=None,
                  realtime_priority=0, clock=time.monotonic,
                  stop_bits=protocol.DEFAULT_STOP_BITS, on_status=None,
-                 lock_dir=None):
+                 lock_dir=None, robot=None):
         self.port = port
+        self.robot = robot     # 'a', 'b': the robot whose firmware the Stamp must run; None
+        self._other = None     # the other robot a status just named: no frame goes meanwhile
+        self._wrong = 0        # statuses in a row that named it
+        self._unnamed_warned = False
         self.realtime_priority = realtime_priority   # SCHED_FIFO priority of the thread; 0 off
         self.baud = protocol.check_baud(baud)
         self.stop_bits = protocol.check_stop_bits(stop_bits)
@@ -346,6 +351,7 @@ class StampLink:
         self._parser = protocol.ReplyParser()
         self._replies = collections.deque()
         self._fresh_open = True
+        self._other, self._wrong, self._unnamed_warned = None, 0, False
         usable = protocol.LISTEN_MS / 1000 - READY_MARGIN - self.latency
         ready_t = None
         last_ready = self.clock()
@@ -360,6 +366,9 @@ class StampLink:
                         last_ready = self.clock()
                     continue
                 last_ready = ready_t
+            if self._other is not None:
+                ready_t = None   # another robot's Stamp: never drive it
+                continue
             now = self.clock()
             if self._anchor is None:
                 self._anchor = now
@@ -391,6 +400,7 @@ class StampLink:
     def _status(self, reply):
         """Settle the pending frame from a status: ACKed (done), or not taken (send again)."""
         flags, last = reply.value, reply.last
+        self._check_robot(reply)
         if self.on_status is not None:
             self._callback(self.on_status, flags, reply.t)
         if flags & protocol.READY_BOOT:
@@ -433,6 +443,33 @@ class StampLink:
             self._retry('not acknowledged', f'no ACK of frame seq {seq} in the status: '
                         'sending again')
 
+    def _check_robot(self, reply):
+        """The robot id a status carries while the Stamp holds no frame: another robot's is a
+        swapped cable, and nothing is sent to it; none at all is firmware older than the id."""
+        if self.robot is None:
+            return
+        if reply.robot is None:
+            idle = reply.value & protocol.READY_BOOT or reply.last == protocol.NO_SEQ
+            if idle and not self._unnamed_warned:
+                self._unnamed_warned = True
+                self._event('warn', f'the Stamp on {self.port} reports no robot id (firmware '
+                            'older than the id): not checked that it is robot '
+                            f'{self.robot}; load it with `stamp_firmware --robot {self.robot}`')
+            return
+        if reply.robot == self.robot:
+            if self._other is not None:
+                self._event('info', f'the Stamp on {self.port} is robot {self.robot} again')
+            self._other, self._wrong = None, 0
+            return
+        self._other = reply.robot
+        self._wrong += 1
+        if self._wrong == WRONG_ROBOT_STATUSES:
+            self._pending = None   # never sent to the right robot later as if it were due
+            self._error(f"the Stamp on {self.port} runs robot {reply.robot}'s firmware, but "
+                        f'this bridge drives robot {self.robot}: swapped cables? Not driving '
+                        f"it (connect robot {self.robot}'s Stamp, or run this bridge with "
+                        f'--robot {reply.robot})', 'wrong_robot')
+
     def _final_stand_still(self):
         """Ctrl-C: leave the robot standing. Up to FINAL_TRIES sends of a stand-still frame,
         each after a READY; the Stamp counts as gone after FINAL_TRIES waits of READY_TIMEOUT
@@ -440,6 +477,8 @@ class StampLink:
         (the GIL, a loaded machine) finds the READYs that came meanwhile in the port and still
         tries. At most FINAL_TRIES waits in vain and FINAL_TRIES sends, each after a READY:
         about a second, well within stop()'s join."""
+        if self._other is not None:
+            return   # another robot's Stamp: it stands by itself, and is not ours to drive
         silences = tries = 0
         ready_t = self._take_ready(READY_TIMEOUT)   # settles the frame in flight, if any
         # a fresh seq: the Stamp may yet report the frame in flight as executed

@@ -17,6 +17,13 @@ READY_REJECTED = 0x04  # ...because the frame in it failed its framing or checks
 READY_BUMPER = 0x08    # the bumper switch was closed when the Stamp sent this status
 READY_FLAGS = READY_BOOT | READY_MISSED | READY_REJECTED | READY_BUMPER
 ACK = 0x80             # | seq of the last frame executed
+# While the Stamp holds no frame (after a reset, or standing still once the link is lost) its
+# lastSeq is IdleSeq = IDLE_SEQ | robot id, not a seq, so the ACK byte reads IDLE | robot id:
+# the firmware names its robot at no cost in bytes or instructions. Firmware older than this
+# holds NO_SEQ there instead, and its ACK byte reads ack_byte(NO_SEQ).
+IDLE_SEQ = 0x40
+IDLE = ACK | IDLE_SEQ  # 0xC0 | robot id
+ROBOT_IDS = {'a': 0, 'b': 1}   # servobot_msgs/Chromosome ROBOT_A, ROBOT_B
 SEQ_MODULO = 63        # frame seqs 0..62; 63 is NO_SEQ
 DATA_MAX = 0x3F      # D1..D3 carry 6 bits each
 CHECK_WEIGHTS = (1, 3, 5)
@@ -74,13 +81,13 @@ FIRMWARE_PATHS = {
     # SERIN timed out
     'missed': (('flags = FlagMissed', 1), ('lost = lost + 1 MAX LostLimit', 1),
                ('IF lost >= LostLimit THEN', 1)),
-    'stand_still': (('servoPins = StandPins', 1), ('lastSeq = NoSeq', 1)),
+    'stand_still': (('servoPins = StandPins', 1), ('lastSeq = IdleSeq', 1)),
     # the twelve servo pulses, started together (plus the PULSOUT widths)
     'pulse': (('OUTS = $0FFF', 1), ('PULSOUT TimerPin, BackUnits - EdgeUnits', 1),
               ('OUTS = servoPins', 1), ('PULSOUT TimerPin, FwdUnits - BackUnits - EdgeUnits', 1),
               ('OUTS = 0', 1), ('GOTO Main', 1)),
     'init': (('OUTS = 0', 1), ('DIRS = $0FFF', 1), ('servoPins = StandPins', 1),
-             ('lastSeq = NoSeq', 1), ('flags = FlagBoot', 1), ('lost = 0', 1)),
+             ('lastSeq = IdleSeq', 1), ('flags = FlagBoot', 1), ('lost = 0', 1)),
 }
 
 
@@ -222,6 +229,22 @@ def ack_byte(seq: int) -> int:
     return ACK | (seq & DATA_MAX)
 
 
+def idle_seq(robot: str) -> int:
+    """The firmware's IdleSeq of `robot` ('a' or 'b')."""
+    return IDLE_SEQ | ROBOT_IDS[robot]
+
+
+def status_ack(last_seq: int) -> int:
+    """The first status byte as the firmware sends it: AckBase | lastSeq (a seq, NO_SEQ or
+    an IdleSeq)."""
+    return ACK | last_seq
+
+
+def robot_of_id(robot_id: int) -> str:
+    """'a' or 'b' of a robot id the firmware reported."""
+    return {v: k for k, v in ROBOT_IDS.items()}[robot_id]
+
+
 @dataclass(frozen=True)
 class Received:
     """What the Stamp's SERIN produced: a frame, or why it was rejected (error)."""
@@ -272,12 +295,15 @@ class Reply:
     """A status from the Stamp, or a garbage byte, as the PC sees it.
 
     kind 'ready': value = READY flags, last = the seq of the ACK right before it (None if that
-    byte was missing or garbled, or the status is a BOOT one); kind 'garbage': value = the byte.
+    byte was missing or garbled, or the status is a BOOT one, or the Stamp holds no frame);
+    robot = the robot id the Stamp reported in place of the ACK ('a', 'b'; None if it did
+    not: it holds a frame, or its firmware predates the id); kind 'garbage': value = the byte.
     """
     kind: str
     value: int
     t: float
     last: int = None
+    robot: str = None
 
 
 class ReplyParser:
@@ -290,6 +316,7 @@ class ReplyParser:
     def __init__(self):
         self._expected = bytearray()
         self._ack = None
+        self._robot = None
         self.echo_bytes = 0
         self.echo_mismatches = 0
         self.garbage_bytes = 0
@@ -311,15 +338,17 @@ class ReplyParser:
                     if byte in self._expected:  # skip the echo bytes that went missing
                         del self._expected[:self._expected.index(byte) + 1]
             elif byte & 0xC0 == ACK:
-                self._ack = byte & DATA_MAX
+                self._ack, self._robot = byte & DATA_MAX, None
+            elif byte - IDLE in ROBOT_IDS.values():
+                self._ack, self._robot = None, robot_of_id(byte - IDLE)
             elif byte & ~READY_FLAGS == READY and valid_flags(byte & READY_FLAGS):
                 flags = byte & READY_FLAGS
                 last = None if flags & READY_BOOT else self._ack
-                replies.append(Reply('ready', flags, t, last))
-                self._ack = None
+                replies.append(Reply('ready', flags, t, last, self._robot))
+                self._ack = self._robot = None
             else:
                 self.garbage_bytes += 1
-                self._ack = None
+                self._ack = self._robot = None
                 replies.append(Reply('garbage', byte, t))
         return replies
 

@@ -738,3 +738,36 @@ def test_run_flag_runs_an_armed_team_as_a_trial(stamp, tmp_path, table):
         per_cycle = sum(s != table.stand_still for s in table.cycle(16))
         assert (2 - skipped) * per_cycle - dropped <= len(walked) <= (2 - skipped) * per_cycle
         assert set(executed[-10:]) == {table.stand_still}
+
+
+def test_a_stamp_running_another_robots_firmware_is_refused_naming_both(stamp, tmp_path):
+    """Issue 19: a swapped cable. robot a's bridge on robot b's Stamp never drives it; robot
+    b's bridge on it does; an old firmware without the id is driven, with a warning."""
+    swapped, old = stamp('stamp_b', robot='b'), stamp('stamp_old')
+    harness = Harness('bridge_test_swapped')
+    logs = {name: tmp_path / f'{name}.log' for name in ('a', 'b', 'old')}
+    files = {name: open(path, 'w') for name, path in logs.items()}
+    procs = [start_bridge(swapped.link, files['a'], '--robot', 'a')]
+    try:
+        harness.spin_until(lambda: harness.diagnostic('link_state', swapped.link)
+                           == 'wrong_robot', 30.0, "robot a's bridge to refuse robot b's Stamp")
+        text = logs['a'].read_text()
+        assert (f"the Stamp on {swapped.link} runs robot b's firmware, but this bridge drives "
+                'robot a: swapped cables?') in text, text
+        assert swapped.frames == [], 'not a single frame to the wrong robot'
+        assert procs[0].poll() is None
+        stop_process(procs.pop())
+        procs.append(start_bridge(swapped.link, files['b'], '--robot', 'b'))
+        procs.append(start_bridge(old.link, files['old'], '--robot', 'a'))
+        harness.spin_until(lambda: harness.diagnostic('link_state', swapped.link) == 'up'
+                           and harness.diagnostic('link_state', old.link) == 'up', 30.0,
+                           'both bridges up')
+        assert swapped.wait_frames(10, 10.0) and old.wait_frames(10, 10.0)
+        assert 'robot id' not in logs['b'].read_text()
+        assert (f'the Stamp on {old.link} reports no robot id (firmware older than the id): '
+                'not checked that it is robot a') in logs['old'].read_text()
+    finally:
+        for proc in procs:
+            stop_process(proc)
+        for file in files.values():
+            file.close()

@@ -129,10 +129,31 @@ def test_reply_parser_reads_the_bumper_flag():
     assert [r.kind for r in replies] == ['garbage'] * 3
 
 
+def test_reply_parser_reads_the_robot_id_of_an_idle_stamp():
+    """Issue 19: a Stamp that holds no frame names its robot in place of the ACK."""
+    parser = ReplyParser()
+    boot_b = bytes((protocol.status_ack(protocol.idle_seq('b')),
+                    protocol.ready_byte(protocol.READY_BOOT)))
+    idle_a = bytes((protocol.status_ack(protocol.idle_seq('a')),
+                    protocol.ready_byte(protocol.READY_MISSED)))
+    holding = bytes((protocol.ack_byte(5), protocol.ready_byte()))
+    old = bytes((protocol.ack_byte(protocol.NO_SEQ), protocol.ready_byte(protocol.READY_MISSED)))
+    replies = parser.feed(boot_b + idle_a + holding + old, 1.0)
+    assert [(r.value, r.last, r.robot) for r in replies] == [
+        (protocol.READY_BOOT, None, 'b'), (protocol.READY_MISSED, None, 'a'), (0, 5, None),
+        (protocol.READY_MISSED, protocol.NO_SEQ, None)]
+    assert parser.garbage_bytes == 0
+    # an id byte then garbage names nothing; an id byte beyond robot b is garbage
+    replies = parser.feed(bytes((protocol.IDLE | 1, 0xD0, protocol.ready_byte(),
+                                 protocol.IDLE | 2, protocol.ready_byte())), 2.0)
+    assert [r.robot for r in replies if r.kind == 'ready'] == [None, None]
+
+
 def test_reply_bytes_are_disjoint():
     ready = {protocol.ready_byte(f) for f in range(16)}
     acks = {protocol.ack_byte(s) for s in range(64)}
-    classes = [ready, acks, {protocol.SYNC}, set(range(0x80))]
+    idle = {protocol.status_ack(protocol.idle_seq(r)) for r in protocol.ROBOT_IDS}
+    classes = [ready, acks, idle, {protocol.SYNC}, set(range(0x80))]
     assert sum(map(len, classes)) == len(set().union(*classes))
     assert protocol.ack_byte(protocol.NO_SEQ) not in {protocol.ack_byte(s) for s in range(63)}
 
