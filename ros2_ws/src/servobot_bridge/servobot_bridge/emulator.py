@@ -42,6 +42,7 @@ import ctypes
 import ctypes.util
 from dataclasses import asdict, dataclass
 import errno
+import fcntl
 import json
 import math
 import os
@@ -166,6 +167,7 @@ class StampEmulator:
         self._rec = open(record_path, 'a', buffering=1) if record_path else None
         self._rec_lock = threading.Lock()
         self._rec_counts = None
+        self._link_lock = claim_link(self.link) if self.link else None
 
     # --- control (any thread)
     def start(self):
@@ -190,6 +192,9 @@ class StampEmulator:
                 if stream is not None:
                     stream.close()
             self._log = self._rec = None
+        if self._link_lock is not None:
+            os.close(self._link_lock)   # the lock goes with it; the file stays (see claim_link)
+            self._link_lock = None
 
     def unplug(self):
         """Pull the cable: the pty closes (the bridge sees EIO) and the link path vanishes."""
@@ -674,6 +679,29 @@ def _open_events(fd):
         count += bool(mask & IN_OPEN)
         data = data[16 + length:]
     return count
+
+
+def claim_link(link):
+    """Hold LINK.lock (flock) for the emulator's life: a second emulator (a second virtual_lab)
+    never repoints, nor at its end deletes, a link another one holds. The holder's pid is in
+    the file. The file is never deleted: deleting it would let two holders lock two files.
+    Returns the fd; ValueError naming the holder if it is held."""
+    path = f'{link}.lock'
+    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+    except BlockingIOError:
+        holder = os.pread(fd, 32, 0).decode(errors='replace').strip() or 'unknown'
+        os.close(fd)
+        raise ValueError(f'{link} is held by another Stamp emulator (pid {holder}, lock '
+                         f'{path}): a second virtual_lab or stamp_emulator on the same links? '
+                         'Not repointing it; stop that one or give another link path') from None
+    except BaseException:
+        os.close(fd)
+        raise
+    os.ftruncate(fd, 0)
+    os.pwrite(fd, f'{os.getpid()}\n'.encode(), 0)
+    return fd
 
 
 def main(argv=None):

@@ -1,6 +1,7 @@
 """virtual_lab as a process: its tracker topics (metres, frame arena), its services, its
 refusals, and the robot that a real stamp_bridge walks through the lab's pty."""
 import math
+import os
 import pathlib
 import subprocess
 import sys
@@ -18,6 +19,7 @@ from servobot_sim.ros_layer import TRACKER
 from servobot_testing.cli import assert_one_line_error
 from servobot_testing.graph import TestGraph
 from servobot_testing.processes import LAB
+from servobot_testing.waiting import wait_until
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of pulses
 
@@ -198,3 +200,20 @@ def test_help_and_bad_options_exit_cleanly(tmp_path):
             (['--ros-args', '-p', 'trakcer_rate:=10.0'], "unknown parameter 'trakcer_rate'")):
         proc = subprocess.run(LAB + args, capture_output=True, text=True, timeout=60)
         assert_one_line_error(proc, message, ' '.join(args))
+
+
+def test_a_second_lab_never_takes_the_links_another_lab_holds(processes, tmp_path):
+    """Issue 19: a second lab repointed the first lab's pty links, and deleted them at its end."""
+    links = [str(tmp_path / 'stamp_a'), str(tmp_path / 'stamp_b')]
+    first = processes.start(LAB + ['--link-a', links[0], '--link-b', links[1]], 'first')
+    wait_until(lambda: all(os.path.islink(p) for p in links) or first.poll() is not None,
+               30.0, "the first lab's links")
+    ptys = [os.readlink(p) for p in links]
+    for args in (['--link-a', links[0], '--link-b', links[1]],
+                 ['--link-a', str(tmp_path / 'other'), '--link-b', links[1]]):
+        proc = subprocess.run(LAB + args, capture_output=True, text=True, timeout=60)
+        assert_one_line_error(proc, f'is held by another Stamp emulator (pid {first.pid}',
+                              ' '.join(args))
+        assert [os.readlink(p) for p in links] == ptys, 'not repointed, not deleted'
+    assert not os.path.lexists(tmp_path / 'other'), 'a link it made itself, removed'
+    assert first.poll() is None
