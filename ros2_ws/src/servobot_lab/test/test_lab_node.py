@@ -18,7 +18,8 @@ from servobot_sim.poses import yaw_of
 from servobot_sim.ros_layer import TRACKER
 from servobot_testing.cli import assert_one_line_error
 from servobot_testing.graph import TestGraph
-from servobot_testing.processes import LAB
+from servobot_testing.processes import LAB, stop_process
+from servobot_testing.team_graph import TeamGraph, goal
 from servobot_testing.waiting import wait_until
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of pulses
@@ -217,3 +218,26 @@ def test_a_second_lab_never_takes_the_links_another_lab_holds(processes, tmp_pat
         assert [os.readlink(p) for p in links] == ptys, 'not repointed, not deleted'
     assert not os.path.lexists(tmp_path / 'other'), 'a link it made itself, removed'
     assert first.poll() is None
+
+
+def test_two_labs_on_one_graph_refuse_goals_until_one_is_gone(processes):
+    """Issue 19: a second lab on the graph started without a word and answered goals too."""
+    status_topic = '/lab/run_team/_action/status'
+    graph = TeamGraph('lab_duplicate_test')
+    try:
+        processes.start(LAB, 'first')
+        graph.wait(lambda: graph.node.count_publishers(status_topic) == 1, 30.0, 'one lab')
+        second = processes.start(LAB, 'second')
+        graph.wait(lambda: graph.node.count_publishers(status_topic) == 2, 30.0, 'two labs')
+        standing = goal(max_steps=2, from_start_poses=True, approach_a=((0, 1),),
+                        approach_b=((0, 1),))
+        _, result, _ = graph.result(graph.send(standing, lab=True), 60.0)
+        assert not result.success and result.end_reason == 'rejected', result.message
+        assert 'another lab/run_team server is on this graph (node /virtual_lab' in \
+            result.message
+        stop_process(second)
+        graph.wait(lambda: graph.node.count_publishers(status_topic) == 1, 30.0, 'one lab')
+        _, result, _ = graph.result(graph.send(standing, lab=True), 60.0)
+        assert result.success, result.message
+    finally:
+        graph.close()

@@ -4,6 +4,7 @@ Ctrl-C, shutdown, exit codes) and the RunTeam action server that the sim, the la
 all run. No node imports another node; each imports this. The rules behind a trial live in
 team_trial.py, not here.
 """
+import os
 import signal
 import sys
 import threading
@@ -160,6 +161,32 @@ def quiet_after_shutdown(callback):
     return run
 
 
+# ---------------------------------------------------------------------------- duplicates
+def others_publishing(node, topic, own=1):
+    """The other nodes ('/ns/name') that publish `topic`, besides this node's `own`
+    publishers of it: ROS 2 allows two nodes of one name, so endpoints are counted, not names.
+    A killed process's endpoints linger until its DDS lease ends (doc/team-trials.md)."""
+    infos = node.get_publishers_info_by_topic(node.resolve_topic_name(topic))
+    if len(infos) <= own:
+        return []
+    names = [f'{i.node_namespace.rstrip("/")}/{i.node_name}' for i in infos]
+    mine = f'{node.get_namespace().rstrip("/")}/{node.get_name()}'
+    for _ in range(own):
+        if mine in names:
+            names.remove(mine)
+    return sorted(set(names)) or [mine]
+
+
+def duplicate_problem(node, topic, what):
+    """The reason to refuse a goal while another `what` publishes `topic`, or None."""
+    others = others_publishing(node, topic)
+    if not others:
+        return None
+    return (f'another {what} is on this graph (node {", ".join(others)}, ROS_DOMAIN_ID '
+            f'{os.environ.get("ROS_DOMAIN_ID", "0")}): refusing goals until it is gone, '
+            'since two would answer one goal')
+
+
 # ---------------------------------------------------------------------------- RunTeam
 class RunTeamServer:
     """The RunTeam action server of the sim, the lab and deploy: one trial at a time (a goal
@@ -198,8 +225,10 @@ class RunTeamServer:
 
     def _execute(self, goal_handle):
         log = self.node.get_logger()
-        if not self._lock.acquire(blocking=False):
-            record = team_trial.refused(self._busy_message)
+        duplicate = duplicate_problem(self.node, f'{self.name}/_action/status',
+                                      f'{self.name} server')
+        if duplicate or not self._lock.acquire(blocking=False):
+            record = team_trial.refused(duplicate or self._busy_message)
             log.warning(f'{self.name} refused: {record.message}')
             return self._finish(goal_handle, record)
         try:
