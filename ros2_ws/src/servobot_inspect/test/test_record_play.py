@@ -395,7 +395,7 @@ def test_a_bag_from_before_the_speed_fields_plays_as_the_installed_types(procs, 
             executor.spin_once(timeout_sec=0.05)
         wait_until(lambda: executor.spin_once(timeout_sec=0.05) or
                    sum(t == '/arena_state' for t, _, _ in got) >= 10, 30.0,
-                   'the bag\'s 10 arena states')
+                   "the bag's 10 arena states")
         assert player.finish() == 0, player.err
     finally:
         node.destroy_node()

@@ -1,6 +1,7 @@
 """virtual_lab as a process: its tracker topics (metres, frame arena), its services, its
 refusals, and the robot that a real stamp_bridge walks through the lab's pty."""
 import math
+import os
 import pathlib
 import subprocess
 import sys
@@ -18,7 +19,9 @@ from servobot_sim.poses import yaw_of
 from servobot_sim.ros_layer import TRACKER
 from servobot_testing.cli import assert_one_line_error
 from servobot_testing.graph import TestGraph
-from servobot_testing.processes import LAB
+from servobot_testing.processes import LAB, stop_process
+from servobot_testing.team_graph import TeamGraph, goal
+from servobot_testing.waiting import wait_until
 
 pytestmark = pytest.mark.slow   # processes, DDS discovery, seconds of pulses
 
@@ -202,3 +205,43 @@ def test_help_and_bad_options_exit_cleanly(tmp_path):
             (['--ros-args', '-p', 'trakcer_rate:=10.0'], "unknown parameter 'trakcer_rate'")):
         proc = subprocess.run(LAB + args, capture_output=True, text=True, timeout=60)
         assert_one_line_error(proc, message, ' '.join(args))
+
+
+def test_a_second_lab_never_takes_the_links_another_lab_holds(processes, tmp_path):
+    """Issue 19: a second lab repointed the first lab's pty links, and deleted them at its end."""
+    links = [str(tmp_path / 'stamp_a'), str(tmp_path / 'stamp_b')]
+    first = processes.start(LAB + ['--link-a', links[0], '--link-b', links[1]], 'first')
+    wait_until(lambda: all(os.path.islink(p) for p in links) or first.poll() is not None,
+               30.0, "the first lab's links")
+    ptys = [os.readlink(p) for p in links]
+    for args in (['--link-a', links[0], '--link-b', links[1]],
+                 ['--link-a', str(tmp_path / 'other'), '--link-b', links[1]]):
+        proc = subprocess.run(LAB + args, capture_output=True, text=True, timeout=60)
+        assert_one_line_error(proc, f'is held by another Stamp emulator (pid {first.pid}',
+                              ' '.join(args))
+        assert [os.readlink(p) for p in links] == ptys, 'not repointed, not deleted'
+    assert not os.path.lexists(tmp_path / 'other'), 'a link it made itself, removed'
+    assert first.poll() is None
+
+
+def test_two_labs_on_one_graph_refuse_goals_until_one_is_gone(processes):
+    """Issue 19: a second lab on the graph started without a word and answered goals too."""
+    status_topic = '/lab/run_team/_action/status'
+    graph = TeamGraph('lab_duplicate_test')
+    try:
+        processes.start(LAB, 'first')
+        graph.wait(lambda: graph.node.count_publishers(status_topic) == 1, 30.0, 'one lab')
+        second = processes.start(LAB, 'second')
+        graph.wait(lambda: graph.node.count_publishers(status_topic) == 2, 30.0, 'two labs')
+        standing = goal(max_steps=2, from_start_poses=True, approach_a=((0, 1),),
+                        approach_b=((0, 1),))
+        _, result, _ = graph.result(graph.send(standing, lab=True), 60.0)
+        assert not result.success and result.end_reason == 'rejected', result.message
+        assert 'another lab/run_team server is on this graph (node /virtual_lab' in \
+            result.message
+        stop_process(second)
+        graph.wait(lambda: graph.node.count_publishers(status_topic) == 1, 30.0, 'one lab')
+        _, result, _ = graph.result(graph.send(standing, lab=True), 60.0)
+        assert result.success, result.message
+    finally:
+        graph.close()
