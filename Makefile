@@ -4,7 +4,7 @@ SHELL := /bin/bash
 ENV := tools/with_env.sh
 PYTEST_ARGS ?=
 
-.PHONY: setup run test test-distro bench replicate compare fidelity anytime model-check lint clean
+.PHONY: setup run test test-distro bench replicate compare fidelity anytime model-check speed lint clean
 
 setup:
 	@tools/setup.sh
@@ -34,6 +34,10 @@ fidelity: setup
 # anytime learning on lab robots against the default table and a calibration (= ./run pal_evolver anytime)
 anytime: setup
 	@$(ENV) ros2_ws/install/pal_evolver/lib/pal_evolver/anytime $(ARGS)
+
+# the paper's speed variation in the simulator: replicate and compare with each chromosome layout
+speed: setup
+	@$(ENV) python -m pal_evolver.speed_experiment $(ARGS)
 
 # the simulator's prediction of lab robots' paths, per gait table form (BENCH model_path_error_*)
 model-check: setup

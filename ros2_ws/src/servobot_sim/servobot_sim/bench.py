@@ -146,6 +146,40 @@ def measure(evaluator, rng, reference_trials):
     return rates, reference, pushing
 
 
+def level_table(table):
+    """`table` with a speed axis whose every level is the table itself."""
+    level = gait_tables.GaitTable(table.distance, table.turn, f'{table.source} (a level)',
+                                  table.distance_sd, table.turn_sd, table.cycles)
+    return gait_tables.GaitTable(table.distance, table.turn, f'{table.source} at every speed',
+                                 table.distance_sd, table.turn_sd, table.cycles,
+                                 speeds=[level] * genes.SPEED_MAX)
+
+
+def layout_rates(config, table, rng):
+    """Kernel trials/s at batch BATCH of the same full-length teams in the paper's layout and
+    in the speed layout (at random levels of a table whose levels all move alike), measured in
+    turn."""
+    paper = BatchEvaluator(config, table)
+    speed = BatchEvaluator(config, level_table(table))
+    paper.warmup()
+    speed.warmup()
+    genes_a, genes_b, ids = full_length_teams(paper, rng, BATCH)
+    with_speed = [np.concatenate([g, rng.integers(0, genes.SPEED_LEVELS, g.shape[:-1] + (1,),
+                                                  dtype=np.uint8)], axis=-1)
+                  for g in (genes_a, genes_b)]
+    assert np.array_equal(speed.run(*with_speed, trial_ids=ids).state,
+                          paper.run(genes_a, genes_b, trial_ids=ids).state)
+    rates = {'paper': [], 'speed': []}
+    for _ in range(3):   # in turn, so that both see the same machine
+        rates['paper'].append(_best_rate(lambda: paper.evaluate_team(genes_a, genes_b,
+                                                                     trial_ids=ids),
+                                         BATCH, 5, 1.0))
+        rates['speed'].append(_best_rate(lambda: speed.evaluate_team(*with_speed,
+                                                                     trial_ids=ids),
+                                         BATCH, 5, 1.0))
+    return max(rates['paper']), max(rates['speed'])
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog='servobot_sim.bench', description=__doc__)
     parser.add_argument('--reference-trials', type=int, default=40,
@@ -169,6 +203,11 @@ def main(argv=None):
     print(f'BENCH sim_kernel_vs_reference {rates[BATCH] / reference:.1f}')
     print(f'BENCH sim_kernel_trials_per_s_batch64 {rates[64]:.0f}')
     print(f'BENCH sim_kernel_trials_per_s_batch1 {rates[1]:.0f}')
+    paper, speed = layout_rates(classic, table, np.random.default_rng(args.seed))
+    print('# the same teams in the speed layout (random levels; every level moves as speed 0, '
+          'so both run the same paths)')
+    print(f'BENCH sim_kernel_trials_per_s_speed_layout {speed:.0f}')
+    print(f'BENCH sim_kernel_speed_vs_paper_layout {speed / paper:.3f}')
     if not args.options:
         return
     noisy = spread_table(table)
