@@ -89,7 +89,7 @@ def processes(tmp_path):
 
 
 @pytest.fixture(scope='module')
-def module_processes(tmp_path_factory):
+def module_processes(tmp_path_factory, module_domain):
     group = Processes(str(tmp_path_factory.mktemp('processes')))
     yield group
     group.stop_all()

@@ -143,7 +143,7 @@ def solo(stamp, tmp_path, name, team_, *args):
 
 
 @pytest.fixture(scope='module')
-def rig(tmp_path_factory, module_stamp):
+def rig(tmp_path_factory, module_stamp, module_domain):
     """One emulated Stamp (its bumper open), one stamp_bridge (robot a), one harness."""
     tmp = tmp_path_factory.mktemp('bridge')
     emulator = module_stamp()

@@ -87,7 +87,7 @@ class Rig:
 
 
 @pytest.fixture(scope='module')
-def rig(tmp_path_factory, module_stamp):
+def rig(tmp_path_factory, module_stamp, module_domain):
     rig = Rig(str(tmp_path_factory.mktemp('deploy')), module_stamp)
     try:
         yield rig

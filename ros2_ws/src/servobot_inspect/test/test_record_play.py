@@ -118,7 +118,7 @@ def indices_of(kind, raws, limit):
 
 
 @pytest.fixture(scope='module')
-def recorded(tmp_path_factory):
+def recorded(tmp_path_factory, module_domain):
     """A bag recorded from the test publisher, closed with Ctrl-C; and the publisher's log."""
     bag = tmp_path_factory.mktemp('record') / 'run'
     topics = [KINDS[k][0] for k in KINDS]

@@ -37,7 +37,7 @@ NEAR_BOX = {'a': (1.28, 1.04, math.pi / 2), 'b': (1.04, 1.28, 0.0)}
 
 
 @pytest.fixture(scope='module')
-def lab(tmp_path_factory):
+def lab(tmp_path_factory, module_domain):
     folder = tmp_path_factory.mktemp('lab_team')
     log = open(folder / 'launch.log', 'w')
     proc = subprocess.Popen(

@@ -174,7 +174,7 @@ def stop(proc):
 
 
 @pytest.fixture(scope='module')
-def sim():
+def sim(module_domain):
     """One sim process for the module, at rate 200; each test starts from clear_team."""
     log = tempfile.NamedTemporaryFile('w+', prefix='sim-node-', suffix='.log')
     proc = start_sim(log, '--ros-args', '-p', 'rate:=200.0')

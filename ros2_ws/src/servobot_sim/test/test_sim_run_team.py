@@ -59,7 +59,7 @@ class Client(TestGraph):
 
 
 @pytest.fixture(scope='module')
-def sim():
+def sim(module_domain):
     log = tempfile.NamedTemporaryFile('w+', prefix='sim-run-team-', suffix='.log')
     command = [str(SIM)] if SIM.exists() else [sys.executable, '-m', 'servobot_sim.sim_node']
     command += ['--ros-args', '-p', 'gait_table:=ideal', '-p', 'arena:=classic']   # TEAM's model
