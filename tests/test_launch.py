@@ -10,6 +10,7 @@ import signal
 import subprocess
 import sys
 import time
+import xml.etree.ElementTree as ET
 
 import pytest
 
@@ -201,3 +202,25 @@ def test_a_node_that_dies_gives_its_exit_code(tmp_path):
     # on_exit="shutdown": the second node was stopped, not left running
     assert 'has on_exit="shutdown": stopping the others' in proc.stderr
     assert "[servobot_sim] sim: Trying to set parameter 'rate'" in proc.stdout, proc.stdout
+
+
+def test_every_node_a_graph_needs_shuts_its_launch_down_when_it_exits():
+    # on_exit="shutdown", as `ros2 launch` reads it: a graph runs whole or not at all
+    for path in FILES:
+        for node in ET.parse(path).getroot().iter('node'):
+            if node.get('exec') != 'rviz2':   # a viewer the graph does without
+                assert node.get('on_exit') == 'shutdown', (path.name, node.get('exec'))
+
+
+@pytest.mark.slow
+def test_a_node_that_fails_at_start_shuts_the_lab_graph_down_naming_its_error(tmp_path):
+    # the case: bridges and lab exited 2, and deploy kept running, "run_team ready"
+    proc = launch('servobot_lab', 'lab_team.launch.xml', 'baud:=2400',
+                  f'link_a:={tmp_path}/stamp_a', f'link_b:={tmp_path}/stamp_b', timeout=300)
+    assert proc.returncode == 2, proc.stdout + proc.stderr
+    died = [line for line in proc.stderr.splitlines() if 'process has died' in line]
+    assert died and 'exit code 2]: robot_' in died[0], proc.stderr
+    assert '/stamp_bridge: stamp_bridge: ' in died[0] and 'baud' in died[0], died[0]
+    assert 'exited and has on_exit="shutdown": stopping the others' in proc.stderr
+    ended = [line for line in proc.stderr.splitlines() if line.startswith('[launch] process h')]
+    assert len(ended) == 4 and any(line.endswith(': deploy') for line in ended), proc.stderr

@@ -3,8 +3,9 @@
 Starts every <node> of the file (tools/launchfile.py reads it, the same subset `ros2 launch`
 accepts), each as its own process with the command line launch_ros would give it, and prefixes
 each line of output with the node's name. Like `ros2 launch`: a node that exits does not stop
-the others, unless it has on_exit="shutdown"; Ctrl-C (or SIGTERM) sends SIGINT to every node,
-then SIGTERM after 10 s, then SIGKILL after 5 more.
+the others, unless it has on_exit="shutdown" (the workspace's files give it to every node the
+graph needs); a node that dies is named with its last line, its error. Ctrl-C (or SIGTERM)
+sends SIGINT to every node, then SIGTERM after 10 s, then SIGKILL after 5 more.
 
 Exit status: 0 when every node exited 0 (or was stopped by a signal we sent and then exited
 cleanly); otherwise the first non-zero status of a node; 2 for a bad file or argument.
@@ -29,6 +30,8 @@ from launchfile import (  # noqa: E402
     parse_overrides,
 )
 
+# a node we stopped may exit by the signal (negative) or 130: both are clean stops
+STOPPED = (-signal.SIGINT, 130, -signal.SIGTERM)
 SIGINT_GRACE = 10.0
 SIGTERM_GRACE = 5.0
 
@@ -44,12 +47,15 @@ class Child:
         self.popen = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                                       stdin=subprocess.DEVNULL, start_new_session=True)
         self.signalled = False
+        self.last_line = ''   # its error, when it dies: a node's last word is its reason
         self.reader = threading.Thread(target=self._relay, daemon=True)
         self.reader.start()
 
     def _relay(self):
         for raw in iter(self.popen.stdout.readline, b''):
             line = raw.decode(errors='replace').rstrip('\n')
+            if line.strip():
+                self.last_line = line.strip()
             sys.stdout.write(f'[{self.label}] {line}\n')
             sys.stdout.flush()
 
@@ -128,7 +134,10 @@ def run(commands):
     children = []
     labels = {}
     for spec, command in commands:
+        # the node's full name (robot_a/stamp_bridge): two bridges' lines stay apart
         label = display_name(spec)
+        if spec.namespace.strip('/'):
+            label = f'{spec.namespace.strip("/")}/{label}'
         labels[label] = labels.get(label, 0) + 1
         if labels[label] > 1:
             label = f'{label}-{labels[label]}'
@@ -143,14 +152,17 @@ def run(commands):
             if status is None or child in reported:
                 continue
             reported.add(child)
-            if status != 0 and not child.signalled:
+            if status != 0 and not (child.signalled and status in STOPPED):
+                child.reader.join(timeout=2.0)   # its last line, its error, is read
+                error = f': {child.last_line}' if child.last_line else ''
                 _say(f'process has died [pid {child.popen.pid}, exit code {status}]: '
-                     f'{child.label}')
+                     f'{child.label}{error}')
                 code = code or status
             else:
                 _say(f'process has finished cleanly [pid {child.popen.pid}]: {child.label}')
             if child.spec.on_exit == 'shutdown' and not stop.is_set():
-                _say(f'{child.label} exited and has on_exit="shutdown": stopping the others')
+                _say(f'{child.label} exited and has on_exit="shutdown": stopping the others '
+                     '(shutting the launch down)')
                 stop.set()
         if len(reported) == len(children):
             break
@@ -161,9 +173,7 @@ def run(commands):
     for child in children:
         child.reader.join(timeout=2.0)
         status = child.popen.returncode
-        # a node we stopped may exit by the signal (negative) or 130: both are clean stops
-        if child.signalled and status not in (0, -signal.SIGINT, 130, -signal.SIGTERM) \
-                and not code:
+        if child.signalled and status not in (0, *STOPPED) and not code:
             code = 1
     return code
 

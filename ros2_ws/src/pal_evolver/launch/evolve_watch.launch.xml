@@ -14,7 +14,7 @@
     <param name="seed" value="$(var seed)"/>
     <param name="scheme" value="$(var scheme)"/>
   </node>
-  <node pkg="servobot_sim" exec="sim" name="servobot_sim" output="screen">
+  <node pkg="servobot_sim" exec="sim" name="servobot_sim" output="screen" on_exit="shutdown">
     <param from="$(find-pkg-share servobot_sim)/config/sim.yaml"/>
     <param name="rate" value="$(var rate)"/>
     <remap from="team" to="/best_team"/>

@@ -12,7 +12,7 @@
   <arg name="robot_b_pose" default="/tracker/robot_b/pose" description="tracker topic of robot b"/>
   <arg name="box_pose" default="/tracker/box/pose" description="tracker topic of the box"/>
 
-  <node pkg="servobot_bridge" exec="deploy" name="deploy" output="screen">
+  <node pkg="servobot_bridge" exec="deploy" name="deploy" output="screen" on_exit="shutdown">
     <param from="$(var deploy_params)"/>
     <param name="placement" value="$(var placement)"/>
     <remap from="tracker/robot_a/pose" to="$(var robot_a_pose)"/>

@@ -14,7 +14,8 @@
 
   <group>
     <push-ros-namespace namespace="robot_$(var robot)"/>
-    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen">
+    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen"
+          on_exit="shutdown">
       <param from="$(var params_file)"/>
       <param name="robot" value="$(var robot)"/>
       <param name="port" value="$(var port)"/>

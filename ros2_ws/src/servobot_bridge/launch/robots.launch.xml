@@ -22,7 +22,8 @@
 
   <group>
     <push-ros-namespace namespace="robot_a"/>
-    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen">
+    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen"
+          on_exit="shutdown">
       <param from="$(var params_file)"/>
       <param name="robot" value="a"/>
       <param name="port" value="$(var port_a)"/>
@@ -31,14 +32,15 @@
   </group>
   <group>
     <push-ros-namespace namespace="robot_b"/>
-    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen">
+    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen"
+          on_exit="shutdown">
       <param from="$(var params_file)"/>
       <param name="robot" value="b"/>
       <param name="port" value="$(var port_b)"/>
       <remap from="team" to="$(var team_topic)"/>
     </node>
   </group>
-  <node pkg="servobot_bridge" exec="deploy" name="deploy" output="screen">
+  <node pkg="servobot_bridge" exec="deploy" name="deploy" output="screen" on_exit="shutdown">
     <param from="$(var deploy_params)"/>
     <param name="placement" value="wait"/>
     <remap from="tracker/robot_a/pose" to="$(var robot_a_pose)"/>

@@ -20,11 +20,13 @@
   <arg name="tracker_timeout" default="1.0"
        description="s a tracker pose may age before a trial ends (a loaded host delays the lab's)"/>
 
+  <!-- on_exit="shutdown" on every node: the graph runs whole or not at all -->
   <node pkg="servobot_lab" exec="virtual_lab" name="virtual_lab" output="screen"
-        args="--link-a $(var link_a) --link-b $(var link_b) --baud $(var baud)"/>
+        on_exit="shutdown" args="--link-a $(var link_a) --link-b $(var link_b) --baud $(var baud)"/>
   <group>
     <push-ros-namespace namespace="robot_a"/>
-    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen">
+    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen"
+          on_exit="shutdown">
       <param from="$(var bridge_params)"/>
       <param name="robot" value="a"/>
       <param name="port" value="$(var link_a)"/>
@@ -33,14 +35,15 @@
   </group>
   <group>
     <push-ros-namespace namespace="robot_b"/>
-    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen">
+    <node pkg="servobot_bridge" exec="stamp_bridge" name="stamp_bridge" output="screen"
+          on_exit="shutdown">
       <param from="$(var bridge_params)"/>
       <param name="robot" value="b"/>
       <param name="port" value="$(var link_b)"/>
       <param name="baud" value="$(var baud)"/>
     </node>
   </group>
-  <node pkg="servobot_bridge" exec="deploy" name="deploy" output="screen">
+  <node pkg="servobot_bridge" exec="deploy" name="deploy" output="screen" on_exit="shutdown">
     <param from="$(var deploy_params)"/>
     <param name="placement" value="lab"/>
     <param name="tracker_timeout" value="$(var tracker_timeout)"/>

@@ -12,7 +12,7 @@
        description="parameters file of the sim node (arena, gait table, stage...)"/>
   <arg name="rviz" default="false" description="also start RViz with the arena view (full install)"/>
 
-  <node pkg="servobot_sim" exec="sim" name="servobot_sim" output="screen">
+  <node pkg="servobot_sim" exec="sim" name="servobot_sim" output="screen" on_exit="shutdown">
     <param from="$(var params_file)"/>
     <param name="rate" value="$(var rate)"/>
     <remap from="team" to="$(var team_topic)"/>
