@@ -58,6 +58,10 @@ class StampBridge(Node):
         self.settings = s = bridge_options.bridge_settings(
             {name: self.get_parameter(name).value for name in DEFAULTS})
         self.robot, self.robot_id = s.robot, s.robot_id
+        # every line names the robot: robot_a.stamp_bridge in its namespace, else a child logger
+        self.log = self.get_logger()
+        if f'robot_{self.robot}' not in self.log.name.split('.'):
+            self.log = self.log.get_child(f'robot_{self.robot}')
         self.add_on_set_parameters_callback(self._on_set_parameters)
 
         self.period = s.period
@@ -103,7 +107,7 @@ class StampBridge(Node):
                               stop_bits=s.stop_bits, on_status=self._on_status)
         self.link.start()
         runs = '--run starts them' if s.run else 'the start service runs them'
-        self.get_logger().info(
+        self.log.info(
             f'robot {s.robot} on {s.port} at {s.baud} baud 8N{s.stop_bits}; one '
             f'pulse every {self.period * 1000:g} ms; servo config {s.servo.source} '
             f'({s.servo.describe()}: the Stamp must run firmware written from it); teams '
@@ -120,7 +124,7 @@ class StampBridge(Node):
     def _reject(self, topic, exc):
         self.rejected += 1
         self.last_rejection = f'{topic}: {exc}'
-        self.get_logger().warning(f'rejected {topic}, not sent: {exc}')
+        self.log.warning(f'rejected {topic}, not sent: {exc}')
 
     def _on_gait_command(self, msg):
         now = time.monotonic()
@@ -131,7 +135,7 @@ class StampBridge(Node):
             return
         repeats = self._gait_log.line((msg.turn, msg.repetitions, outcome), now)
         if repeats is not None:
-            self.get_logger().info(f'gait_command: gait {msg.turn} for {msg.repetitions} '
+            self.log.info(f'gait_command: gait {msg.turn} for {msg.repetitions} '
                                    f'cycles: {GAIT_OUTCOMES[outcome]}'
                                    f'{gait_command.resend_suffix(repeats)}')
 
@@ -152,28 +156,28 @@ class StampBridge(Node):
             try:
                 info = self._start_run(now)
             except ValueError as exc:
-                self.get_logger().warning(f'--run: {field} armed, not started: {exc}')
+                self.log.warning(f'--run: {field} armed, not started: {exc}')
                 return
             self._remember_start(info['run'], self._to_ros(info['start']))
             self._log_start(info, now)
         else:
-            self.get_logger().info(f'{field}: armed chromosome {chromosome.id} of robot '
+            self.log.info(f'{field}: armed chromosome {chromosome.id} of robot '
                                    f'{self.robot} as {what}; call the start service to run it')
 
     def _on_estop(self, msg):
         engaged = bool(msg.data)
         if self.commander.estop(engaged, f'e-stop on {ESTOP_TOPIC}'):
             if engaged:
-                self.get_logger().error(f'e-stop engaged ({ESTOP_TOPIC}): standing; commands '
+                self.log.error(f'e-stop engaged ({ESTOP_TOPIC}): standing; commands '
                                         'refused until it is released')
             else:
-                self.get_logger().warning(f'e-stop released ({ESTOP_TOPIC}): commands accepted')
+                self.log.warning(f'e-stop released ({ESTOP_TOPIC}): commands accepted')
 
     def _on_stop(self, request, response):
         self.commander.stop('stop service')
         response.success = True
         response.message = f'robot {self.robot} stands'
-        self.get_logger().warning('stop service: standing')
+        self.log.warning('stop service: standing')
         return response
 
     def _start_run(self, now, start=None, max_steps=None, chromosome=None, ident=0):
@@ -190,7 +194,7 @@ class StampBridge(Node):
 
     def _log_start(self, info, now):
         steps = f'{info["max_steps"]} gait cycles' if info['max_steps'] else 'under its lease'
-        self.get_logger().info(f'run {info["run"]}: {info["kind"]} of chromosome {info["id"]} '
+        self.log.info(f'run {info["run"]}: {info["kind"]} of chromosome {info["id"]} '
                                f'({info["source"]}), {steps}, first gait cycle in '
                                f'{info["start"] - now:.3f} s')
 
@@ -206,7 +210,7 @@ class StampBridge(Node):
             response.message = str(exc)
             self.rejected += 1
             self.last_rejection = f'start: {exc}'
-            self.get_logger().warning(f'start refused: {exc}')
+            self.log.warning(f'start refused: {exc}')
             return response
         response.accepted, response.run, response.kind = True, info['run'], info['kind']
         response.start_time = self._remember_start(
@@ -234,9 +238,9 @@ class StampBridge(Node):
     def _log_stops(self):
         stop, finish = self._run_log.news(self.commander)
         if stop is not None:
-            self.get_logger().warning(f'standing still: {stop}')
+            self.log.warning(f'standing still: {stop}')
         if finish is not None:
-            self.get_logger().info(finish)
+            self.log.info(finish)
 
     # --- from the serial thread
     def _on_status(self, flags, t):
@@ -277,15 +281,15 @@ class StampBridge(Node):
         if not self.context.ok():   # after Ctrl-C rosout is gone; the console is not
             # the logger's name (robot_a.stamp_bridge) and the robot, as the node's lines say
             robot = '' if f'robot {self.robot}' in message else f'robot {self.robot}: '
-            print(f'[{level.upper()}] [{self.get_logger().name}]: {robot}{message}',
+            print(f'[{level.upper()}] [{self.log.name}]: {robot}{message}',
                   file=sys.stderr)
             return
         if level == 'error':   # one call site per severity: rclpy requires it
-            self.get_logger().error(message)
+            self.log.error(message)
         elif level == 'warn':
-            self.get_logger().warning(message)
+            self.log.warning(message)
         else:
-            self.get_logger().info(message)
+            self.log.info(message)
 
     def _publish_diagnostics(self):
         self._log_stops()
@@ -335,15 +339,15 @@ def main(args=None):
             cleanup(None, quiet=True)
             raise
         if emulators:
-            node.get_logger().info(f'dry run: emulated Stamp on {emulators[0].slave_path}')
+            node.log.info(f'dry run: emulated Stamp on {emulators[0].slave_path}')
         return node
 
     def cleanup(_node, quiet=False):
         for emulator in emulators:
             emulator.stop()
             if not quiet:
-                print(f'stamp_bridge: dry run: the emulated Stamp executed '
-                      f'{len(emulator.frames)} frames', file=sys.stderr)
+                print(f'stamp_bridge (robot {options.robot or "a"}): dry run: the emulated '
+                      f'Stamp executed {len(emulator.frames)} frames', file=sys.stderr)
         emulators.clear()
 
     return ros_layer.run_node('stamp_bridge', make_node, argv, cleanup=cleanup)

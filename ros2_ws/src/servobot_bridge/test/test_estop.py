@@ -1,7 +1,8 @@
 """`estop on|off|status`: each bridge's state read from its diagnostics (no ROS), then the
 installed executable against two dry-run bridges: on stands both and they report it, off
 releases them, status prints both; no bridge on the graph exits 1 naming the domain; bad input
-exits 2 with one line. And a bridge stopped with Ctrl-C names its robot to its last line."""
+exits 2 with one line. And a bridge names its robot on every line, without a namespace too, to
+its last after Ctrl-C."""
 import pathlib
 import subprocess
 
@@ -101,3 +102,16 @@ def test_a_bridge_names_its_robot_to_its_last_line(processes):
     assert late, tail
     for line in late:
         assert '[robot_b.stamp_bridge]' in line and 'robot b' in line, line
+
+
+@pytest.mark.slow
+def test_a_bridge_without_a_namespace_names_its_robot_on_every_line(processes):
+    bridge = processes.start(BRIDGE + ['--dry-run', '--robot', 'b', '--gait', '16',
+                                       '--repetitions', '1'], 'bridge')
+    assert run_estop('on', '--timeout', TIMEOUT).returncode == 0   # a line of its run, too
+    processes.stop_all()
+    assert bridge.returncode == 0
+    lines = [line for line in processes.log('bridge').splitlines() if line.strip()]
+    assert any('e-stop engaged' in line for line in lines), lines
+    for line in lines:
+        assert 'robot_b' in line or 'robot b' in line, line
