@@ -43,7 +43,9 @@ def build_parser():
         description='Engage (on) or release (off) the e-stop of every robot on the graph, or '
                     "print every bridge's e-stop and command state (status), from the bridges' "
                     '/diagnostics. on: every bridge stands at its next pulse and refuses '
-                    'commands until off. Exits 1 if no bridge confirmed within --timeout.')
+                    'commands until off. Without --bridges it waits %g s after the first '
+                    "bridge's report for the others, then counts the bridges on the graph. "
+                    'Exits 1 if no bridge confirmed within --timeout.' % SETTLE)
     parser.add_argument('action', choices=ACTIONS, metavar='ACTION',
                         help='on, off or status')
     parser.add_argument('--timeout', type=_timeout, default=TIMEOUT_DEFAULT, metavar='SECONDS',

@@ -115,3 +115,11 @@ def test_a_bridge_without_a_namespace_names_its_robot_on_every_line(processes):
     assert any('e-stop engaged' in line for line in lines), lines
     for line in lines:
         assert 'robot_b' in line or 'robot b' in line, line
+
+
+def test_help_says_how_long_it_waits_for_more_bridges():
+    proc = run_estop('--help')
+    text = ' '.join(proc.stdout.split())
+    assert proc.returncode == 0
+    assert f"waits {estop.SETTLE:g} s after the first bridge's report for the others" in text
+    assert f'within {estop.SETTLE:g} s of the first report' in text   # --bridges' default
