@@ -64,6 +64,7 @@ def lab(tmp_path_factory, module_domain):
     text = (folder / 'launch.log').read_text()
     assert proc.returncode == 0, text[-4000:]
     assert 'Traceback' not in text, text[-4000:]
+    assert 'never retrieved' not in text, text[-4000:]   # deploy's shutdown after trials
 
 
 def lab_record(graph, after):

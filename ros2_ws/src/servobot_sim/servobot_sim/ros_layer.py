@@ -19,9 +19,9 @@ from rclpy.exceptions import (
     InvalidParameterValueException,
     ParameterException,
 )
+import rclpy.executors
 from rclpy.executors import (
     ExternalShutdownException,
-    MultiThreadedExecutor,
     SingleThreadedExecutor,
 )
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
@@ -83,6 +83,23 @@ def ros_argv(args=None):
     """(the full argv for rclpy.init, the argv without ROS arguments, program name dropped)."""
     argv = list(sys.argv if args is None else args)
     return argv, remove_ros_args(args=argv)[1:]
+
+
+class MultiThreadedExecutor(rclpy.executors.MultiThreadedExecutor):
+    """rclpy's, with a clean shutdown. Its shutdown destroys the guard condition before its
+    thread pool has run the callbacks already queued, and each of those then fails to trigger
+    it: "The following exception was never retrieved: cannot use Destroyable because
+    destruction was requested" at exit (seen in deploy after a trial). Here the queued ones are
+    dropped and the running ones finish first."""
+
+    def shutdown(self, timeout_sec=None, *, wait_for_threads=True):
+        pool = getattr(self, '_executor', None)   # rclpy's thread pool (private)
+        if pool is not None:
+            pool.shutdown(wait=wait_for_threads, cancel_futures=True)
+            for task in list(getattr(self, '_futures', ())):   # the tasks it was given
+                if not task.done() and not task.executing():
+                    task.cancel()   # closes a dropped callback's coroutine, never started
+        return super().shutdown(timeout_sec, wait_for_threads=wait_for_threads)
 
 
 def run_node(prog, make_node, argv, threads=1, own_signals=False, cleanup=None):
