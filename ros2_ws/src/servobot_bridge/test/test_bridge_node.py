@@ -268,7 +268,8 @@ def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(stamp, tmp_path
         harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0, 'a swing frame')
         proc.send_signal(signal.SIGINT)
         assert proc.wait(10) == 0
-        assert 'sent a stand-still frame' in log_path.read_text(), 'the Stamp acknowledged it'
+        assert 'sent robot b a stand-still frame; port closed' in log_path.read_text(), \
+            'the Stamp acknowledged it'
         emulator.wait(lambda: emulator.frames[-1].servos == table.stand_still, 5.0,
                       "the bridge's stand-still frame")
 
