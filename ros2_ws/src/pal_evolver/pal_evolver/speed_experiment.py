@@ -39,14 +39,14 @@ PAPER = {
 def parser():
     p = argparse.ArgumentParser(
         prog='speed', description="The paper's speed variation in the simulator: replicate "
-        'and compare on the default arena with the paper\'s layout and with the speed layout, '
+        "and compare on the default arena with the paper's layout and with the speed layout, "
         'on the same seeds; BENCH lines and a report.')
     p.add_argument('--output', metavar='DIR', default='runs/speed',
                    help='output folder (default runs/speed); an existing one is resumed')
     p.add_argument('--runs', type=int, default=replicate.DEFAULT_RUNS,
                    help=f'replicate runs per layout (default {replicate.DEFAULT_RUNS})')
     p.add_argument('--generations', type=int, default=None,
-                   help='last stage-2 generation (default: the config\'s, 5000)')
+                   help="last stage-2 generation (default: the config's, 5000)")
     p.add_argument('--compare-seeds', type=int, default=5,
                    help='seeds per partner scheme and layout (default 5; 0: no scheme table)')
     p.add_argument('--quiet', action='store_true', help='no progress lines')
@@ -105,7 +105,7 @@ def report(rows, tables):
     def when(v):
         return 'never' if v is None else f'{v:g}'
     p, s = rows['paper'], rows['speed']
-    lines = ['# Speed variation: the paper\'s cure, in the simulator', '',
+    lines = ["# Speed variation: the paper's cure, in the simulator", '',
              f'The paper: {PAPER["cure"]}. Both layouts on the default arena, on the same '
              'seeds.', '',
              '| the paper says | paper layout (`servobot`) | speed layout (`servobot_speed`) |',

@@ -143,7 +143,7 @@ def solo(stamp, tmp_path, name, team_, *args):
 
 
 @pytest.fixture(scope='module')
-def rig(tmp_path_factory, module_stamp):
+def rig(tmp_path_factory, module_stamp, module_domain):
     """One emulated Stamp (its bumper open), one stamp_bridge (robot a), one harness."""
     tmp = tmp_path_factory.mktemp('bridge')
     emulator = module_stamp()
@@ -268,7 +268,7 @@ def test_a_latched_team_only_arms_and_start_runs_a_bounded_trial(stamp, tmp_path
         harness.spin_until(lambda: emulator.frames[-1].servos == swing, 5.0, 'a swing frame')
         proc.send_signal(signal.SIGINT)
         assert proc.wait(10) == 0
-        assert re.search(r'sent robot [ab] a stand-still frame', log_path.read_text()), \
+        assert 'sent robot b a stand-still frame; port closed' in log_path.read_text(), \
             'the Stamp acknowledged it'
         emulator.wait(lambda: emulator.frames[-1].servos == table.stand_still, 5.0,
                       "the bridge's stand-still frame")

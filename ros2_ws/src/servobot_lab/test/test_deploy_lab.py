@@ -38,7 +38,7 @@ NEAR_BOX = {'a': (1.28, 1.04, math.pi / 2), 'b': (1.04, 1.28, 0.0)}
 
 
 @pytest.fixture(scope='module')
-def lab(tmp_path_factory):
+def lab(tmp_path_factory, module_domain):
     folder = tmp_path_factory.mktemp('lab_team')
     log = open(folder / 'launch.log', 'w')
     proc = subprocess.Popen(
@@ -65,6 +65,7 @@ def lab(tmp_path_factory):
     text = (folder / 'launch.log').read_text()
     assert proc.returncode == 0, text[-4000:]
     assert 'Traceback' not in text, text[-4000:]
+    assert 'never retrieved' not in text, text[-4000:]   # deploy's shutdown after trials
 
 
 def lab_record(graph, after):
