@@ -1,9 +1,9 @@
 """`make anytime`: does learning with the robots in the loop beat a model made without them?
 
 doc/experiments.md, "The experiment: `make anytime`", gives what this module runs: the
-conditions (ideal, default, calibrated, anytime, anytime-bias), the seeds of each run's
-evolution and lab robots, the deployment with its measured fitness and reality gap, and the
-output. The robot trials run in-process through servobot_lab.lab.run_team, the code of the
+conditions (ideal, default, calibrated, calibrated-speed, anytime, anytime-bias), the seeds of
+each run's evolution and lab robots, the deployment with its measured fitness and reality gap,
+and the output. The robot trials run in-process through servobot_lab.lab.run_team, the code of the
 lab/run_team server, without the action. Each trial builds the lab afresh with its foot-slip
 noise seeded by the trial, and every (run, condition) keeps its own evolve folder and writes its
 result file when deployed: the experiment is reproducible and continues where it stopped.
@@ -29,10 +29,10 @@ from pal_evolver.run_files import atomic_write
 from pal_evolver.runner import spec_difference, spec_label
 from servobot_lab import calibrate, lab_robots
 from servobot_lab import lab as lab_module
-from servobot_sim import arena_config, gait_tables, team_trial
+from servobot_sim import arena_config, gait_tables, genes, team_trial
 from servobot_sim.team_io import load_team_yaml
 
-CONDITIONS = ('ideal', 'default', 'calibrated', 'anytime', 'anytime-bias')
+CONDITIONS = ('ideal', 'default', 'calibrated', 'calibrated-speed', 'anytime', 'anytime-bias')
 DEFAULT_CONDITIONS = ('ideal', 'default', 'calibrated', 'anytime')
 DEFAULT_RUNS = 10
 DEFAULT_DEPLOY_TRIALS = 5
@@ -41,7 +41,8 @@ SHIPPED_TABLE_SEED = 1          # the lab robot gait_table_servobot.yaml was mea
 STREAM_DEPLOY, STREAM_CALIBRATE, STREAM_LEARN = 1, 2, 3
 CYCLE_S = 29 * 0.025            # s of one gait cycle at the Stamp's 25 ms pulse
 BENCH_NAMES = {'ideal': 'ideal', 'default': 'default', 'calibrated': 'calibrated',
-               'anytime': 'anytime', 'anytime-bias': 'anytime_bias'}
+               'calibrated-speed': 'calibrated_speed', 'anytime': 'anytime',
+               'anytime-bias': 'anytime_bias'}
 PAPER = ('"at every n generations the computer runs tests on the actual robot and uses these '
          'results for fitness biasing in the GA [5] or in the co-evolution of model parameters '
          '[3]"; future work: "tests on the actual robot"')
@@ -110,14 +111,16 @@ def _finite(x):
 CALIBRATION_FORM = 'paper'
 
 
-def calibrate_robots(seeds, arena, folder):
-    """Both robots calibrated in-process (the calibration's noise seeded per robot); returns
-    the tables' files and the robot trials (runs) and gait cycles the calibration spent."""
+def calibrate_robots(seeds, arena, folder, speeds=(0,)):
+    """Both robots calibrated in-process (the calibration's noise seeded per robot), at the
+    speed levels `speeds`; returns the tables' files and the robot trials (runs) and gait
+    cycles the calibration spent."""
     files, runs, cycles = {}, 0, 0
     for robot in ('a', 'b'):
         noise = {robot: lab_robots.noise_seed(seeds[robot], STREAM_CALIBRATE)}
         lab = lab_module.Lab(lab_module.LabConfig(), seeds=seeds, noise_seeds=noise)
-        result = calibrate.calibrate_lab(robot, lab=lab, form=CALIBRATION_FORM)
+        result = calibrate.calibrate_lab(robot, lab=lab, form=CALIBRATION_FORM,
+                                         gaits=calibrate.speed_codes(calibrate.GAITS, speeds))
         path = folder / f'gait_table_{robot}.yaml'
         calibrate.write_table(result, path, [f'in-process lab robot {robot}, deviation seed '
                                              f'{seeds[robot]} (pal_evolver anytime)'])
@@ -144,9 +147,13 @@ def run_condition(job):
     learn_trials, learn_cycles, robots = 0, 0, None
     if condition == 'ideal':
         config['evaluator.gait_table'], config['evaluator.gait_table_b'] = 'ideal', ''
-    elif condition == 'calibrated':
-        files, learn_trials, learn_cycles = calibrate_robots(seeds, arena, folder)
+    elif condition.startswith('calibrated'):
+        # calibrated-speed: the paper's speed variation, its levels measured on these robots
+        speeds = range(genes.SPEED_LEVELS) if condition == 'calibrated-speed' else (0,)
+        files, learn_trials, learn_cycles = calibrate_robots(seeds, arena, folder, speeds)
         config['evaluator.gait_table'], config['evaluator.gait_table_b'] = files['a'], files['b']
+        if condition == 'calibrated-speed':
+            config['layout'] = genes.SPEED_LAYOUT.name
     elif condition.startswith('anytime'):
         config['anytime.robots'] = 'lab'
         config['anytime.update'] = 'bias' if condition == 'anytime-bias' else 'model'
@@ -278,7 +285,9 @@ def summarise(results, conditions):
 
 LABELS = {'ideal': 'evolve on the ideal table, deploy',
           'default': 'evolve on the default table, deploy', 'calibrated':
-          'calibrate, evolve on the calibrated tables, deploy', 'anytime':
+          'calibrate, evolve on the calibrated tables, deploy',
+          'calibrated-speed': 'calibrate every speed level, evolve the speed layout, deploy',
+          'anytime':
           'anytime learning, model update', 'anytime-bias': 'anytime learning, fitness biasing'}
 
 
@@ -306,7 +315,8 @@ def plot(results, summary, path, model_info):
     plt = pyplot()
     fig, (ax, gx) = plt.subplots(1, 2, figsize=(12, 4.5), gridspec_kw={'width_ratios': [3, 2]})
     colours = {'ideal': 'tab:grey', 'default': 'tab:green', 'calibrated': 'tab:blue',
-               'anytime': 'tab:red', 'anytime-bias': 'tab:orange'}
+               'calibrated-speed': 'tab:purple', 'anytime': 'tab:red',
+               'anytime-bias': 'tab:orange'}
     top = [1000.0]
     for c, s in summary.items():
         rs = [r for r in results if r['condition'] == c]

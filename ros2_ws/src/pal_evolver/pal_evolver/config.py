@@ -251,6 +251,11 @@ def validate(flat):
         if out.get('scheme') == 'pal-sampled' and out.get('pal.sample_size', 1) > k:
             raise ValueError(f'pal.sample_size = {out["pal.sample_size"]} is out of range '
                              f'1..{k} (at most population_size = {k})')
+    if out.get('layout') == genes.SPEED_LAYOUT.name and out.get('anytime.robots', 'off') != 'off' \
+            and out.get('anytime.update') == 'model':
+        raise ValueError("anytime.update = 'model' re-estimates gait tables that have no speed "
+                         "axis; with layout = 'speed' use anytime.update = 'bias', or "
+                         "anytime.robots = 'off'")
     action = out.get('anytime.action')
     if action and not _ROS_NAME.match(action):
         raise ValueError(f'anytime.action = {action!r} is not a ROS action name (letters, '

@@ -10,7 +10,7 @@ from servobot_sim import arena_config, gait_tables
 TINY = ['--runs', '1', '--generations', '4', '--stage1-generations', '2', '--population', '8',
         '--set', 'pal.period=2', '--set', 'anytime.every=1', '--set', 'anytime.stage1_every=2',
         '--deploy-trials', '2', '--jobs', '2', '--quiet',
-        '--conditions', 'ideal,calibrated,anytime,anytime-bias']
+        '--conditions', 'ideal,calibrated,calibrated-speed,anytime,anytime-bias']
 
 
 def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
@@ -28,6 +28,14 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
     assert record['model']['arena'] == arena_config.DEFAULT_ARENA
     summary = record['summary']
     assert summary['calibrated']['robot_trials_median'] == 2 * 32 * 3   # the calibration runs
+    # and at every speed level too (stand-still once): 1 + 31 x 4 gaits
+    assert summary['calibrated-speed']['robot_trials_median'] == 2 * 125 * 3
+    speed = yaml.safe_load((out / 'results' / 'run-1-calibrated-speed.yaml').read_text())
+    assert speed['finished'] and len(speed['deploy_fitness']) == 2
+    evolved = yaml.safe_load((out / 'runs' / 'run-1' / 'calibrated-speed' / 'evolve' /
+                              'config.yaml').read_text())
+    assert evolved['layout'] == 'speed'
+    assert 'BENCH anytime_measured_fitness_calibrated_speed ' in printed
     # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each
     assert summary['anytime']['robot_trials_median'] == 8
     assert summary['anytime-bias']['robot_trials_median'] == 4          # stage 2 only
