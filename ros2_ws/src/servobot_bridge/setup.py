@@ -31,6 +31,7 @@ setup(
             'stamp_firmware = servobot_bridge.servo_config:main',
             'deploy = servobot_bridge.deploy_node:main',
             'estop = servobot_bridge.estop_node:main',
+            'team_goal = servobot_bridge.team_goal_node:main',
         ],
     },
 )

@@ -64,7 +64,7 @@ class Bridges:
     """The runner's bridges: robot_a's and robot_b's start and stop services."""
 
     def __init__(self, node, clock, group):
-        self.clock = clock
+        self.node, self.clock = node, clock
         self.clients = {(r, s): node.create_client(
             StartRun if s == 'start' else Trigger, ros_names.bridge_name(r, name),
             callback_group=group) for r in ROBOTS for s, name in SERVICE_NAMES.items()}
@@ -73,6 +73,14 @@ class Bridges:
 
     def ready(self, robot, service):
         return self.clients[robot, service].service_is_ready()
+
+    def drivers(self, robot):
+        """The nodes that publish the robot's gait cycles: its bridges ('/ns/name', one per
+        endpoint, since ROS 2 allows two nodes of one name)."""
+        topic = self.node.resolve_topic_name(ros_names.bridge_name(robot,
+                                                                   ros_names.BRIDGE_GAIT_CYCLE))
+        return sorted(f'{i.node_namespace.rstrip("/")}/{i.node_name}'
+                      for i in self.node.get_publishers_info_by_topic(topic))
 
     def service_name(self, robot, service):
         return self.names[robot, service]

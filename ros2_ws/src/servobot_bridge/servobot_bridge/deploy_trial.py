@@ -231,6 +231,11 @@ class TrialRunner:
                             f'{self.bridges.service_name(robot, service)} service')
                 if outcome != 'ok':
                     return outcome
+        for robot in ROBOTS:
+            drivers = self.bridges.drivers(robot)
+            if len(drivers) > 1:   # both would drive the one robot from one StartRun
+                return (f'{len(drivers)} bridges drive robot_{robot} on this graph (nodes '
+                        f'{", ".join(drivers)}): refusing goals until one is gone')
 
         def states():
             with self._lock:

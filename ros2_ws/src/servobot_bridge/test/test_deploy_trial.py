@@ -88,9 +88,13 @@ class FakeBridges:
         self.walking = {r: None for r in ROBOTS}   # the run a robot walks, None: it stands
         self.runs = {r: 0 for r in ROBOTS}
         self.starts, self.stops = [], []          # (time, requests) and times of the calls
+        self.driving = {r: [f'/robot_{r}/stamp_bridge'] for r in ROBOTS}
 
     def ready(self, robot, service):
         return self.services[robot, service]
+
+    def drivers(self, robot):
+        return self.driving[robot]
 
     def service_name(self, robot, service):
         return f'/robot_{robot}/{service}'
@@ -421,6 +425,18 @@ def test_bridges_that_are_not_running_refuse_a_goal_naming_the_service():
     assert record.end_reason == 'cancelled'
     assert record.message == 'cancelled by the client, before the trial started'
     assert world.clock.t - t0 == pytest.approx(1.0, abs=0.05)
+
+
+def test_two_bridges_for_one_robot_refuse_goals_until_one_is_gone():
+    world = World()
+    world.bridges.driving['b'] = ['/robot_b/stamp_bridge', '/robot_b/stamp_bridge']
+    record = world.run(goal())
+    assert record.end_reason == 'rejected' and not world.bridges.starts
+    assert record.message == ('2 bridges drive robot_b on this graph (nodes '
+                              '/robot_b/stamp_bridge, /robot_b/stamp_bridge): refusing goals '
+                              'until one is gone')
+    world.bridges.driving['b'] = ['/robot_b/stamp_bridge']
+    assert world.run(goal()).end_reason == 'max_steps'
 
 
 def test_a_bridge_without_diagnostics_refuses_a_goal():

@@ -4,6 +4,7 @@ Ctrl-C, shutdown, exit codes) and the RunTeam action server that the sim, the la
 all run. No node imports another node; each imports this. The rules behind a trial live in
 team_trial.py, not here.
 """
+import inspect
 import os
 import signal
 import sys
@@ -86,6 +87,10 @@ def ros_argv(args=None):
     return argv, remove_ros_args(args=argv)[1:]
 
 
+_WAIT_FOR_THREADS = 'wait_for_threads' in inspect.signature(
+    rclpy.executors.MultiThreadedExecutor.shutdown).parameters
+
+
 class MultiThreadedExecutor(rclpy.executors.MultiThreadedExecutor):
     """rclpy's, with a clean shutdown. Its shutdown destroys the guard condition before its
     thread pool has run the callbacks already queued, and each of those then fails to trigger
@@ -100,7 +105,9 @@ class MultiThreadedExecutor(rclpy.executors.MultiThreadedExecutor):
             for task in list(getattr(self, '_futures', ())):   # the tasks it was given
                 if not task.done() and not task.executing():
                     task.cancel()   # closes a dropped callback's coroutine, never started
-        return super().shutdown(timeout_sec, wait_for_threads=wait_for_threads)
+        if _WAIT_FOR_THREADS:
+            return super().shutdown(timeout_sec, wait_for_threads=wait_for_threads)
+        return super().shutdown(timeout_sec)   # Jazzy's takes no wait_for_threads
 
 
 def run_node(prog, make_node, argv, threads=1, own_signals=False, cleanup=None):
