@@ -10,10 +10,7 @@ import sys
 import time
 
 from diagnostic_msgs.msg import DiagnosticArray
-import rclpy
 from rclpy.duration import Duration
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from rclpy.node import Node
 from std_msgs.msg import Bool
 
 from servobot_sim import ros_layer, ros_names
@@ -70,18 +67,8 @@ def press(node, executor, args):
 def main(args=None):
     argv, own = ros_layer.ros_argv(args)
     options = estop.build_parser().parse_args(own)
-    rclpy.init(args=argv)
-    node = Node(f'estop_{os.getpid()}', start_parameter_services=False)
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    try:
-        return press(node, executor, options)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        return 130
-    finally:
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return ros_layer.run_client('estop', lambda node, executor: press(node, executor, options),
+                                argv)
 
 
 if __name__ == '__main__':

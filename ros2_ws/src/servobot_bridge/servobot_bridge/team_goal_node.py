@@ -7,10 +7,7 @@ import os
 import sys
 import time
 
-import rclpy
 from rclpy.action import ActionClient
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
-from rclpy.node import Node
 
 from servobot_msgs.action import RunTeam
 from servobot_sim import ros_layer, team_io
@@ -61,18 +58,8 @@ def main(args=None):
     except ValueError as exc:
         print(f'team_goal: {exc}', file=sys.stderr)
         return team_goal.EXIT_USAGE
-    rclpy.init(args=argv)
-    node = Node(f'team_goal_{os.getpid()}', start_parameter_services=False)
-    executor = SingleThreadedExecutor()
-    executor.add_node(node)
-    try:
-        return send(node, executor, options, team)
-    except (KeyboardInterrupt, ExternalShutdownException):
-        return 130
-    finally:
-        executor.shutdown()
-        node.destroy_node()
-        rclpy.try_shutdown()
+    return ros_layer.run_client('team_goal', lambda node, executor: send(node, executor,
+                                                                         options, team), argv)
 
 
 if __name__ == '__main__':

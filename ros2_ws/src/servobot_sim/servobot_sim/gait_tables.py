@@ -550,6 +550,18 @@ def check_transitions(transitions, field='transitions'):
     return dict(sorted(out.items()))
 
 
+def check_keys(item, name, keys, required):
+    """`item` is a mapping of `keys`, holding every one of `required`; ValueError names it."""
+    if not isinstance(item, dict):
+        raise ValueError(f'{name} must be a mapping with keys {", ".join(keys)}')
+    unknown = sorted(str(k) for k in set(item) - set(keys))
+    if unknown:
+        raise ValueError(f'{name}.{unknown[0]} is not a known key; allowed: {", ".join(keys)}')
+    for key in required:
+        if key not in item:
+            raise ValueError(f'{name}.{key} is missing')
+
+
 def transitions_from_list(items, field='transitions'):
     """{(from, to): Transition} of a table file's `transitions` list; ValueError naming the
     entry."""
@@ -561,15 +573,7 @@ def transitions_from_list(items, field='transitions'):
     out = {}
     for i, item in enumerate(items):
         name = f'{field}[{i}]'
-        if not isinstance(item, dict):
-            raise ValueError(f'{name} must be a mapping with keys {", ".join(TRANSITION_KEYS)}')
-        unknown = sorted(str(k) for k in set(item) - set(TRANSITION_KEYS))
-        if unknown:
-            raise ValueError(f'{name}.{unknown[0]} is not a known key; allowed: '
-                             f'{", ".join(TRANSITION_KEYS)}')
-        for key in TRANSITION_KEYS[:5]:
-            if key not in item:
-                raise ValueError(f'{name}.{key} is missing')
+        check_keys(item, name, TRANSITION_KEYS, TRANSITION_KEYS[:5])
         key = (item['from'], item['to'])
         if key in out:
             raise ValueError(f'{name}: the transition {key[0]} -> {key[1]} is listed twice')
@@ -614,15 +618,7 @@ def speeds_from_list(items, source='table', field='speeds'):
     out = []
     for i, item in enumerate(items):
         name = f'{field}[{i}]'
-        if not isinstance(item, dict):
-            raise ValueError(f'{name} must be a mapping with keys {", ".join(SPEED_KEYS)}')
-        unknown = sorted(str(k) for k in set(item) - set(SPEED_KEYS))
-        if unknown:
-            raise ValueError(f'{name}.{unknown[0]} is not a known key; allowed: '
-                             f'{", ".join(SPEED_KEYS)}')
-        for key in SPEED_KEYS:
-            if key not in item:
-                raise ValueError(f'{name}.{key} is missing')
+        check_keys(item, name, SPEED_KEYS, SPEED_KEYS)
         speed = item['speed']
         if isinstance(speed, bool) or speed != i + 1:
             raise ValueError(f'{name}.speed = {speed!r}: list the speed levels 1..'

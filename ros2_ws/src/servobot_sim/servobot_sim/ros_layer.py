@@ -26,6 +26,7 @@ from rclpy.executors import (
     ExternalShutdownException,
     SingleThreadedExecutor,
 )
+from rclpy.node import Node
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.signals import SignalHandlerOptions
 from rclpy.utilities import remove_ros_args
@@ -108,6 +109,24 @@ class MultiThreadedExecutor(rclpy.executors.MultiThreadedExecutor):
         if _WAIT_FOR_THREADS:
             return super().shutdown(timeout_sec, wait_for_threads=wait_for_threads)
         return super().shutdown(timeout_sec)   # Jazzy's takes no wait_for_threads
+
+
+def run_client(name, function, argv):
+    """A short-lived command on the graph (estop, team_goal): rclpy on `argv`, one node
+    `name_<pid>` (no parameter services) and its executor for `function(node, executor)`;
+    returns its exit status, 130 on Ctrl-C."""
+    rclpy.init(args=argv)
+    node = Node(f'{name}_{os.getpid()}', start_parameter_services=False)
+    executor = SingleThreadedExecutor()
+    executor.add_node(node)
+    try:
+        return function(node, executor)
+    except (KeyboardInterrupt, ExternalShutdownException):
+        return 130
+    finally:
+        executor.shutdown()
+        node.destroy_node()
+        rclpy.try_shutdown()
 
 
 def run_node(prog, make_node, argv, threads=1, own_signals=False, cleanup=None):
