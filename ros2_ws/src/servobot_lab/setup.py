@@ -25,7 +25,7 @@ setup(
     license='Apache-2.0',
     entry_points={
         'console_scripts': [
-            'virtual_lab = servobot_lab.lab_node:main',
+            'virtual_lab = servobot_lab.virtual_lab:main',
             'calibrate = servobot_lab.calibrate_cli:main',
         ],
     },

@@ -3,6 +3,7 @@ refusals, and the robot that a real stamp_bridge walks through the lab's pty."""
 import math
 import os
 import pathlib
+import signal
 import subprocess
 import sys
 import time
@@ -245,3 +246,23 @@ def test_two_labs_on_one_graph_refuse_goals_until_one_is_gone(processes):
         assert result.success, result.message
     finally:
         graph.close()
+
+
+def test_ctrl_c_while_the_lab_loads_exits_without_a_traceback():
+    """A launch that shuts down at start-up (a bridge refused its options) sends Ctrl-C while
+    virtual_lab still loads its modules (the numba kernel takes seconds)."""
+    exe = pathlib.Path(__file__).resolve().parents[4] / 'ros2_ws' / 'install' / 'servobot_lab' \
+        / 'lib' / 'servobot_lab' / 'virtual_lab'
+    proc = subprocess.Popen([str(exe), '--robots', 'a'], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        # mid-import: rclpy's libraries are mapped, the lab is not up yet
+        wait_until(lambda: proc.poll() is not None or 'rclpy' in pathlib.Path(
+            f'/proc/{proc.pid}/maps').read_text(), 60.0, 'virtual_lab to load rclpy')
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert 'Traceback' not in err, err
+    assert proc.returncode in (0, 130), (proc.returncode, err)
