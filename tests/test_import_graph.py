@@ -20,7 +20,8 @@ MAY_IMPORT = {
 LAB_IN_PROCESS = {'pal_evolver.anytime_experiment', 'pal_evolver.model_check'}
 # a module that starts a node may import it (the executable's main), no node another node
 NODE_MAINS = {'pal_evolver.evolve': 'pal_evolver.evolve_node',
-              'servobot_lab.calibrate_cli': 'servobot_lab.calibrate_node'}
+              'servobot_lab.calibrate_cli': 'servobot_lab.calibrate_node',
+              'servobot_lab.virtual_lab': 'servobot_lab.lab_node'}
 
 
 def modules():
