@@ -204,8 +204,9 @@ def main(argv=None):
     print(f'BENCH sim_kernel_trials_per_s_batch64 {rates[64]:.0f}')
     print(f'BENCH sim_kernel_trials_per_s_batch1 {rates[1]:.0f}')
     paper, speed = layout_rates(classic, table, np.random.default_rng(args.seed))
-    print('# the same teams in the speed layout (random levels; every level moves as speed 0, '
-          'so both run the same paths)')
+    print('# the same teams in the paper layout and in the speed layout (random levels; every '
+          'level moves as speed 0, so both run the same paths), timed in turn')
+    print(f'BENCH sim_kernel_trials_per_s_paper_layout {paper:.0f}')
     print(f'BENCH sim_kernel_trials_per_s_speed_layout {speed:.0f}')
     print(f'BENCH sim_kernel_speed_vs_paper_layout {speed / paper:.3f}')
     if not args.options:
