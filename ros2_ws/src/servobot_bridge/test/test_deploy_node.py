@@ -288,6 +288,32 @@ def test_ctrl_c_on_deploy_during_a_trial_stands_both_robots_first(rig):
     assert result.success, result.message
 
 
+def test_a_second_bridge_for_a_robot_makes_deploy_refuse_goals_until_it_is_gone(rig):
+    """Both bridges would drive robot b from one StartRun: deploy names the two and runs no
+    trial while they are on the graph, and serves again once one is stopped."""
+    rig.start('bridge_b_twice', BRIDGE + ['--dry-run', '--robot', 'b', '--ros-args', '-r',
+                                          '__ns:=/robot_b'])
+    results = []
+
+    def refused():
+        status, result, _ = rig.run(goal(max_steps=1))
+        results.append(result)
+        return '2 bridges drive robot_b on this graph' in result.message
+    rig.graph.wait(refused, 60.0, 'deploy to see the second bridge')
+    assert results[-1].end_reason == 'rejected' and results[-1].steps == 0
+    stop_process(rig.procs.pop('bridge_b_twice'), 15.0)
+
+    def served():
+        status, result, _ = rig.run(goal(max_steps=1))
+        results.append(result)
+        return result.success
+    try:
+        rig.graph.wait(served, 60.0, 'deploy to serve again once it is gone')
+    except AssertionError:
+        raise AssertionError(f'the last goal: {results[-1].end_reason}: '
+                             f'{results[-1].message}') from None
+
+
 def test_a_killed_bridge_aborts_the_trial_and_the_other_robot_stands(rig):
     handle = running(rig, [])
     rig.procs['bridge_b'].kill()
@@ -357,23 +383,3 @@ def test_help_needs_no_ros_graph():
     assert proc.returncode == 0 and 'run_team' in proc.stdout and 'tracker_timeout' in \
         proc.stdout
 
-
-def test_a_second_bridge_for_a_robot_makes_deploy_refuse_goals_until_it_is_gone(rig):
-    """Both bridges would drive robot b from one StartRun: deploy names the two and runs no
-    trial while they are on the graph, and serves again once one is stopped."""
-    rig.start('bridge_b_twice', BRIDGE + ['--dry-run', '--robot', 'b', '--ros-args', '-r',
-                                          '__ns:=/robot_b'])
-    results = []
-
-    def refused():
-        status, result, _ = rig.run(goal(max_steps=1))
-        results.append(result)
-        return '2 bridges drive robot_b on this graph' in result.message
-    rig.graph.wait(refused, 60.0, 'deploy to see the second bridge')
-    assert results[-1].end_reason == 'rejected' and results[-1].steps == 0
-    stop_process(rig.procs.pop('bridge_b_twice'), 15.0)
-
-    def served():
-        status, result, _ = rig.run(goal(max_steps=1))
-        return result.success
-    rig.graph.wait(served, 60.0, 'deploy to serve again once it is gone')

@@ -21,8 +21,10 @@ def test_chromosome_prints_in_field_order_with_nan():
         'approach_cycle:\n'
         '- turn: 16\n'
         '  repetitions: 3\n'
+        '  speed: 0\n'
         'push_cycle: []\n'
-        'fitness: .nan\n')
+        'fitness: .nan\n'
+        "layout: ''\n")
 
 
 def test_nested_message_strings_and_floats():
@@ -33,7 +35,7 @@ def test_nested_message_strings_and_floats():
     assert doc['fitness'] == 15625.0 and isinstance(doc['fitness'], float)
     assert doc['partner_scheme'] == 'pal'
     assert doc['robot_b'] == {'robot': 0, 'id': 0, 'approach_cycle': [], 'push_cycle': [],
-                              'fitness': 0.0}
+                              'fitness': 0.0, 'layout': ''}
 
 
 def test_arrays_numpy_and_bytes_become_plain_lists():

@@ -236,14 +236,26 @@ def test_two_labs_on_one_graph_refuse_goals_until_one_is_gone(processes):
         graph.wait(lambda: graph.node.count_publishers(status_topic) == 2, 30.0, 'two labs')
         standing = goal(max_steps=2, from_start_poses=True, approach_a=((0, 1),),
                         approach_b=((0, 1),))
-        _, result, _ = graph.result(graph.send(standing, lab=True), 60.0)
-        assert not result.success and result.end_reason == 'rejected', result.message
+        results = []
+
+        def refused():   # once the labs themselves see each other (discovery is per process)
+            results.append(graph.result(graph.send(standing, lab=True), 60.0)[1])
+            return not results[-1].success
+        graph.wait(refused, 60.0, 'the labs to refuse a goal')
+        result = results[-1]
+        assert result.end_reason == 'rejected', result.message
         assert 'another lab/run_team server is on this graph (node /virtual_lab' in \
             result.message
         stop_process(second)
         graph.wait(lambda: graph.node.count_publishers(status_topic) == 1, 30.0, 'one lab')
-        _, result, _ = graph.result(graph.send(standing, lab=True), 60.0)
-        assert result.success, result.message
+
+        def served():   # once the first lab, too, has seen the second go
+            results.append(graph.result(graph.send(standing, lab=True), 60.0)[1])
+            return results[-1].success
+        try:
+            graph.wait(served, 60.0, 'the first lab to serve again')
+        except AssertionError:
+            raise AssertionError(f'the last goal: {results[-1].message}') from None
     finally:
         graph.close()
 
