@@ -81,14 +81,23 @@ def run_play(args, ros_args):
             raise InspectError(f'nothing to play in {args.bag}')
         upgrades = {}
         store = msgdefs.DefinitionStore()
-        for topic, msg_class in classes.items():
+        for topic, msg_class in list(classes.items()):
             connection = by_topic[topic][0]
             installed = store.installed_hash(connection.msgtype)
-            if installed is not None and connection.digest != installed:
+            if installed is None or connection.digest == installed:
+                continue
+            try:
                 upgrades[topic] = Upgrade(connection, msg_class)
-                _say(f'{topic}: recorded as an older {connection.msgtype}; its messages are '
-                     'read by the definition in the bag and played as the installed type '
-                     '(fields it lacks keep their defaults)')
+            except Exception as err:   # noqa: BLE001 - rosbags' parsers raise their own kinds
+                _say(f'skipping {topic}: recorded as another {connection.msgtype} than the '
+                     f'installed one, and its stored definition cannot be read ({err})')
+                del classes[topic]
+                continue
+            _say(f'{topic}: recorded as an older {connection.msgtype}; its messages are '
+                 'read by the definition in the bag and played as the installed type '
+                 '(fields it lacks keep their defaults)')
+        if not classes:
+            raise InspectError(f'nothing to play in {args.bag}')
         with ros_session('play', ros_args) as (node, executor):
             publishers = {}
             for topic, msg_class in classes.items():
