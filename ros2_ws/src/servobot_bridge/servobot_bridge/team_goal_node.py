@@ -36,14 +36,13 @@ def send(node, executor, args, team):
     try:
         executor.spin_until_future_complete(done)
     except KeyboardInterrupt:   # cancel it: the robots stand at once
-        cancel = handle.cancel_goal_async()
+        handle.cancel_goal_async()
         deadline = time.monotonic() + 5.0
         while not done.done() and time.monotonic() < deadline:
             executor.spin_once(timeout_sec=0.1)
         if not done.done():
             print('team_goal: cancelled; no result yet', file=sys.stderr)
             return 130
-        del cancel
     lines, code = team_goal.result_lines(done.result().result)
     for line in lines:
         print(line, flush=True)

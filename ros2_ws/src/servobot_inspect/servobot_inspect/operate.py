@@ -4,6 +4,7 @@ import sys
 import time
 
 from rclpy.action import ActionClient
+from rclpy.duration import Duration
 from rclpy.executors import ExternalShutdownException
 from rclpy.qos import DurabilityPolicy, HistoryPolicy, QoSProfile, ReliabilityPolicy
 
@@ -108,7 +109,6 @@ def run_pub(args, ros_args):
 
 
 def _duration(seconds):
-    from rclpy.duration import Duration
     return Duration(seconds=seconds) if seconds else Duration(seconds=-1)
 
 
