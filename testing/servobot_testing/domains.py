@@ -15,6 +15,9 @@ SAFE = range(1, 102)   # the ids free of port clashes on Linux
 # the domain the suite was started in, and the one the user exported if with_env.sh moved it
 # away: never taken
 _AVOID = {os.environ.get('ROS_DOMAIN_ID', ''), os.environ.get('SERVOBOT_DOMAIN_AVOID', '')}
+# where this process looks next: round the ids, so the next test never gets the one just freed
+# (a slow-dying node of the last test would meet it there)
+_cursor = random.randrange(len(SAFE))
 
 
 def take_domain():
@@ -25,9 +28,10 @@ def take_domain():
             os.makedirs(LOCKS, mode=0o1777, exist_ok=True)
         finally:
             os.umask(old)
-    start = random.randrange(len(SAFE))
+    global _cursor
     for i in range(len(SAFE)):
-        domain = SAFE[(start + i) % len(SAFE)]
+        index = (_cursor + i) % len(SAFE)
+        domain = SAFE[index]
         if str(domain) in _AVOID or str(domain) == os.environ.get('ROS_DOMAIN_ID'):
             continue
         old = os.umask(0)
@@ -42,6 +46,7 @@ def take_domain():
         except OSError:
             os.close(fd)
             continue
+        _cursor = index + 1
         return domain, fd
     raise RuntimeError(f'no free ROS_DOMAIN_ID in {SAFE.start}..{SAFE.stop - 1} on this machine')
 
