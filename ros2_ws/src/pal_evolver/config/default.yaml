@@ -28,6 +28,8 @@ evaluator:
   gait_table_b: ''          # robot B's; '' = the same as gait_table
   arena: ''                 # model options: classic | paper | an arena file; '' = the default
   rescore_trials: 20        # with execution noise: noisy trials averaged for the elite's fitness
+  noise_trials: 1           # robust evaluation: noisy trials behind each evaluation (1: one)
+  robust: mean              # mean | qP: their mean, or a low quantile (q25: lower quartile)
 anytime:                    # anytime learning with the robots in the loop (doc/anytime.md)
   robots: 'off'             # off | lab (virtual_lab's lab/run_team) | robots (deploy's run_team)
   action: ''                # RunTeam action; '' = lab/run_team for lab, run_team for robots

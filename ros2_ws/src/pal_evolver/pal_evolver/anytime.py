@@ -177,8 +177,7 @@ class BiasedEvaluator:
     def __getattr__(self, name):   # trials, noisy, resolved, set_noise_key, warmup, ...
         return getattr(self.inner, name)
 
-    def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None, trial_ids=None):
-        kwargs = {} if trial_ids is None else {'trial_ids': trial_ids}
+    def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None, **kwargs):
         raw = np.asarray(self.inner.evaluate_team(genes_a, genes_b, index_a, index_b, **kwargs),
                          dtype=np.float64)
         if not len(self.memory):
@@ -365,8 +364,8 @@ class AnytimeLearning:
                 setter((self.config['seed'], stream, generation))
             for i, (ga, gb) in enumerate(teams):
                 index = np.zeros(n, np.int64)
-                kwargs = {'trial_ids': np.arange(i * n, (i + 1) * n, dtype=np.int64)} \
-                    if noisy else {}
+                kwargs = {'trial_ids': np.arange(i * n, (i + 1) * n, dtype=np.int64),
+                          'each_trial': True} if noisy else {}
                 values = evaluator.evaluate_team(ga[None], gb[None], index, index, **kwargs)
                 scores.append(float(np.mean(values)))
         finally:

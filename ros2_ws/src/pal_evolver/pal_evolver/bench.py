@@ -13,6 +13,11 @@ timed in turn, and their ratio. Evolved teams end when a robot leaves the arena,
 are in full-length trial equivalents: gait cycles (steps) run per second over max_steps. The
 two tables' paths differ, so BENCH sim_kernel_terms_cost times the terms alone: servobot with
 every term present and zero (the same paths, asserted) over servobot, as a time ratio.
+
+Then robust evaluation on those pairs, in the default arena with execution noise 1 on
+servobot, timed in turn: BENCH evolve_robust_trials_per_s_noiseless (no noise),
+_k1 (one noisy trial per evaluation) and _k8 (evaluator.noise_trials 8, batched in one kernel
+call), each in simulated trials per second, and BENCH evolve_robust_k8_vs_k1, their ratio.
 """
 import argparse
 import math
@@ -65,7 +70,48 @@ def main(argv=None):
     print(f'BENCH evolve_generations_per_s {(cfg["stage2.generations"] + 1) / wall:.1f}')
     print(f'BENCH evolve_evaluator_share {evaluator.seconds / wall:.3f}')
     table_cost(*run.genes())
+    robust_cost(cfg, *run.genes())
     return 0
+
+
+def robust_cost(cfg, genes_a, genes_b, budget=8.0, k=8):
+    """Trials per second of evaluation without noise, with one noisy trial, and with k
+    (module docstring)."""
+    import os
+    import tempfile
+
+    from pal_evolver.evaluator import resolve_model
+    with tempfile.TemporaryDirectory() as folder:
+        arena = os.path.join(folder, 'noisy.yaml')
+        with open(arena, 'w') as f:
+            f.write('execution_noise: 1.0\n')
+        base = dict(cfg, **{'evaluator.gait_table': 'servobot'})
+        noisy = dict(base, **{'evaluator.arena': arena})
+        cases = {'noiseless': (base, 1), 'k1': (noisy, 1), f'k{k}': (noisy, k)}
+        evaluators = {}
+        for name, (config, trials) in cases.items():
+            config = dict(config, **{'evaluator.noise_trials': trials})
+            evaluators[name] = make_evaluator(config, resolve_model(config))
+            evaluators[name].warmup()
+            evaluators[name].set_noise_key((1, 2, 0))
+    k_a, k_b = len(genes_a), len(genes_b)
+    index_a, index_b = (np.repeat(np.arange(k_a), k_b), np.tile(np.arange(k_b), k_a))
+    best = dict.fromkeys(evaluators, math.inf)
+    start = time.perf_counter()
+    for i in range(40):
+        for name, evaluator in evaluators.items():
+            t0 = time.perf_counter()
+            evaluator.evaluate_team(genes_a, genes_b, index_a, index_b)
+            best[name] = min(best[name], time.perf_counter() - t0)
+        if i >= 4 and time.perf_counter() - start > budget:
+            break
+    n = len(index_a)
+    rate = {name: n * evaluators[name].trials_per_evaluation / best[name] for name in best}
+    print(f"# robust evaluation: the {n} pairs of the run's last populations in the default "
+          f'arena on servobot, execution noise 1, timed in turn; trials per second')
+    for name in evaluators:
+        print(f'BENCH evolve_robust_trials_per_s_{name} {rate[name]:.0f}')
+    print(f'BENCH evolve_robust_k{k}_vs_k1 {rate[f"k{k}"] / rate["k1"]:.3f}')
 
 
 def table_cost(genes_a, genes_b, budget=8.0):

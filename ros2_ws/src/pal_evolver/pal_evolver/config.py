@@ -25,6 +25,9 @@ ANYTIME_UPDATES = ('model', 'bias')
 _ROS_NAME = re.compile(r'^[~/]?[A-Za-z_][A-Za-z0-9_]*(/[A-Za-z_][A-Za-z0-9_]*)*$')
 GENERATIONS_MAX = 10_000_000
 POPULATION_MAX = 4096
+NOISE_TRIALS_MAX = 256
+ROBUST_MEAN = 'mean'
+_QUANTILE = re.compile(r'^q(\d{1,3})$')
 
 
 class Key:
@@ -118,6 +121,12 @@ SCHEMA = {
     'evaluator.rescore_trials': Key(int, "With execution noise: fresh noisy trials whose mean "
                                     "is the generation's elite team fitness (Figure 5, best "
                                     'team)', 1, 10000),
+    'evaluator.noise_trials': Key(int, 'Robust evaluation: noisy trials behind each '
+                                  "evaluation's fitness, in both stages (1: one trial, as "
+                                  'without it; more needs execution noise)', 1, NOISE_TRIALS_MAX),
+    'evaluator.robust': Key(str, "Robust evaluation: an evaluation's fitness from its "
+                            "noise_trials trials: mean, or a low quantile qP (P in 0..100: "
+                            'q0 the worst trial, q25 the lower quartile)'),
     # anytime learning with the robots in the loop (pal_evolver/anytime.py, doc/anytime.md)
     'anytime.robots': Key(str, 'Anytime learning: off, lab (the virtual lab, lab/run_team) or '
                           "robots (deploy's run_team, two ServoBots); robot trials go through "
@@ -164,6 +173,7 @@ RESUME_KEYS = ('anytime.server_timeout', 'anytime.trial_timeout')
 LEGACY = {'layout': genes.DEFAULT_LAYOUT,   # runs from before layouts had the paper's
           'evaluator.gait_table_b': '', 'evaluator.arena': 'classic',
           'evaluator.rescore_trials': 20,
+          'evaluator.noise_trials': 1, 'evaluator.robust': 'mean',   # before robust evaluation
           # runs from before anytime learning ran without robots
           'anytime.robots': 'off', 'anytime.action': '', 'anytime.update': 'model',
           'anytime.every': 25, 'anytime.stage1_every': 50, 'anytime.extra_teams': 1,
@@ -256,11 +266,25 @@ def validate(flat):
         raise ValueError("anytime.update = 'model' re-estimates gait tables that have no speed "
                          "axis; with layout = 'speed' use anytime.update = 'bias', or "
                          "anytime.robots = 'off'")
+    if 'evaluator.robust' in out:
+        robust_percent(out['evaluator.robust'])
     action = out.get('anytime.action')
     if action and not _ROS_NAME.match(action):
         raise ValueError(f'anytime.action = {action!r} is not a ROS action name (letters, '
                          "digits and _ in tokens separated by '/', e.g. lab/run_team)")
     return out
+
+
+def robust_percent(robust, field='evaluator.robust'):
+    """None for 'mean', else P of the quantile 'qP' (P in 0..100); ValueError naming the
+    field otherwise."""
+    if robust == ROBUST_MEAN:
+        return None
+    match = _QUANTILE.match(robust) if isinstance(robust, str) else None
+    if match is None or int(match.group(1)) > 100:
+        raise ValueError(f"{field} = {robust!r} is not 'mean' or a quantile 'qP' with P in "
+                         "0..100 (q0: the worst trial, q50: the median, q25: the lower quartile)")
+    return int(match.group(1))
 
 
 def anytime_action(config):

@@ -8,7 +8,14 @@ evaluator on that record, in-process (never through topics). No rclpy here; the 
 
 Execution noise is keyed on (seed, stream, generation, trial); the streams of a run are listed
 here, so no two uses share one.
+
+Robust evaluation (doc/evolution.md, "Robust evaluation"): with evaluator.noise_trials K > 1,
+each evaluation is K noisy trials, batched in one kernel call, and its fitness their mean or a
+low quantile (evaluator.robust). Evaluation t's k-th trial has trial id t*K + k, so K = 1 keeps
+the ids, and the results, of a run without it.
 """
+import numpy as np
+
 from pal_evolver import config as config_mod
 from servobot_sim import arena_config, gait_tables, genes, model
 
@@ -20,6 +27,19 @@ STREAM_PREDICT = 4     # anytime learning: a tested team's predicted fitness
 STREAM_BEST = 5        # anytime learning: the best team so far, judged on a new model
 
 PARALLEL_MIN_TRIALS = 1024
+ROBUST_MEAN = config_mod.ROBUST_MEAN
+
+
+def robust_fitness(scores, robust=ROBUST_MEAN):
+    """Each row's fitness from its K trials, scores (n, K): their mean, or for 'qP' the
+    smallest score that at least P% of the row's trials do not exceed (the k-th smallest,
+    k = max(1, ceil(P * K / 100)); q0 is the worst trial)."""
+    scores = np.asarray(scores, dtype=np.float64)
+    percent = config_mod.robust_percent(robust)
+    if percent is None:
+        return scores.mean(axis=1)
+    rank = max(1, -(-percent * scores.shape[1] // 100))   # ceil in integers: no float edge
+    return np.partition(scores, rank - 1, axis=1)[:, rank - 1]
 
 
 def _load_table(spec, field):
@@ -72,7 +92,23 @@ def make_evaluator(config, resolved=None):
     from servobot_sim.batch import BatchEvaluator
     resolved = resolve_model(config) if resolved is None else resolved
     arena, tables = model_from_resolved(resolved)
-    return ThreadsBySize(BatchEvaluator(arena, tables), resolved)
+    inner = BatchEvaluator(arena, tables)
+    noise_trials = config.get('evaluator.noise_trials', 1)
+    if noise_trials > 1 and not inner.noisy:
+        raise ValueError(f'evaluator.noise_trials = {noise_trials} needs execution noise, and '
+                         "this model has none (the arena's execution_noise is 0, or neither "
+                         'gait table has a measured spread): set it to 1, or use an arena '
+                         'with execution_noise > 0 and a calibrated table')
+    return ThreadsBySize(inner, resolved, noise_trials,
+                         config.get('evaluator.robust', ROBUST_MEAN))
+
+
+def _repeated(genes, index, n, k):
+    """The chromosome index of each of n*k trials: each evaluation's, k times (the batch
+    evaluator's default index: one chromosome for all, else one each)."""
+    if index is None:
+        index = np.zeros(n, np.int64) if len(genes) == 1 else np.arange(n, dtype=np.int64)
+    return np.repeat(np.asarray(index, np.int64), k)
 
 
 class ThreadsBySize:
@@ -81,11 +117,18 @@ class ThreadsBySize:
     Waking the kernel's thread pool costs milliseconds on a loaded machine, more than a 2k
     batch of trials takes on one core; the k x k batches of punctuated generations use every
     thread the process has. Results do not depend on the thread count (the kernel's promise).
+
+    With noise_trials K > 1, evaluate_team and evaluate_solo give each evaluation's robust
+    fitness over K noisy trials (robust_fitness); each_trial=True gives one trial's fitness
+    per request, as K = 1 does (the elite's rescoring and anytime learning's scores).
     """
 
-    def __init__(self, inner, resolved=None):
+    def __init__(self, inner, resolved=None, noise_trials=1, robust=ROBUST_MEAN):
         self.inner = inner
         self.resolved = resolved
+        self.noise_trials = int(noise_trials)
+        self.robust = robust
+        config_mod.robust_percent(robust)
         self.noise_key = None
         # lazy, as make_evaluator's import: numba is heavy (the batch kernel loads it anyway)
         import numba
@@ -98,6 +141,11 @@ class ThreadsBySize:
     @property
     def noisy(self):
         return self.inner.noisy
+
+    @property
+    def trials_per_evaluation(self):
+        """Simulated trials behind one evaluation's fitness (K with robust evaluation)."""
+        return self.noise_trials if self.noisy else 1
 
     def set_noise_key(self, key):
         """(seed, stream, generation) of the next calls' execution noise."""
@@ -116,11 +164,29 @@ class ThreadsBySize:
         finally:
             self._numba.set_num_threads(before)
 
-    def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None, trial_ids=None):
-        n = len(index_a) if index_a is not None else max(len(genes_a), len(genes_b))
-        return self._call(n, self.inner.evaluate_team, genes_a, genes_b, index_a, index_b,
-                          noise_key=self.noise_key, trial_ids=trial_ids)
+    def _repeat(self, n, trial_ids, each_trial):
+        """(K, ids of the n*K trials or the given ones) of a request of n evaluations."""
+        k = 1 if each_trial else self.trials_per_evaluation
+        if k == 1:
+            return 1, trial_ids
+        base = np.arange(n, dtype=np.int64) if trial_ids is None else \
+            np.asarray(trial_ids, dtype=np.int64)
+        return k, (base[:, None] * k + np.arange(k, dtype=np.int64)).ravel()
 
-    def evaluate_solo(self, genes, robot='a'):
-        return self._call(len(genes), self.inner.evaluate_solo, genes, robot=robot,
-                          noise_key=self.noise_key)
+    def evaluate_team(self, genes_a, genes_b, index_a=None, index_b=None, trial_ids=None,
+                      each_trial=False):
+        n = len(index_a) if index_a is not None else max(len(genes_a), len(genes_b))
+        k, ids = self._repeat(n, trial_ids, each_trial)
+        if k > 1:
+            index_a, index_b = _repeated(genes_a, index_a, n, k), _repeated(genes_b, index_b, n, k)
+        fitness = self._call(n * k, self.inner.evaluate_team, genes_a, genes_b, index_a,
+                             index_b, noise_key=self.noise_key, trial_ids=ids)
+        return fitness if k == 1 else robust_fitness(fitness.reshape(n, k), self.robust)
+
+    def evaluate_solo(self, genes, robot='a', each_trial=False):
+        n = len(genes)
+        k, ids = self._repeat(n, None, each_trial)
+        index = None if k == 1 else _repeated(genes, None, n, k)
+        fitness = self._call(n * k, self.inner.evaluate_solo, genes, robot=robot, index=index,
+                             noise_key=self.noise_key, trial_ids=ids)
+        return fitness if k == 1 else robust_fitness(fitness.reshape(n, k), self.robust)

@@ -286,9 +286,10 @@ class Evolution:
             trials, punctuated = evaluation.trials, evaluation.punctuated
             alpha_a, alpha_b, elite = evaluation.alpha_a, evaluation.alpha_b, \
                 evaluation.elite_fitness
-            if getattr(self.evaluator, 'noisy', False):
-                elite, rescored = self._rescore(evaluation, g)
-                trials += rescored
+        trials *= getattr(self.evaluator, 'trials_per_evaluation', 1)
+        if evaluation is not None and getattr(self.evaluator, 'noisy', False):
+            elite, rescored = self._rescore(evaluation, g)
+            trials += rescored
         return fa, fb, trials, punctuated, alpha_a, alpha_b, elite, evaluation
 
     def _noise_key(self, stream, generation):
@@ -305,7 +306,8 @@ class Evolution:
             none = np.zeros(n, np.int64)
             scores = self.evaluator.evaluate_team(evaluation.elite_a[None],
                                                   evaluation.elite_b[None], none, none,
-                                                  trial_ids=np.arange(n, dtype=np.int64))
+                                                  trial_ids=np.arange(n, dtype=np.int64),
+                                                  each_trial=True)
         finally:
             self._noise_key(STREAM_STAGE2, generation)
         return float(np.mean(scores)), n
