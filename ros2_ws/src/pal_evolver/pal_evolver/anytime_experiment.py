@@ -13,6 +13,7 @@ import csv
 import datetime
 import math
 import pathlib
+import re
 import sys
 import time
 
@@ -29,23 +30,112 @@ from pal_evolver.run_files import atomic_write
 from pal_evolver.runner import spec_difference, spec_label
 from servobot_lab import calibrate, lab_robots
 from servobot_lab import lab as lab_module
-from servobot_sim import arena_config, gait_tables, genes, team_trial
+from servobot_sim import arena_config, gait_tables, genes, team_trial, yaml_files
+from servobot_sim.resources import config_file
 from servobot_sim.team_io import load_team_yaml
 
-CONDITIONS = ('ideal', 'default', 'calibrated', 'calibrated-speed', 'anytime', 'anytime-bias')
-DEFAULT_CONDITIONS = ('ideal', 'default', 'calibrated', 'anytime')
+CONDITIONS_FILE = 'anytime.yaml'     # pal_evolver/config/: the conditions, as data
 DEFAULT_RUNS = 10
 DEFAULT_DEPLOY_TRIALS = 5
 DEFAULT_ROBOT_SEED = 3
 SHIPPED_TABLE_SEED = 1          # the lab robot gait_table_servobot.yaml was measured on
 STREAM_DEPLOY, STREAM_CALIBRATE, STREAM_LEARN = 1, 2, 3
 CYCLE_S = 29 * 0.025            # s of one gait cycle at the Stamp's 25 ms pulse
-BENCH_NAMES = {'ideal': 'ideal', 'default': 'default', 'calibrated': 'calibrated',
-               'calibrated-speed': 'calibrated_speed', 'anytime': 'anytime',
-               'anytime-bias': 'anytime_bias'}
+ABOVE = 1000.0                  # a run "works" on the robots when it measures above this
 PAPER = ('"at every n generations the computer runs tests on the actual robot and uses these '
          'results for fitness biasing in the GA [5] or in the co-evolution of model parameters '
          '[3]"; future work: "tests on the actual robot"')
+
+
+CONDITION_KEYS = ('name', 'note', 'table', 'form', 'speeds', 'execution_noise', 'anytime',
+                  'config')
+TABLE_SOURCES = ('ideal', 'default', 'calibrated')
+# keys a condition's config may not set: the condition chooses them
+CONDITION_OWNS = ('evaluator.gait_table', 'evaluator.gait_table_b', 'evaluator.arena',
+                  'anytime.robots', 'anytime.update')
+_NAME = re.compile(r'^[a-z][a-z0-9-]*$')
+
+
+def load_conditions(path=None):
+    """({name: condition}, default names) of the conditions file (default: the shipped
+    config/anytime.yaml), validated; ValueError names the field and the allowed values."""
+    path = pathlib.Path(path) if path is not None else config_file('pal_evolver',
+                                                                   CONDITIONS_FILE)
+    try:
+        data = yaml_files.load(yaml_files.read_bytes(path))
+    except OSError as exc:
+        raise ValueError(f'{path}: cannot read: {exc.strerror or exc}') from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f'{path}: not valid YAML ({yaml_files.describe(exc)})') from None
+    if not isinstance(data, dict) or set(data) - {'description', 'default', 'conditions'}:
+        raise ValueError(f'{path}: a mapping of description, default and conditions')
+    items = data.get('conditions')
+    if not isinstance(items, list) or not items:
+        raise ValueError(f'{path}: conditions must be a list of conditions')
+    conditions = {}
+    for i, item in enumerate(items):
+        field = f'{path}: conditions[{i}]'
+        condition = check_condition(item, field)
+        if condition['name'] in conditions:
+            raise ValueError(f'{field}.name = {condition["name"]!r} is listed twice')
+        conditions[condition['name']] = condition
+    default = data.get('default')
+    if not isinstance(default, list) or not default or \
+            any(name not in conditions for name in default):
+        raise ValueError(f'{path}: default must list conditions of this file '
+                         f'({", ".join(conditions)})')
+    return conditions, list(default)
+
+
+def check_condition(item, field):
+    if not isinstance(item, dict):
+        raise ValueError(f'{field} must be a mapping of {", ".join(CONDITION_KEYS)}')
+    unknown = sorted(str(k) for k in set(item) - set(CONDITION_KEYS))
+    if unknown:
+        raise ValueError(f'{field}.{unknown[0]} is not a known key; allowed: '
+                         f'{", ".join(CONDITION_KEYS)}')
+    name = item.get('name')
+    if not isinstance(name, str) or not _NAME.match(name):
+        raise ValueError(f'{field}.name = {name!r} must be lower-case letters, digits and -')
+    field = f'{field} ({name})'
+    out = {'name': name, 'note': item.get('note', ''), 'table': item.get('table'),
+           'form': item.get('form', 'paper'), 'speeds': item.get('speeds', 1),
+           'execution_noise': item.get('execution_noise', 0.0),
+           'anytime': item.get('anytime', 'off'), 'config': {}}
+    if not isinstance(out['note'], str):
+        raise ValueError(f'{field}.note must be a string')
+    table = out['table']
+    if table not in TABLE_SOURCES and table not in gait_tables.GAIT_TABLES:
+        raise ValueError(f'{field}.table = {table!r} is not one of '
+                         f'{", ".join(TABLE_SOURCES + tuple(gait_tables.GAIT_TABLES))}')
+    if table != 'calibrated' and ('form' in item or 'speeds' in item):
+        raise ValueError(f'{field}: form and speeds are for table calibrated only')
+    if out['form'] not in calibrate.FORMS:
+        raise ValueError(f'{field}.form = {out["form"]!r} is not one of '
+                         f'{", ".join(calibrate.FORMS)}')
+    speeds = out['speeds']
+    if isinstance(speeds, bool) or not isinstance(speeds, int) or \
+            not 1 <= speeds <= genes.SPEED_LEVELS:
+        raise ValueError(f'{field}.speeds = {speeds!r} is out of range 1..{genes.SPEED_LEVELS}')
+    noise = out['execution_noise']
+    out['execution_noise'] = arena_config.OPTIONS['execution_noise'].check(
+        f'{field}.execution_noise', noise)
+    if out['anytime'] not in ('off',) + config_mod.ANYTIME_UPDATES:
+        raise ValueError(f'{field}.anytime = {out["anytime"]!r} is not one of off, '
+                         f'{", ".join(config_mod.ANYTIME_UPDATES)}')
+    overrides = item.get('config', {})
+    try:
+        flat = config_mod.flatten(overrides if overrides is not None else {}, f'{field}.config')
+    except ValueError as exc:
+        raise ValueError(str(exc)) from None
+    owned = sorted(set(flat) & set(CONDITION_OWNS))
+    if owned:
+        raise ValueError(f'{field}.config.{owned[0]}: the condition sets it (table, '
+                         'execution_noise, anytime)')
+    for key, value in flat.items():
+        flat[key] = config_mod.SCHEMA[key].check(f'{field}.config.{key}', value)
+    out['config'] = flat
+    return out
 
 
 def parser():
@@ -57,9 +147,9 @@ def parser():
     p.add_argument('--runs', type=int, default=DEFAULT_RUNS,
                    help=f'runs per condition, 1..{runner.RUNS_MAX} (default {DEFAULT_RUNS})')
     p.add_argument('--conditions', default=None,
-                   help=f'comma-separated, of {", ".join(CONDITIONS)} (default '
-                   f'{",".join(DEFAULT_CONDITIONS)}; default only when the default table is not '
-                   'ideal)')
+                   help='comma-separated names of conditions of config/anytime.yaml, or all '
+                   "(default: the file's default list; default only when the default table "
+                   'is not ideal)')
     p.add_argument('--robot-seed', type=int, default=DEFAULT_ROBOT_SEED,
                    help='run i uses lab robots of deviation seeds S + 2i and S + 2i + 1 '
                    f'(default {DEFAULT_ROBOT_SEED}; at least 2: seed 1 is the robot the shipped '
@@ -84,15 +174,18 @@ def check_options(args):
                          f'{SHIPPED_TABLE_SEED} is the robot the shipped table was measured on)')
     if args.jobs is not None and not 1 <= args.jobs <= 256:
         raise ValueError(f'--jobs = {args.jobs} is out of range 1..256')
+    known, default = load_conditions()
     if args.conditions is None:
-        return [c for c in DEFAULT_CONDITIONS
-                if c != 'default' or gait_tables.DEFAULT_GAIT_TABLE != 'ideal']
-    conditions = [c.strip() for c in args.conditions.split(',') if c.strip()]
-    bad = [c for c in conditions if c not in CONDITIONS]
-    if bad or not conditions or len(set(conditions)) != len(conditions):
-        raise ValueError(f'--conditions = {args.conditions!r}: give distinct names of '
-                         f'{", ".join(CONDITIONS)}')
-    return conditions
+        names = [c for c in default if c != 'default' or gait_tables.DEFAULT_GAIT_TABLE != 'ideal']
+    elif args.conditions.strip() == 'all':
+        names = list(known)
+    else:
+        names = [c.strip() for c in args.conditions.split(',') if c.strip()]
+        bad = [c for c in names if c not in known]
+        if bad or not names or len(set(names)) != len(names):
+            raise ValueError(f'--conditions = {args.conditions!r}: give all, or distinct names '
+                             f'of {", ".join(known)}')
+    return [known[name] for name in names]
 
 
 # --------------------------------------------------------------------------------------------
@@ -106,28 +199,56 @@ def _finite(x):
     return None if x is None or not math.isfinite(float(x)) else float(x)
 
 
-# The calibrated condition's table: the paper's two columns, as the experiment's figures
-# (doc/experiments.md) were made; a condition on the full table is still to come.
-CALIBRATION_FORM = 'paper'
-
-
-def calibrate_robots(seeds, arena, folder, speeds=(0,)):
+def calibrate_robots(seeds, arena, folder, speeds=(0,), form='paper'):
     """Both robots calibrated in-process (the calibration's noise seeded per robot), at the
-    speed levels `speeds`; returns the tables' files and the robot trials (runs) and gait
-    cycles the calibration spent."""
+    speed levels `speeds`, in table form `form`; returns the tables' files, and the robot
+    trials (runs from a hand placement) and gait cycles the calibration spent."""
     files, runs, cycles = {}, 0, 0
+    design = 'none' if form == 'paper' else 'nodes'
+    gaits = calibrate.speed_codes(calibrate.GAITS, speeds)
     for robot in ('a', 'b'):
         noise = {robot: lab_robots.noise_seed(seeds[robot], STREAM_CALIBRATE)}
         lab = lab_module.Lab(lab_module.LabConfig(), seeds=seeds, noise_seeds=noise)
-        result = calibrate.calibrate_lab(robot, lab=lab, form=CALIBRATION_FORM,
-                                         gaits=calibrate.speed_codes(calibrate.GAITS, speeds))
+        result = calibrate.calibrate_lab(robot, lab=lab, form=form, gaits=gaits, design=design)
         path = folder / f'gait_table_{robot}.yaml'
         calibrate.write_table(result, path, [f'in-process lab robot {robot}, deviation seed '
                                              f'{seeds[robot]} (pal_evolver anytime)'])
         files[robot] = str(path.resolve())
-        runs += len(result.results) * result.repetitions
-        cycles += len(result.results) * result.repetitions * result.cycles
+        n, placements, _ = calibrate.robot_time(gaits, result.repetitions, result.cycles,
+                                                design)
+        runs += placements
+        cycles += n
     return files, runs, cycles
+
+
+def _noisy_arena(config, noise, folder):
+    """An arena file: the config's arena with this execution noise; its path."""
+    options = arena_config.arena_options(config['evaluator.arena'], 'evaluator.arena')
+    options['execution_noise'] = noise
+    path = folder / 'arena.yaml'
+    _atomic_yaml(path, {'description': f"the experiment's arena, execution noise {noise:g}",
+                        **options})
+    return str(path.resolve())
+
+
+def condition_config(condition, config, seeds, arena, folder):
+    """(the evolver config, robot trials and gait cycles spent before evolving) of a
+    condition: its table (calibrating both robots first for table calibrated), its arena's
+    execution noise, its anytime learning and its config keys."""
+    config = dict(config, **condition['config'])
+    trials = cycles = 0
+    table = condition['table']
+    if table == 'calibrated':
+        files, trials, cycles = calibrate_robots(seeds, arena, folder,
+                                                 range(condition['speeds']), condition['form'])
+        config['evaluator.gait_table'], config['evaluator.gait_table_b'] = files['a'], files['b']
+    elif table != 'default':
+        config['evaluator.gait_table'], config['evaluator.gait_table_b'] = table, ''
+    if condition['execution_noise'] > 0:
+        config['evaluator.arena'] = _noisy_arena(config, condition['execution_noise'], folder)
+    if condition['anytime'] != 'off':
+        config['anytime.robots'], config['anytime.update'] = 'lab', condition['anytime']
+    return config_mod.validate(config), trials, cycles
 
 
 def run_condition(job):
@@ -143,20 +264,10 @@ def run_condition(job):
     arena = arena_config.ArenaConfig(**job['arena'])
     seeds = {'a': job['robot_seeds'][0], 'b': job['robot_seeds'][1]}
     condition = job['condition']
-    config = dict(job['config'])
-    learn_trials, learn_cycles, robots = 0, 0, None
-    if condition == 'ideal':
-        config['evaluator.gait_table'], config['evaluator.gait_table_b'] = 'ideal', ''
-    elif condition.startswith('calibrated'):
-        # calibrated-speed: the paper's speed variation, its levels measured on these robots
-        speeds = range(genes.SPEED_LEVELS) if condition == 'calibrated-speed' else (0,)
-        files, learn_trials, learn_cycles = calibrate_robots(seeds, arena, folder, speeds)
-        config['evaluator.gait_table'], config['evaluator.gait_table_b'] = files['a'], files['b']
-        if condition == 'calibrated-speed':
-            config['layout'] = genes.SPEED_LAYOUT.name
-    elif condition.startswith('anytime'):
-        config['anytime.robots'] = 'lab'
-        config['anytime.update'] = 'bias' if condition == 'anytime-bias' else 'model'
+    robots = None
+    config, learn_trials, learn_cycles = condition_config(condition, job['config'], seeds,
+                                                          arena, folder)
+    if condition['anytime'] != 'off':
         robots = lab_robots.LabRobots((seeds['a'], seeds['b']), stream=STREAM_LEARN)
     output = folder / 'evolve'
 
@@ -178,7 +289,7 @@ def run_condition(job):
     team = load_team_yaml(output / 'elite_team.yaml')
     predicted = float(team.fitness)
     curve = []
-    if condition.startswith('anytime'):
+    if condition['anytime'] != 'off':
         with open(output / anytime.ROWS_CSV, newline='') as f:
             rows = list(csv.DictReader(f))
         learn_trials = len(rows)
@@ -190,7 +301,7 @@ def run_condition(job):
                 for j in range(job['deploy_trials'])]
     mean = float(np.mean(measured))
     result = {'name': job['name'], 'finished': True, 'spec': job['spec'],
-              'run': job['run'], 'condition': condition, 'seed': job['config']['seed'],
+              'run': job['run'], 'condition': condition['name'], 'seed': job['config']['seed'],
               'robot_seeds': list(job['robot_seeds']),
               'predicted_fitness': predicted, 'measured_fitness': mean,
               'deploy_fitness': [float(m) for m in measured],
@@ -219,7 +330,7 @@ def jobs_for(config, conditions, runs, robot_seed, deploy_trials, output, model_
         seed = (config['seed'] + i) % (config_mod.SEED_MAX + 1)
         seeds = (robot_seed + 2 * i, robot_seed + 2 * i + 1)
         for condition in conditions:
-            name = f'run-{i + 1}-{condition}'
+            name = f'run-{i + 1}-{condition["name"]}'
             spec = {'condition': condition, 'seed': seed, 'robot_seeds': list(seeds),
                     'deploy_trials': deploy_trials,
                     'config': config_mod.nest({k: v for k, v in config.items()
@@ -230,7 +341,7 @@ def jobs_for(config, conditions, runs, robot_seed, deploy_trials, output, model_
                          'config': dict(config, seed=seed), 'robot_seeds': seeds,
                          'deploy_trials': deploy_trials, 'arena': model_info['arena_options'],
                          'spec': spec, 'folder': str(output / 'runs' / f'run-{i + 1}' /
-                                                     condition),
+                                                     condition['name']),
                          'result': str(output / 'results' / f'{name}.yaml')})
     return jobs
 
@@ -262,20 +373,27 @@ def quartiles(values):
 
 
 def summarise(results, conditions):
+    """Per condition (in order): the measured fitness on the lab robots, the prediction and
+    the reality gap, and what learning cost on the robots."""
     out = {}
-    for c in conditions:
+    for condition in conditions:
+        c = condition['name']
         rs = [r for r in results if r['condition'] == c]
         measured = quartiles([r['measured_fitness'] for r in rs])
         gap = quartiles([r['reality_gap'] for r in rs])
         predicted = quartiles([r['predicted_fitness'] for r in rs])
         out[c] = {'runs': len(rs), 'measured_median': measured[0],
                   'measured_iqr': [measured[1], measured[2]],
+                  'runs_measured_above_1000': sum(1 for r in rs
+                                                  if r['measured_fitness'] > ABOVE),
                   'predicted_median': predicted[0],
                   'reality_gap_median': gap[0], 'reality_gap_iqr': [gap[1], gap[2]],
                   'gap_defined': sum(1 for r in rs if r['reality_gap'] is not None),
                   'robot_trials_median': quartiles([r['robot_trials'] for r in rs])[0],
                   'robot_minutes_median': quartiles([r['robot_cycles'] * CYCLE_S / 60.0
                                                      for r in rs])[0],
+                  # every robot trial, calibration run or team trial, starts from one
+                  'hand_placements_median': quartiles([r['robot_trials'] for r in rs])[0],
                   'runs_measured_above_0': sum(1 for r in rs if r['measured_fitness'] > 0),
                   'deploy_trials_above_0': sum(1 for r in rs for m in r['deploy_fitness']
                                                if m > 0),
@@ -283,44 +401,42 @@ def summarise(results, conditions):
     return out
 
 
-LABELS = {'ideal': 'evolve on the ideal table, deploy',
-          'default': 'evolve on the default table, deploy', 'calibrated':
-          'calibrate, evolve on the calibrated tables, deploy',
-          'calibrated-speed': 'calibrate every speed level, evolve the speed layout, deploy',
-          'anytime':
-          'anytime learning, model update', 'anytime-bias': 'anytime learning, fitness biasing'}
+def bench_name(condition):
+    return condition.replace('-', '_')
 
 
 def _n(v, fmt='{:,.0f}'):
     return 'n/a' if v is None or not math.isfinite(v) else fmt.format(v)
 
 
-def format_table(summary, model_info):
+def format_table(summary, model_info, notes):
     lines = [f'arena {model_info["arena"]}, default table {model_info["gait_table"]}', '',
-             '| condition | runs | measured fitness: median (IQR) | predicted (median) | '
-             'reality gap: median (IQR) | runs measured > 0 | robot trials spent (median) | '
-             'robot time (min, median) |', '|---|---|---|---|---|---|---|---|']
+             '| condition | runs | measured fitness: median (IQR) | runs measured > 1,000 | '
+             'predicted (median) | reality gap: median (IQR) | robot trials spent (median) | '
+             'robot time (min, median) | hand placements (median) |',
+             '|---|---|---|---|---|---|---|---|---|']
     for c, s in summary.items():
         lines.append(
-            f'| {c}: {LABELS[c]} | {s["runs"]} | {_n(s["measured_median"])} '
+            f'| {c}: {notes[c]} | {s["runs"]} | {_n(s["measured_median"])} '
             f'({_n(s["measured_iqr"][0])} - {_n(s["measured_iqr"][1])}) | '
+            f'{s["runs_measured_above_1000"]} | '
             f'{_n(s["predicted_median"])} | {_n(s["reality_gap_median"], "{:+.3f}")} '
             f'({_n(s["reality_gap_iqr"][0], "{:+.3f}")} - '
-            f'{_n(s["reality_gap_iqr"][1], "{:+.3f}")}) | {s["runs_measured_above_0"]} | '
-            f'{_n(s["robot_trials_median"])} | {_n(s["robot_minutes_median"], "{:.1f}")} |')
+            f'{_n(s["reality_gap_iqr"][1], "{:+.3f}")}) | '
+            f'{_n(s["robot_trials_median"])} | {_n(s["robot_minutes_median"], "{:.1f}")} | '
+            f'{_n(s["hand_placements_median"])} |')
     return '\n'.join(lines)
 
 
 def plot(results, summary, path, model_info):
     plt = pyplot()
     fig, (ax, gx) = plt.subplots(1, 2, figsize=(12, 4.5), gridspec_kw={'width_ratios': [3, 2]})
-    colours = {'ideal': 'tab:grey', 'default': 'tab:green', 'calibrated': 'tab:blue',
-               'calibrated-speed': 'tab:purple', 'anytime': 'tab:red',
-               'anytime-bias': 'tab:orange'}
+    palette = plt.get_cmap('tab10')
+    colours = {c: palette(i % 10) for i, c in enumerate(summary)}
     top = [1000.0]
     for c, s in summary.items():
         rs = [r for r in results if r['condition'] == c]
-        if c.startswith('anytime') and rs and rs[0]['curve']:
+        if rs and rs[0]['curve']:
             length = min(len(r['curve']) for r in rs)
             x = [float(np.median([r['curve'][j][0] for r in rs])) for j in range(length)]
             values = np.array([[r['curve'][j][1] for j in range(length)] for r in rs])
@@ -346,7 +462,8 @@ def plot(results, summary, path, model_info):
     data = [[r['reality_gap'] for r in results if r['condition'] == c and
              r['reality_gap'] is not None] for c in summary]
     gx.boxplot([d if d else [math.nan] for d in data])
-    gx.set_xticks(range(1, len(summary) + 1), list(summary))
+    gx.set_xticks(range(1, len(summary) + 1), list(summary), rotation=30, ha='right',
+                  fontsize=8)
     gx.axhline(0.0, color='grey', lw=0.8, ls=':')
     gx.set(ylabel='reality gap (measured - predicted) / predicted', title='reality gap per run')
     fig.tight_layout()
@@ -392,12 +509,13 @@ def main(argv=None):
               f'the same command again to continue (--output {output})', file=sys.stderr)
         return cli.EXIT_STOPPED
     summary = summarise(results, conditions)
-    table = format_table(summary, model_info)
+    table = format_table(summary, model_info, {c['name']: c['note'] for c in conditions})
     print(table)
     plot(results, summary, output / 'anytime.png', model_info)
     jobs_wall = sum(r['wall_s'] for r in results)
     record = {'date': datetime.date.today().isoformat(), 'model': model_info,
-              'runs': args.runs, 'conditions': conditions, 'robot_seed': args.robot_seed,
+              'runs': args.runs, 'conditions': [c['name'] for c in conditions],
+              'condition_specs': conditions, 'robot_seed': args.robot_seed,
               'deploy_trials': args.deploy_trials, 'config': config_mod.nest(config),
               'paper': PAPER, 'summary': summary, 'wall_s': round(wall, 1),
               'jobs_wall_s_sum': round(jobs_wall, 1)}
@@ -408,9 +526,11 @@ def main(argv=None):
                 f'back), {jobs_wall:.1f} s of job time in all.\n')
     print(f'plot: {output / "anytime.png"}; tables: {output / "anytime.md"}')
     for c, s in summary.items():
-        print(f'BENCH anytime_measured_fitness_{BENCH_NAMES[c]} {s["measured_median"]:.1f}')
+        print(f'BENCH anytime_measured_fitness_{bench_name(c)} {s["measured_median"]:.1f}')
     for c, s in summary.items():
-        print(f'BENCH anytime_reality_gap_{BENCH_NAMES[c]} {s["reality_gap_median"]:.4f}')
+        print(f'BENCH anytime_runs_above_1000_{bench_name(c)} {s["runs_measured_above_1000"]}')
+    for c, s in summary.items():
+        print(f'BENCH anytime_reality_gap_{bench_name(c)} {s["reality_gap_median"]:.4f}')
     if 'anytime' in summary:
         print(f'BENCH anytime_robot_trials {summary["anytime"]["robot_trials_median"]:.0f}')
     print(f'BENCH anytime_jobs_wall_s {jobs_wall:.1f}')

@@ -2,6 +2,7 @@
 table recorded, a rerun that reads its results back, and bad options refused."""
 import pathlib
 
+import pytest
 import yaml
 
 from pal_evolver import anytime_experiment
@@ -10,7 +11,8 @@ from servobot_sim import arena_config, gait_tables
 TINY = ['--runs', '1', '--generations', '4', '--stage1-generations', '2', '--population', '8',
         '--set', 'pal.period=2', '--set', 'anytime.every=1', '--set', 'anytime.stage1_every=2',
         '--deploy-trials', '2', '--jobs', '2', '--quiet',
-        '--conditions', 'ideal,calibrated,calibrated-speed,anytime,anytime-bias']
+        '--conditions', 'ideal,calibrated,calibrated-speed,calibrated-robust,anytime,'
+        'anytime-robust,anytime-bias']
 
 
 def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
@@ -36,6 +38,21 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
                               'config.yaml').read_text())
     assert evolved['layout'] == 'speed'
     assert 'BENCH anytime_measured_fitness_calibrated_speed ' in printed
+    # robust: every term calibrated (the transition runs too), evolved in a noisy arena, K = 8
+    from servobot_lab import calibrate
+    _, placements, _ = calibrate.robot_time(calibrate.GAITS, calibrate.REPETITIONS,
+                                            calibrate.CYCLES, 'nodes')
+    assert summary['calibrated-robust']['robot_trials_median'] == 2 * placements > 2 * 32 * 3
+    robust = yaml.safe_load((out / 'runs' / 'run-1' / 'calibrated-robust' / 'evolve' /
+                             'config.yaml').read_text())
+    assert robust['evaluator']['noise_trials'] == 8 and robust['evaluator']['robust'] == 'q25'
+    assert robust['resolved']['arena']['execution_noise'] == 1.0
+    assert 'lateral' in robust['resolved']['gait_tables']['a']['table']['gaits'][0]
+    assert yaml.safe_load((out / 'runs' / 'run-1' / 'anytime-robust' / 'evolve' /
+                           'config.yaml').read_text())['evaluator']['gait_table'] == \
+        'servobot_full'
+    for c in ('ideal', 'calibrated_robust', 'anytime_robust'):
+        assert f'BENCH anytime_runs_above_1000_{c} ' in printed
     # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each
     assert summary['anytime']['robot_trials_median'] == 8
     assert summary['anytime-bias']['robot_trials_median'] == 4          # stage 2 only
@@ -51,6 +68,38 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
     jobs_wall = sum(yaml.safe_load(p.read_text())['wall_s']
                     for p in (out / 'results').glob('*.yaml'))
     assert f'BENCH anytime_jobs_wall_s {jobs_wall:.1f}\n' in again.read_text()
+
+
+BAD_CONDITIONS = [
+    ({'name': 'x', 'table': 'magic'}, "table = 'magic' is not one of"),
+    ({'name': 'x', 'table': 'ideal', 'form': 'full'}, 'form and speeds are for table calibrated'),
+    ({'name': 'x', 'table': 'calibrated', 'form': 'half'}, "form = 'half' is not one of"),
+    ({'name': 'x', 'table': 'calibrated', 'speeds': 5}, 'speeds = 5 is out of range 1..4'),
+    ({'name': 'x', 'table': 'ideal', 'execution_noise': 11}, 'execution_noise = 11 is out of'),
+    ({'name': 'x', 'table': 'ideal', 'anytime': 'always'}, "anytime = 'always' is not one of"),
+    ({'name': 'x', 'table': 'ideal', 'config': {'evaluator': {'arena': 'paper'}}},
+     r'config\.evaluator\.arena: the condition sets it'),
+    ({'name': 'x', 'table': 'ideal', 'config': {'evaluator': {'noise_trials': 0}}},
+     'noise_trials = 0 is out of range'),
+    ({'name': 'x', 'table': 'ideal', 'colour': 'red'}, 'colour is not a known key'),
+    ({'name': 'X y', 'table': 'ideal'}, "name = 'X y' must be lower-case"),
+]
+
+
+@pytest.mark.parametrize('condition, message', BAD_CONDITIONS)
+def test_a_bad_condition_is_refused_naming_its_field(tmp_path, condition, message):
+    path = tmp_path / 'conditions.yaml'
+    path.write_text(yaml.safe_dump({'default': ['x'], 'conditions': [condition]}))
+    with pytest.raises(ValueError, match=message):
+        anytime_experiment.load_conditions(path)
+
+
+def test_the_shipped_conditions_load_and_all_of_them_can_be_asked_for():
+    conditions, default = anytime_experiment.load_conditions()
+    assert default == ['ideal', 'default', 'calibrated', 'anytime']
+    assert {'calibrated-robust', 'anytime-robust', 'calibrated-speed'} <= set(conditions)
+    args = anytime_experiment.parser().parse_args(['--conditions', 'all'])
+    assert [c['name'] for c in anytime_experiment.check_options(args)] == list(conditions)
 
 
 def test_changed_settings_and_bad_options_are_refused(tmp_path, capsys):
