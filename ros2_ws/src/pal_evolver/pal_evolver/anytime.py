@@ -12,6 +12,7 @@ action's client; the experiment's in-process lab robots).
 """
 import copy
 import csv
+import dataclasses
 import io
 import json
 import math
@@ -24,7 +25,14 @@ import yaml
 from pal_evolver import cga, gait_estimate
 from pal_evolver import config as config_mod
 from pal_evolver.errors import RunError
-from pal_evolver.evaluator import STREAM_BEST, STREAM_PREDICT, make_evaluator, model_from_resolved
+from pal_evolver.evaluator import (
+    STREAM_BEST,
+    STREAM_HONEST,
+    STREAM_PREDICT,
+    ThreadsBySize,
+    make_evaluator,
+    model_from_resolved,
+)
 from pal_evolver.robots import Robots, RobotsUnavailableError
 from pal_evolver.run_files import atomic_write
 from servobot_sim import gait_tables, team_trial
@@ -34,9 +42,14 @@ ROWS_CSV = 'anytime.csv'
 MODELS_CSV = 'models.csv'
 MODELS_DIR = 'models'
 BIAS_EPSILON_SHARE = 0.01
+# The model's noise: execution noise 1 is the spread its table measured (or its update pooled),
+# the robots' own; a run's other level is a choice about evolution, not about the robots.
+PREDICT_NOISE = 1.0
+STAGE_TRIAL_IDS = 1 << 24    # a prediction's trial ids: stage x this + team x trials + trial
 ROW_FIELDS = ('test', 'stage', 'generation', 'team', 'robot_trial', 'model_version',
               'predicted_fitness', 'measured_fitness', 'reality_gap', 'predicted_after',
-              'reality_gap_after', 'steps', 'end_reason', 'cycles_a', 'cycles_b')
+              'reality_gap_after', 'predicted_run', 'steps', 'end_reason', 'cycles_a',
+              'cycles_b')
 MODEL_FIELDS = ('version', 'stage', 'generation', 'robot_trials', 'observed_cycles_a',
                 'observed_cycles_b', 'sha256_a', 'sha256_b', 'file_a', 'file_b')
 
@@ -193,6 +206,38 @@ class BiasedEvaluator:
 
 
 # --------------------------------------------------------------------------------------------
+# The honest prediction
+
+def with_spread(table, spread):
+    """`table`, with the per-cycle spread of `spread` (a table with a measured spread) if it
+    has none of its own: each speed level's from `spread`'s level, or its speed-0 rows."""
+    if table.has_spread:
+        return table
+    data = table.to_dict()
+    levels = [data['gaits']] + [item['gaits'] for item in data.get('speeds', ())]
+    for speed, rows in enumerate(levels):
+        source = gait_estimate.speed_level(spread, speed)
+        for row in rows:
+            g = row['gait']
+            row['distance_sd'] = float(source.distance_sd[g])
+            row['turn_sd'] = float(source.turn_sd[g])
+            if 'lateral' in row:
+                row['lateral_sd'] = float(source.lateral_sd[g])
+    return gait_tables.GaitTable.from_dict(data, source=f'{table.source} (spread of '
+                                                        f'{spread.source})')
+
+
+def predictor(arena, tables):
+    """The batch evaluator of the honest prediction: the model (arena, tables) at execution
+    noise PREDICT_NOISE, whatever the run's level; plain trials, never the run's robust
+    evaluation."""
+    # lazy: the batch kernel is numba's, as evaluator.make_evaluator's
+    from servobot_sim.batch import BatchEvaluator
+    return ThreadsBySize(BatchEvaluator(dataclasses.replace(arena, execution_noise=PREDICT_NOISE),
+                                        list(tables)))
+
+
+# --------------------------------------------------------------------------------------------
 # The learning
 
 def _same(x, y):
@@ -268,6 +313,7 @@ class AnytimeLearning:
         self.models = [self._model_row(0, 0, 0, (0, 0))]
         self.log = TestLog(self.output / LOG if self.output is not None else None)
         self.base_evaluator = None
+        self._predictor = None      # (model version, the honest prediction's evaluator)
 
     def due(self, stage, generation):
         return test_due(self.config, stage, generation)
@@ -352,11 +398,11 @@ class AnytimeLearning:
                 break
         return teams
 
-    def score(self, evaluator, teams, stream, generation):
-        """Team fitness of each team (with execution noise: the mean of rescore_trials noisy
-        trials), and the trials spent."""
+    def score(self, evaluator, teams, stream, generation, trials=None, first_id=0):
+        """Team fitness of each team (with execution noise: the mean of `trials` noisy trials,
+        default rescore_trials, of ids first_id..), and the trials spent."""
         noisy = bool(getattr(evaluator, 'noisy', False))
-        n = self.config['evaluator.rescore_trials'] if noisy else 1
+        n = (trials or self.config['evaluator.rescore_trials']) if noisy else 1
         setter = getattr(evaluator, 'set_noise_key', None)
         before = getattr(evaluator, 'noise_key', None)
         scores = []
@@ -365,14 +411,28 @@ class AnytimeLearning:
                 setter((self.config['seed'], stream, generation))
             for i, (ga, gb) in enumerate(teams):
                 index = np.zeros(n, np.int64)
-                kwargs = {'trial_ids': np.arange(i * n, (i + 1) * n, dtype=np.int64)} \
-                    if noisy else {}
+                kwargs = {'trial_ids': np.arange(first_id + i * n, first_id + (i + 1) * n,
+                                                 dtype=np.int64)} if noisy else {}
                 values = evaluator.evaluate_team(ga[None], gb[None], index, index, **kwargs)
                 scores.append(float(np.mean(values)))
         finally:
             if setter is not None:
                 setter(before)
         return scores, n * len(teams)
+
+    def predict(self, stage, generation, teams, biased=False):
+        """(honest prediction of each team, trials spent): its mean fitness over
+        anytime.predict_trials trials of the current model at the model's noise, on a stream
+        of its own (doc/anytime.md, "The honest prediction"); biased: times the fitness
+        biases. The same trials before and after an update, so the two differ by the model."""
+        if self._predictor is None or self._predictor[0] != self.version:
+            tables = [with_spread(t, s) for t, s in zip(self.tables, self.spread_tables)]
+            self._predictor = (self.version, predictor(self.arena, tables))
+        evaluator = self._predictor[1]
+        if biased:
+            evaluator = BiasedEvaluator(evaluator, self.bias)
+        return self.score(evaluator, teams, STREAM_HONEST, generation,
+                          self.config['anytime.predict_trials'], stage * STAGE_TRIAL_IDS)
 
     def rescore(self, evaluator, genes, generation):
         """(team fitness of genes = (genes_a, genes_b) on `evaluator`, trials spent): the
@@ -398,7 +458,13 @@ class AnytimeLearning:
         RobotsUnavailableError / TrialInterruptedError before anything is applied."""
         teams = self.candidates(stage, genes_a, genes_b, fa, fb, evaluation)
         raw = self.base_evaluator if self.mode == 'bias' else evaluator
-        predicted, spent = self.score(raw, teams, STREAM_PREDICT, generation)
+        # the run's own evaluation: what a bias factor scales (doc/anytime.md)
+        on_run, spent = self.score(raw, teams, STREAM_PREDICT, generation)
+        honest = self.config['anytime.predict_trials'] > 0
+        predicted = on_run
+        if honest:
+            predicted, more = self.predict(stage, generation, teams)
+            spent += more
         trials = []
         for i, (ga, gb) in enumerate(teams):
             key = TestLog.key(stage, generation, i)
@@ -412,7 +478,8 @@ class AnytimeLearning:
                 trial = self._run_trial(key, ga, gb)
                 entry = self.log.append({
                     'key': list(key), 'genes_a': _genes_list(ga), 'genes_b': _genes_list(gb),
-                    'predicted_fitness': predicted[i], 'model_version': self.version,
+                    'predicted_fitness': predicted[i], 'predicted_run': on_run[i],
+                    'model_version': self.version,
                     'robots': self.config['anytime.robots'],
                     'action': config_mod.anytime_action(self.config),
                     'trial': trial.to_dict()})
@@ -423,14 +490,16 @@ class AnytimeLearning:
         if self.mode == 'model':
             counts = self._update_model(stage, generation)
         else:
-            for (ga, gb), p, trial in zip(teams, predicted, trials):
+            for (ga, gb), p, trial in zip(teams, on_run, trials):
                 self.bias.add(ga, gb, bias_factor(trial.fitness, p, self.epsilon,
                                                   self.config['anytime.bias_limit']))
             counts = None
-        new_evaluator = self.evaluator()
-        after, more = self.score(new_evaluator, teams, STREAM_PREDICT, generation)
+        if honest:
+            after, more = self.predict(stage, generation, teams, biased=self.mode == 'bias')
+        else:
+            after, more = self.score(self.evaluator(), teams, STREAM_PREDICT, generation)
         spent += more
-        for i, (p, q, trial) in enumerate(zip(predicted, after, trials)):
+        for i, (p, q, r, trial) in enumerate(zip(predicted, after, on_run, trials)):
             self.robot_trials += 1
             obs = [len(gait_estimate.cycle_observations(trial, r, self.arena))
                    for r in ('a', 'b')]
@@ -440,7 +509,7 @@ class AnytimeLearning:
                 'predicted_fitness': p, 'measured_fitness': trial.fitness,
                 'reality_gap': team_trial.reality_gap(trial.fitness, p), 'predicted_after': q,
                 'reality_gap_after': team_trial.reality_gap(trial.fitness, q),
-                'steps': trial.steps,
+                'predicted_run': r, 'steps': trial.steps,
                 'end_reason': trial.end_reason, 'cycles_a': obs[0], 'cycles_b': obs[1]})
         if counts is not None:
             self.models.append(self._model_row(stage, generation, self.robot_trials, counts))
@@ -499,6 +568,8 @@ class AnytimeLearning:
         self.version, self.tests = int(state['version']), int(state['tests'])
         self.robot_trials = int(state['robot_trials'])
         self.rows, self.models = list(state['rows']), list(state['models'])
+        for row in self.rows:       # a row from before the column: its prediction was the run's
+            row.setdefault('predicted_run', row['predicted_fitness'])
         self.tables = [gait_tables.GaitTable.from_dict(t, source=f'anytime v{self.version}')
                        for t in state['tables']]
         self.bias.restore(state['bias'])

@@ -135,6 +135,10 @@ SCHEMA = {
                                 GENERATIONS_MAX),
     'anytime.extra_teams': Key(int, 'Teams run besides the elite team at a robot test: the '
                                'i-th fittest of A with the i-th fittest of B', 0, 16),
+    'anytime.predict_trials': Key(int, "Noisy trials whose mean is a tested team's predicted "
+                                  "fitness (execution noise 1: the model's measured spread, "
+                                  "whatever the run's level); 0: the run's own evaluation, as "
+                                  'runs before this key', 0, 10000),
     'anytime.spread_table': Key(str, 'Model update: gait table (name or file) whose measured '
                                 "spread is the prior per-cycle spread; empty: the run's own "
                                 'table if it has a spread, else servobot'),
@@ -167,7 +171,7 @@ LEGACY = {'layout': genes.DEFAULT_LAYOUT,   # runs from before layouts had the p
           # runs from before anytime learning ran without robots
           'anytime.robots': 'off', 'anytime.action': '', 'anytime.update': 'model',
           'anytime.every': 25, 'anytime.stage1_every': 50, 'anytime.extra_teams': 1,
-          'anytime.spread_table': '', 'anytime.scale_sd': 0.5,
+          'anytime.predict_trials': 0, 'anytime.spread_table': '', 'anytime.scale_sd': 0.5,
           'anytime.distance_offset_sd': 1.0, 'anytime.turn_offset_sd': 5.0,
           'anytime.bias_limit': 10.0, 'anytime.bias_halving_bits': 8.0,
           'anytime.server_timeout': 10.0, 'anytime.trial_timeout': 900.0}
@@ -251,11 +255,6 @@ def validate(flat):
         if out.get('scheme') == 'pal-sampled' and out.get('pal.sample_size', 1) > k:
             raise ValueError(f'pal.sample_size = {out["pal.sample_size"]} is out of range '
                              f'1..{k} (at most population_size = {k})')
-    if out.get('layout') == genes.SPEED_LAYOUT.name and out.get('anytime.robots', 'off') != 'off' \
-            and out.get('anytime.update') == 'model':
-        raise ValueError("anytime.update = 'model' re-estimates gait tables that have no speed "
-                         "axis; with layout = 'speed' use anytime.update = 'bias', or "
-                         "anytime.robots = 'off'")
     action = out.get('anytime.action')
     if action and not _ROS_NAME.match(action):
         raise ValueError(f'anytime.action = {action!r} is not a ROS action name (letters, '

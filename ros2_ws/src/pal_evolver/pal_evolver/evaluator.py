@@ -16,8 +16,9 @@ from servobot_sim import arena_config, gait_tables, genes, model
 STREAM_STAGE1 = 1      # stage 1's evaluation
 STREAM_STAGE2 = 2      # stage 2's evaluation
 STREAM_RESCORE = 3     # the re-scoring of stage 2's elite team
-STREAM_PREDICT = 4     # anytime learning: a tested team's predicted fitness
+STREAM_PREDICT = 4     # anytime learning: a tested team's fitness on the run's own evaluation
 STREAM_BEST = 5        # anytime learning: the best team so far, judged on a new model
+STREAM_HONEST = 6      # anytime learning: a tested team's mean fitness under the model's noise
 
 PARALLEL_MIN_TRIALS = 1024
 

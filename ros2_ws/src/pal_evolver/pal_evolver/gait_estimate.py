@@ -145,26 +145,52 @@ def spread_prior(spread_table):
             nu0)
 
 
-def estimate_table(prior, spread_table, observations, hyper=Hyper(), description='',
-                   provenance=None, source='anytime estimate', records=None):
-    """The re-estimated gait table (servobot_sim.gait_tables.GaitTable) and a summary dict.
+def _levels(prior):
+    """The speed levels a table holds rows of: 0, or 0..3 with a speed axis."""
+    return range(genes_mod.SPEED_LEVELS) if prior.has_speed else (0,)
 
-    prior: the run's first table of this robot; spread_table: a table with a measured spread
-    (the prior itself when it has one); observations: [(gait, distance, turn)]. A prior with
-    the terms beyond the two columns (lateral, first, transitions) is estimated from `records`
-    (cycle_records) instead, each term in the same form (estimate_terms)."""
-    if prior.terms:
-        return estimate_terms(prior, spread_table, records or [], hyper, description,
-                              provenance, source)
-    if not spread_table.has_spread:
-        raise ValueError('the spread table has no measured spread (distance_sd, turn_sd)')
+
+def speed_level(table, speed):
+    """The table of one speed level without a speed axis (0: the speed-0 rows and the
+    transitions). A table without the axis stands for every level: a spread measured at speed
+    0 only is the prior spread of every level."""
+    if not table.has_speed:
+        return table
+    return table.without_speeds() if speed == 0 else table.speeds[speed - 1]
+
+
+def _check_code(prior, code, what, low):
+    """A gait code (turn + 32 x speed) of an observation or record, against the prior's."""
+    if low <= code < prior.codes and (code == 0 or genes_mod.gait_turn(code) != 0):
+        return
+    if prior.has_speed:
+        raise ValueError(f'{what}: gaits are codes {low}..{prior.codes - 1} (turn + 32 x '
+                         'speed; stand still is 0 at every speed)')
+    hint = ' (a gait at a speed level: the table has no speed axis)' if code > GAITS else ''
+    raise ValueError(f'{what}: gaits are {low}..{GAITS}{hint}')
+
+
+def _speed_summary(summary, speed, level_summary):
+    """A level's fit summary beside speed 0's: speed 0's keys as they are, level s's prefixed
+    speed<s>_ (a calibration mapping is flat)."""
+    prefix = f'speed{speed}_' if speed else ''
+    summary.update({prefix + k: v for k, v in level_summary.items()})
+
+
+def _table(description, calibration, levels, transitions=()):
+    """The GaitTable of the estimate's rows: levels[s] the 31 rows of speed level s."""
+    data = {'description': description, 'calibration': calibration, 'gaits': levels[0]}
+    if transitions:
+        data['transitions'] = transitions
+    if len(levels) > 1:
+        data['speeds'] = [{'speed': s, 'gaits': levels[s]} for s in range(1, len(levels))]
+    return data
+
+
+def _two_columns(prior, spread_table, by_gait_d, by_gait_t, hyper):
+    """The rows of one speed level (a table without a speed axis) from its observations
+    {turn: [values]}, and the fit's summary: the estimate of doc/anytime.md."""
     distance_sd0, turn_sd0, nu0 = spread_prior(spread_table)
-    by_gait_d, by_gait_t = {}, {}
-    for gait, distance, turn in observations:
-        if not 1 <= gait <= GAITS:
-            raise ValueError(f'observation of gait {gait}: gaits are 1..{GAITS}')
-        by_gait_d.setdefault(gait, []).append(distance)
-        by_gait_t.setdefault(gait, []).append(turn)
     fit_d = _fit(np.asarray(prior.distance, float), distance_sd0, nu0, by_gait_d,
                  hyper.distance_offset_sd, hyper.scale_sd)
     fit_t = _fit(np.asarray(prior.turn, float), turn_sd0, nu0, by_gait_t,
@@ -179,74 +205,126 @@ def estimate_table(prior, spread_table, observations, hyper=Hyper(), description
         if counts[g]:
             row['cycles'] = counts[g]
         rows.append(row)
-    summary = {'observed_cycles': len(observations),
-               'gaits_seen': fit_d.gaits_seen,
+    summary = {'gaits_seen': fit_d.gaits_seen,
                'distance_offset': round(fit_d.offset, 6), 'distance_scale': round(fit_d.scale, 6),
                'distance_tau': round(fit_d.tau, 6),
                'turn_offset': round(fit_t.offset, 6), 'turn_scale': round(fit_t.scale, 6),
                'turn_tau': round(fit_t.tau, 6)}
+    return rows, summary
+
+
+def estimate_table(prior, spread_table, observations, hyper=Hyper(), description='',
+                   provenance=None, source='anytime estimate', records=None):
+    """The re-estimated gait table (servobot_sim.gait_tables.GaitTable) and a summary dict.
+
+    prior: the run's first table of this robot; spread_table: a table with a measured spread
+    (the prior itself when it has one); observations: [(gait code, distance, turn)]. A prior
+    with a speed axis has each level's rows fitted from the cycles run at that level, with that
+    level's prior rows and spread (the spread table's level, or its speed-0 rows when it has no
+    axis). A prior with the terms beyond the two columns (lateral, first, transitions) is
+    estimated from `records` (cycle_records) instead, each term in the same form
+    (estimate_terms)."""
+    if prior.terms:
+        return estimate_terms(prior, spread_table, records or [], hyper, description,
+                              provenance, source)
+    if not spread_table.has_spread:
+        raise ValueError('the spread table has no measured spread (distance_sd, turn_sd)')
+    samples = {s: ({}, {}) for s in _levels(prior)}
+    for gait, distance, turn in observations:
+        _check_code(prior, gait, f'observation of gait {gait}', 1)
+        by_gait_d, by_gait_t = samples[genes_mod.gait_speed(gait)]
+        by_gait_d.setdefault(genes_mod.gait_turn(gait), []).append(distance)
+        by_gait_t.setdefault(genes_mod.gait_turn(gait), []).append(turn)
+    summary = {'observed_cycles': len(observations)}
+    levels = []
+    for speed, (by_gait_d, by_gait_t) in samples.items():
+        rows, level_summary = _two_columns(speed_level(prior, speed),
+                                           speed_level(spread_table, speed), by_gait_d,
+                                           by_gait_t, hyper)
+        levels.append(rows)
+        _speed_summary(summary, speed, level_summary)
     calibration = {'tool': 'pal_evolver anytime learning (model update)'}
     calibration.update(provenance or {})
     calibration.update(summary)
-    table = gait_tables.GaitTable.from_dict(
-        {'description': description, 'calibration': calibration, 'gaits': rows}, source=source)
+    table = gait_tables.GaitTable.from_dict(_table(description, calibration, levels),
+                                            source=source)
     return table, summary
 
 
 def estimate_terms(prior, spread_table, records, hyper=Hyper(), description='', provenance=None,
                    source='anytime estimate'):
     """estimate_table for a prior with terms, from records [(previous, gait, distance, turn,
-    lateral)] (doc/anytime.md, "Model update", "The terms beyond two columns"):
+    lateral)] of gait codes (doc/anytime.md, "Model update", "The terms beyond two columns"):
 
     - steady cycles (previous == gait): distance, turn and lateral, each fitted as the two
-      columns are (lateral with the distance's offset prior, in units);
-    - first cycles from rest (previous 0): their differences from the new steady cycle,
-      fitted with the prior's differences as the prior;
-    - first cycles after another gait: the same, over the gait pairs the prior lists or the
-      trials saw; pairs neither lists nor saw are interpolated by the table's own rule."""
+      columns are (lateral with the distance's offset prior, in units), per speed level;
+    - first cycles from rest (previous 0): their differences from the new steady cycle of
+      their level, fitted with that level's prior differences as the prior;
+    - first cycles after another gait: the same, over the pairs of turns the prior lists or
+      the trials saw (a table measures them at speed 0 and applies them at every level); pairs
+      neither lists nor saw are interpolated by the table's own rule. A cycle after a change
+      of speed alone (the same turn) has no term (the model runs it as steady): not used."""
     if not spread_table.has_spread:
         raise ValueError('the spread table has no measured spread (distance_sd, turn_sd)')
-    d_sd0, t_sd0, nu0 = spread_prior(spread_table)
-    l_sd0 = np.asarray(spread_table.lateral_sd, float)
-    l_sd0 = np.where(l_sd0 > 0, l_sd0, d_sd0)   # a table without a lateral spread: distance's
-    s0 = (d_sd0, t_sd0, l_sd0)
-    offset = (hyper.distance_offset_sd, hyper.turn_offset_sd, hyper.distance_offset_sd)
-    steady, first, after = ({}, {}, {}), ({}, {}, {}), {}
+    levels = _levels(prior)
+    steady = {s: ({}, {}, {}) for s in levels}
+    first = {s: ({}, {}, {}) for s in levels}
+    after = {}
+    speed_changes = 0
     for previous, gait, *motion in records:
-        if not (0 <= previous <= GAITS and 0 <= gait <= GAITS):
-            raise ValueError(f'record of gait {previous} -> {gait}: gaits are 0..{GAITS}')
+        for code in (previous, gait):
+            _check_code(prior, code, f'record of gait {previous} -> {gait}', 0)
+        speed, turn = genes_mod.gait_speed(gait), genes_mod.gait_turn(gait)
         if previous == gait:
             for k in range(3):
-                steady[k].setdefault(gait, []).append(motion[k])
+                steady[speed][k].setdefault(turn, []).append(motion[k])
         elif previous == genes_mod.TURN_STAND_STILL:
             for k in range(3):
-                first[k].setdefault(gait, []).append(motion[k])
+                first[speed][k].setdefault(turn, []).append(motion[k])
+        elif genes_mod.gait_turn(previous) == turn:
+            speed_changes += 1
         else:
-            after.setdefault((previous, gait), []).append(motion)
-    prior_steady = (np.asarray(prior.distance, float), np.asarray(prior.turn, float),
-                    np.asarray(prior.lateral, float))
-    fits = [_fit(prior_steady[k], s0[k], nu0, steady[k], offset[k], hyper.scale_sd)
-            for k in range(3)]
-    new_steady = np.stack([f.mean for f in fits], axis=1)     # (32, 3)
-    new_steady[:, 0] = np.maximum(new_steady[:, 0], 0.0)
-    new_steady[:, 1] = np.clip(new_steady[:, 1], -180.0, 180.0)
-    prior_deltas = prior.transition_deltas()
-    first_rows = None
-    if prior.first is not None or any(first):
-        deltas = np.zeros((GAITS + 1, 3))
-        for k in range(3):
-            samples = {g: [v - new_steady[g, k] for v in values]
-                       for g, values in first[k].items() if g != genes_mod.TURN_STAND_STILL}
-            deltas[:, k] = _fit(prior_deltas[0, :, k], s0[k], nu0, samples, offset[k],
-                                hyper.scale_sd).mean
-        first_rows = new_steady + deltas
-    pairs = sorted(set(prior.transitions) | set(after))
+            after.setdefault((genes_mod.gait_turn(previous), turn), []).append((speed, motion))
+    fits, new_steady, first_rows, prior_s0 = {}, {}, {}, None
+    for speed in levels:
+        level, spread = speed_level(prior, speed), speed_level(spread_table, speed)
+        d_sd0, t_sd0, nu0 = spread_prior(spread)
+        l_sd0 = np.asarray(spread.lateral_sd, float)
+        l_sd0 = np.where(l_sd0 > 0, l_sd0, d_sd0)   # a table without a lateral spread: distance's
+        s0 = (d_sd0, t_sd0, l_sd0)
+        if speed == 0:
+            prior_s0 = (s0, nu0)     # a transition's spread prior: speed 0's, where it is measured
+        offset = (hyper.distance_offset_sd, hyper.turn_offset_sd, hyper.distance_offset_sd)
+        prior_steady = (np.asarray(level.distance, float), np.asarray(level.turn, float),
+                        np.asarray(level.lateral, float))
+        fits[speed] = [_fit(prior_steady[k], s0[k], nu0, steady[speed][k], offset[k],
+                            hyper.scale_sd) for k in range(3)]
+        rows = np.stack([f.mean for f in fits[speed]], axis=1)     # (32, 3)
+        rows[:, 0] = np.maximum(rows[:, 0], 0.0)
+        rows[:, 1] = np.clip(rows[:, 1], -180.0, 180.0)
+        new_steady[speed] = rows
+        first_rows[speed] = None
+        if level.first is not None or any(first[speed]):
+            prior_deltas = level.transition_deltas()
+            deltas = np.zeros((GAITS + 1, 3))
+            for k in range(3):
+                samples = {g: [v - rows[g, k] for v in values]
+                           for g, values in first[speed][k].items()
+                           if g != genes_mod.TURN_STAND_STILL}
+                deltas[:, k] = _fit(prior_deltas[0, :, k], s0[k], nu0, samples, offset[k],
+                                    hyper.scale_sd).mean
+            first_rows[speed] = rows + deltas
+    offset = (hyper.distance_offset_sd, hyper.turn_offset_sd, hyper.distance_offset_sd)
+    base = speed_level(prior, 0)
+    pairs = sorted(set(base.transitions) | set(after))
     transitions = []
     if pairs:
+        (s0, nu0), steady0 = prior_s0, new_steady[0]
+        prior_deltas = base.transition_deltas()
         index = {pair: i for i, pair in enumerate(pairs)}
         fitted = np.zeros((len(pairs), 3))
         for k in range(3):
-            samples = {index[pair]: [m[k] - new_steady[pair[1], k] for m in values]
+            samples = {index[pair]: [m[k] - new_steady[s][pair[1], k] for s, m in values]
                        for pair, values in after.items()}
             # a pair's spread prior is its gait's; the settle's (gait 0 has none) its walk's
             walk = [q if q != genes_mod.TURN_STAND_STILL else p for p, q in pairs]
@@ -255,7 +333,7 @@ def estimate_terms(prior, spread_table, records, hyper=Hyper(), description='', 
                                 np.array([nu0[g] for g in walk]), samples, offset[k],
                                 hyper.scale_sd, first_index=0).mean
         for (p, q), delta in zip(pairs, fitted):
-            motion = new_steady[q] + delta
+            motion = steady0[q] + delta
             item = {'from': p, 'to': q, 'distance': round(float(motion[0]), 6) if q == 0
                     else round(max(0.0, float(motion[0])), 6),
                     'turn': round(min(180.0, max(-180.0, float(motion[1]))), 6),
@@ -263,33 +341,41 @@ def estimate_terms(prior, spread_table, records, hyper=Hyper(), description='', 
             if (p, q) in after:
                 item['cycles'] = len(after[(p, q)])
             transitions.append(item)
-    rows = []
-    for g in range(1, GAITS + 1):
-        row = {'gait': g, 'distance': round(float(new_steady[g, 0]), 6),
-               'turn': round(float(new_steady[g, 1]), 6),
-               'lateral': round(float(new_steady[g, 2]), 6),
-               'distance_sd': round(float(fits[0].sd[g]), 6),
-               'turn_sd': round(min(180.0, float(fits[1].sd[g])), 6),
-               'lateral_sd': round(float(fits[2].sd[g]), 6)}
-        if steady[0].get(g):
-            row['cycles'] = len(steady[0][g])
-        if first_rows is not None:
-            row.update(first_distance=round(max(0.0, float(first_rows[g, 0])), 6),
-                       first_turn=round(min(180.0, max(-180.0, float(first_rows[g, 1]))), 6),
-                       first_lateral=round(float(first_rows[g, 2]), 6))
-        rows.append(row)
+    level_rows = []
+    for speed in levels:
+        fit, rows_s, first_s = fits[speed], new_steady[speed], first_rows[speed]
+        rows = []
+        for g in range(1, GAITS + 1):
+            row = {'gait': g, 'distance': round(float(rows_s[g, 0]), 6),
+                   'turn': round(float(rows_s[g, 1]), 6),
+                   'lateral': round(float(rows_s[g, 2]), 6),
+                   'distance_sd': round(float(fit[0].sd[g]), 6),
+                   'turn_sd': round(min(180.0, float(fit[1].sd[g])), 6),
+                   'lateral_sd': round(float(fit[2].sd[g]), 6)}
+            if steady[speed][0].get(g):
+                row['cycles'] = len(steady[speed][0][g])
+            if first_s is not None:
+                row.update(first_distance=round(max(0.0, float(first_s[g, 0])), 6),
+                           first_turn=round(min(180.0, max(-180.0, float(first_s[g, 1]))), 6),
+                           first_lateral=round(float(first_s[g, 2]), 6))
+            rows.append(row)
+        level_rows.append(rows)
     summary = {'observed_cycles': len(records),
-               'steady_cycles': sum(len(v) for v in steady[0].values()),
-               'first_cycles': sum(len(v) for v in first[0].values()),
+               'steady_cycles': sum(len(v) for s in levels for v in steady[s][0].values()),
+               'first_cycles': sum(len(v) for s in levels for v in first[s][0].values()),
                'transition_cycles': sum(len(v) for v in after.values()),
-               'gaits_seen': fits[0].gaits_seen}
-    for name, fit in zip(('distance', 'turn', 'lateral'), fits):
-        summary.update({f'{name}_offset': round(fit.offset, 6),
-                        f'{name}_scale': round(fit.scale, 6), f'{name}_tau': round(fit.tau, 6)})
+               'gaits_seen': fits[0][0].gaits_seen}
+    if prior.has_speed:
+        summary['speed_change_cycles'] = speed_changes
+    for speed in levels:
+        level_summary = {} if speed == 0 else {'gaits_seen': fits[speed][0].gaits_seen}
+        for name, fit in zip(('distance', 'turn', 'lateral'), fits[speed]):
+            level_summary.update({f'{name}_offset': round(fit.offset, 6),
+                                  f'{name}_scale': round(fit.scale, 6),
+                                  f'{name}_tau': round(fit.tau, 6)})
+        _speed_summary(summary, speed, level_summary)
     calibration = {'tool': 'pal_evolver anytime learning (model update)'}
     calibration.update(provenance or {})
     calibration.update(summary)
-    data = {'description': description, 'calibration': calibration, 'gaits': rows}
-    if transitions:
-        data['transitions'] = transitions
-    return gait_tables.GaitTable.from_dict(data, source=source), summary
+    return gait_tables.GaitTable.from_dict(
+        _table(description, calibration, level_rows, transitions), source=source), summary

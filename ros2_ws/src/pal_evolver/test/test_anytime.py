@@ -1,8 +1,10 @@
 """Anytime learning's pure parts, no ROS: the schedule, the bias rule, the gait-table estimator,
 the robot test log, and whole runs with the in-process lab robots (resume, pause, replay)."""
+import csv
 import dataclasses
 import json
 import math
+import pathlib
 import shutil
 import types
 
@@ -11,12 +13,17 @@ import pytest
 
 from pal_evolver import anytime, config, gait_estimate
 from pal_evolver.errors import RunError
-from pal_evolver.evaluator import make_evaluator
+from pal_evolver import evaluator as evaluator_mod
+from pal_evolver.evaluator import make_evaluator, resolve_model
 from pal_evolver.evolution import Evolution
 from pal_evolver.robots import RobotsUnavailableError
 from pal_evolver.run_files import read_csv
 from servobot_lab import lab_robots
-from servobot_sim import arena_config, gait_tables, team_trial
+from servobot_sim import arena_config, gait_tables, genes, team_io, team_trial
+
+# a team evolved on the ideal table: 15,625 there, deterministically, and fragile under noise
+TEAM = team_io.load_team_yaml(pathlib.Path(__file__).resolve().parents[2] / 'servobot_sim' /
+                              'test' / 'data' / 'team_ideal_seed3.yaml')
 
 
 def small(**over):
@@ -149,9 +156,10 @@ def test_no_observations_leave_the_prior_and_one_cycle_barely_moves_it():
         gait_estimate.estimate_table(prior, gait_tables.load_gait_table('ideal'), [])
 
 
-def _walks(truth, n_trials, steps, rng, noise=1.0):
+def _walks(truth, n_trials, steps, rng, noise=1.0, speeds=False):
     """Robot trials of robot A alone in the open, walking random gait runs on `truth` with its
-    execution noise: poses per cycle, as a tracker reports them."""
+    execution noise: poses per cycle, as a tracker reports them; speeds: gait codes at every
+    speed level."""
     from servobot_sim.model import ArenaModel
     options = dict(arena_config.preset_options('classic'), execution_noise=noise)
     config = arena_config.ArenaConfig(**options, arena_size=100_000.0,
@@ -163,7 +171,10 @@ def _walks(truth, n_trials, steps, rng, noise=1.0):
         model = ArenaModel(config, truth, stage=1, present=('a',), noise_key=(5, 1, 0, i))
         gaits = []
         while len(gaits) < steps:
-            gaits += [int(rng.integers(0, 32))] * int(rng.integers(1, 5))
+            gait = int(rng.integers(0, 32))
+            if speeds:
+                gait = genes.gait_code(gait, int(rng.integers(0, genes.SPEED_LEVELS)))
+            gaits += [gait] * int(rng.integers(1, 5))
         gaits = gaits[:steps]
         rows = [{'a': (model.a.x, model.a.y, model.a.heading), 'b': (10_000.0, 10_000.0, 0.0),
                  'box': (90_000.0, 90_000.0)}]
@@ -211,6 +222,83 @@ def test_the_estimate_fits_every_term_from_robot_trials():
     plain, _ = gait_estimate.estimate_table(two, prior, observations, records=records)
     again, _ = gait_estimate.estimate_table(two, prior, observations)
     assert plain == again and plain.terms == ()
+
+
+def _changed_level(table, speed, scale, turn):
+    """`table` with speed level `speed`'s distances times `scale` and `turn` degrees added."""
+    data = table.to_dict()
+    for row in data['speeds'][speed - 1]['gaits']:
+        row['distance'] = row['distance'] * scale
+        row['turn'] = min(180.0, max(-180.0, row['turn'] + turn))
+        if 'first_distance' in row:
+            row['first_distance'] = row['first_distance'] * scale
+    return gait_tables.GaitTable.from_dict(data, source='truth')
+
+
+def test_a_speed_table_update_recovers_a_change_at_one_speed_level():
+    """Speed level 2 of the robot walks 40 % farther and turns 4 degrees more left than its
+    prior says: that level's rows move to it, the other levels stay, and the speed-0 rows are
+    exactly the estimate of a table without the axis from the speed-0 cycles."""
+    from servobot_testing.tables import with_speeds
+    prior = with_speeds(gait_tables.load_gait_table('servobot'), seed=5)
+    truth = _changed_level(prior, 2, 1.4, 4.0)
+    arena = arena_config.ArenaConfig()
+    observations = []
+    for trial in _walks(truth, 60, 60, np.random.default_rng(6), speeds=True):
+        observations += gait_estimate.cycle_observations(trial, 'a', arena)
+    assert max(g for g, *_ in observations) >= 2 * 32     # codes of speed levels 2, 3
+    table, summary = gait_estimate.estimate_table(prior, prior, observations)
+    assert table.has_speed and table.terms == ()
+    level, true_level, prior_level = table.speeds[1], truth.speeds[1], prior.speeds[1]
+    seen = [g for g in range(1, 32) if level.cycles[g]]
+    assert len(seen) >= 20
+    for name in ('distance', 'turn'):
+        err = np.abs(getattr(level, name)[1:] - getattr(true_level, name)[1:]).mean()
+        err_prior = np.abs(getattr(prior_level, name)[1:] - getattr(true_level, name)[1:]).mean()
+        assert err < 0.2 * err_prior, (name, err, err_prior)
+    assert summary['speed2_distance_scale'] == pytest.approx(1.4, abs=0.1)
+    assert summary['speed1_distance_scale'] == pytest.approx(1.0, abs=0.05)
+    assert np.abs(table.speeds[0].distance - prior.speeds[0].distance).max() < 0.1
+    # each level is the estimate of a table without the axis, from the cycles run at it
+    for speed in range(genes.SPEED_LEVELS):
+        at = [(genes.gait_turn(g), d, t) for g, d, t in observations
+              if genes.gait_speed(g) == speed]
+        alone, _ = gait_estimate.estimate_table(prior.at_speed(speed).without_speeds(),
+                                                prior.at_speed(speed).without_speeds(), at)
+        got = table.at_speed(speed)
+        for name in ('distance', 'turn', 'distance_sd', 'turn_sd'):
+            assert np.array_equal(getattr(got, name), getattr(alone, name)), (speed, name)
+    with pytest.raises(ValueError, match=r'gait 80: gaits are 1\.\.31 \(a gait at a speed '
+                                         r'level: the table has no speed axis\)'):
+        gait_estimate.estimate_table(prior.without_speeds(), prior, [(80, 1.0, 0.0)])
+    with pytest.raises(ValueError, match=r'gaits are codes 0\.\.127'):
+        gait_estimate.estimate_terms(prior, prior, [(0, 64, 1.0, 0.0, 0.0)])
+
+
+def test_a_speed_table_with_terms_fits_each_level_and_the_transitions():
+    """The same change at level 2 of a table with every term: level 2's steady rows and first
+    cycles move to it; the transitions (measured at speed 0, applied at every level) are
+    fitted from the cycles after a change of turn at any level."""
+    from servobot_testing.tables import full_table, with_speeds
+    ideal = gait_tables.load_gait_table('ideal')
+    prior = with_speeds(full_table(ideal, seed=22), seed=5, full=True)
+    truth = _changed_level(prior, 2, 1.4, 4.0)
+    arena = arena_config.ArenaConfig()
+    records = []
+    for trial in _walks(truth, 60, 60, np.random.default_rng(7), speeds=True):
+        records += gait_estimate.cycle_records(trial, 'a', arena)
+    table, summary = gait_estimate.estimate_table(prior, prior, [], records=records)
+    assert table.has_speed and table.terms == gait_tables.TERMS
+    assert summary['transition_cycles'] > 100 and summary['speed_change_cycles'] > 0
+    level, true_level, prior_level = table.speeds[1], truth.speeds[1], prior.speeds[1]
+    for name in ('distance', 'turn'):
+        err = np.abs(getattr(level, name)[1:] - getattr(true_level, name)[1:]).mean()
+        err_prior = np.abs(getattr(prior_level, name)[1:] - getattr(true_level, name)[1:]).mean()
+        assert err < 0.2 * err_prior, (name, err, err_prior)
+    first_err = np.abs(level.first[1:, 0] - true_level.first[1:, 0]).mean()
+    assert first_err < 0.5 * np.abs(prior_level.first[1:, 0] - true_level.first[1:, 0]).mean()
+    assert all(t.first is not None and t.has_lateral for t in table.speeds)
+    assert set(table.transitions) >= set(prior.transitions)
 
 
 def _trial(steps, end=team_trial.END_MAX_STEPS, contact_at=(), near_at=()):
@@ -377,7 +465,7 @@ def test_fitness_biasing_tests_stage_2_only_and_biases_the_run(tmp_path):
     raw, biased = run.anytime.base_evaluator, run.evaluator
     for entry in log.entries.values():
         ga, gb = np.array(entry['genes_a'], np.uint8), np.array(entry['genes_b'], np.uint8)
-        betas.append(anytime.bias_factor(entry['trial']['fitness'], entry['predicted_fitness'],
+        betas.append(anytime.bias_factor(entry['trial']['fitness'], entry['predicted_run'],
                                          run.anytime.epsilon, 10.0))
         share = run.anytime.bias.member('a', ga)[0] * run.anytime.bias.member('b', gb)[0]
         zero = np.zeros(1, np.int64)
@@ -387,8 +475,154 @@ def test_fitness_biasing_tests_stage_2_only_and_biases_the_run(tmp_path):
     assert any(abs(b - 1.0) > 0.01 for b in betas) and moved > 0
 
 
-def test_a_stop_and_resume_is_byte_identical_and_never_repeats_a_robot_trial(tmp_path):
-    cfg = small()
+# --- the honest prediction
+
+def _learning(cfg):
+    resolved = resolve_model(cfg)
+    learning = anytime.AnytimeLearning(cfg, resolved)
+    learning.evaluator(make_evaluator(cfg, resolved))
+    return learning
+
+
+def _ideal_with_spread(folder):
+    """A table file: the ideal rows with servobot's measured spread."""
+    table = anytime.with_spread(gait_tables.load_gait_table('ideal'),
+                                gait_tables.load_gait_table('servobot'))
+    path = folder / 'ideal_spread.yaml'
+    path.write_text(json.dumps(table.to_dict()))
+    return str(path)
+
+
+def test_the_honest_prediction_is_the_noisy_mean_on_its_own_stream(tmp_path):
+    """A tested team's prediction is its mean fitness over anytime.predict_trials trials of the
+    model at execution noise 1, keyed (seed, 6, generation, stage x 2^24 + trial): far below
+    the deterministic fitness of a team that the noise breaks, and the same whatever the
+    run's own noise. The ideal table has no spread: the prediction takes servobot's."""
+    from servobot_sim.batch import BatchEvaluator
+    n = 200
+    cfg = small(**{'evaluator.gait_table': 'ideal', 'evaluator.arena': 'classic',
+                   'anytime.predict_trials': n})
+    learning = _learning(cfg)
+    team = (TEAM.genes_a, TEAM.genes_b)
+    honest, spent = learning.predict(2, 4, [team, team])
+    assert spent == 2 * n
+    one = np.zeros(1, np.int64)
+    deterministic = learning.base_evaluator.evaluate_team(TEAM.genes_a[None],
+                                                          TEAM.genes_b[None], one, one)[0]
+    assert deterministic == 15625.0 and 0.0 < honest[0] < 0.5 * deterministic
+    # by hand: the ideal rows with servobot's spread, at execution noise 1, on stream 6
+    spread = gait_tables.load_gait_table('servobot')
+    tables = [anytime.with_spread(t, spread) for t in learning.start_tables]
+    assert np.array_equal(tables[0].distance, learning.start_tables[0].distance)
+    assert np.array_equal(tables[0].turn_sd, spread.turn_sd)
+    noisy = BatchEvaluator(dataclasses.replace(learning.arena, execution_noise=1.0), tables)
+    index = np.zeros(n, np.int64)
+    for i in (0, 1):
+        ids = 2 * anytime.STAGE_TRIAL_IDS + np.arange(i * n, (i + 1) * n, dtype=np.int64)
+        by_hand = noisy.evaluate_team(TEAM.genes_a[None], TEAM.genes_b[None], index, index,
+                                      noise_key=(cfg['seed'], evaluator_mod.STREAM_HONEST, 4),
+                                      trial_ids=ids)
+        assert honest[i] == float(np.mean(by_hand))
+    assert honest[0] != honest[1]                                 # another team's trials
+    assert learning.predict(2, 4, [team])[0] == honest[:1]        # reproducible
+    assert learning.predict(1, 4, [team])[0] != honest[:1]        # stage 1's own trials
+    assert learning.predict(2, 5, [team])[0] != honest[:1]        # and each generation's
+    streams = [v for k, v in vars(evaluator_mod).items() if k.startswith('STREAM_')]
+    assert len(set(streams)) == len(streams) == 6 and evaluator_mod.STREAM_HONEST == 6
+    # the same table with its spread: deterministic, and at noise 0.5 on the run's streams
+    arena = tmp_path / 'arena.yaml'
+    arena.write_text('preset: classic\nexecution_noise: 0.5\n')
+    table = _ideal_with_spread(tmp_path)
+    runs = [_learning(dict(cfg, **{'evaluator.gait_table': table, 'evaluator.arena': a}))
+            for a in ('classic', str(arena))]
+    assert [r.predict(2, 4, [team])[0] for r in runs] == [honest[:1], honest[:1]]
+    on_run = [r.score(r.base_evaluator, [team], evaluator_mod.STREAM_PREDICT, 4)[0][0]
+              for r in runs]
+    assert on_run[0] == deterministic and on_run[1] != on_run[0]
+
+
+def _rows(path):
+    """anytime.csv, typed."""
+    with open(path, newline='') as f:
+        rows = list(csv.DictReader(f))
+    text = {'end_reason'}
+    ints = {'test', 'stage', 'generation', 'team', 'robot_trial', 'model_version'}
+    return [{k: v if k in text else int(v) if k in ints else float(v) for k, v in r.items()}
+            for r in rows]
+
+
+# the ideal model until the first robot test, which comes in stage 2 and runs TEAM
+HONEST = {'evaluator.gait_table': 'ideal', 'evaluator.arena': 'classic',
+          'anytime.stage1_every': 0}
+
+
+@pytest.fixture
+def tested_team(monkeypatch):
+    """Stage 2's robot tests run TEAM first: the small runs' own teams score 0 everywhere."""
+    original = anytime.AnytimeLearning.candidates
+
+    def candidates(self, stage, *args):
+        teams = original(self, stage, *args)
+        if stage == 2:
+            teams = [(TEAM.genes_a.copy(), TEAM.genes_b.copy())] + teams[:-1]
+        return teams
+    monkeypatch.setattr(anytime.AnytimeLearning, 'candidates', candidates)
+
+
+class ServerPredicts(Counting):
+    """Robots whose RunTeam server reports a prediction of its own (from its own tables)."""
+
+    def run_team(self, genes_a, genes_b, max_steps, key):
+        trial = super().run_team(genes_a, genes_b, max_steps, key)
+        return dataclasses.replace(trial, predicted_fitness=123456.0)
+
+
+@pytest.mark.parametrize('update', ['model', 'bias'])
+def test_robot_tests_are_judged_on_the_honest_prediction(tmp_path, tested_team, update):
+    """anytime.csv and the log: the prediction is the honest one, the reality gap against it,
+    the run's own (deterministic) evaluation beside it; fitness biasing's factor scales that
+    one. The server's own prediction is logged, and changes nothing."""
+    # a wide limit, so that neither factor of a team measured 0 is clipped
+    cfg = small(**HONEST, **{'anytime.update': update, 'anytime.bias_limit': 1000.0})
+    run = started(cfg, tmp_path / 'a')
+    assert run.run()
+    rows = _rows(tmp_path / 'a' / anytime.ROWS_CSV)
+    log = anytime.TestLog(tmp_path / 'a' / anytime.LOG).load()
+    assert len(rows) == 6
+    assert 0.0 < rows[0]['predicted_fitness'] < 0.5 * rows[0]['predicted_run'] == 7812.5
+    for row in rows:
+        assert row['reality_gap'] == pytest.approx(team_trial.reality_gap(
+            row['measured_fitness'], row['predicted_fitness']), nan_ok=True)
+        entry = log.get((2, row['generation'], row['team']))
+        assert entry['predicted_fitness'] == row['predicted_fitness']
+        assert entry['predicted_run'] == row['predicted_run']
+    if update == 'bias':
+        first = [r for r in rows if r['stage'] == 2][:2]
+        expected = [math.log(anytime.bias_factor(r['measured_fitness'], r['predicted_run'],
+                                                 run.anytime.epsilon, cfg['anytime.bias_limit']))
+                    for r in first]
+        assert run.anytime.bias.log_beta[:2] == pytest.approx(expected)
+    again = Evolution(cfg, make_evaluator(cfg), tmp_path / 'b', robots=ServerPredicts())
+    again.start()
+    assert again.run()
+    entry = anytime.TestLog(tmp_path / 'b' / anytime.LOG).load().get((2, 4, 0))
+    assert entry['trial']['server_predicted'] == 123456.0
+    same_files(tmp_path / 'b', tmp_path / 'a', ('generations.csv', anytime.ROWS_CSV,
+                                                anytime.MODELS_CSV, 'best_team.yaml'))
+
+
+RESUMED = {'default': {}, 'honest': HONEST,
+           'speed': {'layout': 'speed', 'evaluator.gait_table': 'servobot_speed'}}
+
+
+@pytest.mark.parametrize('case', list(RESUMED))
+def test_a_stop_and_resume_is_byte_identical_and_never_repeats_a_robot_trial(tmp_path, case,
+                                                                             request):
+    """Also with a tested team that scores (its honest prediction), and for a model update of
+    speed tables."""
+    if case == 'honest':
+        request.getfixturevalue('tested_team')
+    cfg = small(**RESUMED[case])
     whole = uninterrupted(cfg, tmp_path / 'whole')
     part = tmp_path / 'part'
     robots = Counting()
@@ -402,9 +636,17 @@ def test_a_stop_and_resume_is_byte_identical_and_never_repeats_a_robot_trial(tmp
     again = Counting()
     resumed = Evolution.resume(part, robots=again)
     assert resumed.run()
-    assert first + again.calls == 12
+    assert first + again.calls == (6 if case == 'honest' else 12)
     same_files(part, whole, ('generations.csv', anytime.ROWS_CSV, anytime.MODELS_CSV,
                              anytime.LOG, 'best_team.yaml', 'elite_team.yaml'))
+    rows = _rows(part / anytime.ROWS_CSV)
+    if case == 'honest':
+        assert 0.0 < rows[0]['predicted_fitness'] < rows[0]['predicted_run']
+    if case == 'speed':
+        with open(part / anytime.MODELS_CSV, newline='') as f:
+            models = list(csv.DictReader(f))
+        last = gait_tables.load_gait_table(part / models[-1]['file_a'])
+        assert last.has_speed and last.sha256 != run.anytime.start_tables[0].sha256
 
 
 def test_a_resume_from_an_old_checkpoint_replays_logged_trials_instead_of_rerunning(tmp_path):
@@ -464,11 +706,32 @@ def test_an_edited_log_is_refused_on_resume(tmp_path):
         resumed.run()
 
 
+def test_the_model_update_runs_with_the_speed_layout(tmp_path):
+    """layout speed with anytime.update model is accepted: a tiny run with in-process lab
+    robots re-estimates both speed tables, every level, at every test."""
+    cfg = small(layout='speed', **{'evaluator.gait_table': 'servobot_speed',
+                                   'anytime.update': 'model'})
+    run = started(cfg, tmp_path)
+    assert run.run()
+    assert run.anytime.version == 6
+    prior = run.anytime.start_tables
+    for table, start in zip(run.anytime.tables, prior):
+        assert table.has_speed and table.calibration['version'] == 6
+        assert any(table.at_speed(s).cycles[g] for s in range(1, genes.SPEED_LEVELS)
+                   for g in range(1, 32))
+    log = anytime.TestLog(tmp_path / anytime.LOG).load()
+    ran = {g for e in log.entries.values() for g in e['trial']['gaits']['a']}
+    assert max(ran) >= 32                                         # codes at speed levels
+
+
 def test_bad_anytime_settings_name_the_key():
     with pytest.raises(ValueError, match=r'anytime\.every = 0 is out of range'):
         config.validate(dict(config.default_config(), **{'anytime.every': 0}))
     with pytest.raises(ValueError, match=r"anytime\.update = 'x'"):
         config.validate(dict(config.default_config(), **{'anytime.update': 'x'}))
+    with pytest.raises(ValueError, match=r'anytime\.predict_trials = 10001 is out of range '
+                                         r'0\.\.10000'):
+        config.validate(dict(config.default_config(), **{'anytime.predict_trials': 10001}))
     assert config.flatten({'anytime': {'robots': False}})['anytime.robots'] is False
     assert config.validate(dict(config.default_config(),
                                 **{'anytime.robots': False}))['anytime.robots'] == 'off'

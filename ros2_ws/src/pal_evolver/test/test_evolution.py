@@ -476,9 +476,3 @@ def test_the_speed_layout_needs_a_table_with_a_speed_axis():
     with pytest.raises(ValueError, match="layout = 'fast' is not one of 'paper', 'speed'"):
         small(layout='fast')
 
-
-def test_the_model_update_refuses_the_speed_layout():
-    with pytest.raises(ValueError, match=r"anytime\.update = 'model' re-estimates gait tables "
-                                         "that have no speed axis"):
-        small(layout='speed', **{'anytime.robots': 'lab', 'anytime.update': 'model'})
-    small(layout='speed', **{'anytime.robots': 'lab', 'anytime.update': 'bias'})
