@@ -12,8 +12,8 @@ import numpy as np
 import pytest
 
 from pal_evolver import anytime, config, gait_estimate
-from pal_evolver.errors import RunError
 from pal_evolver import evaluator as evaluator_mod
+from pal_evolver.errors import RunError
 from pal_evolver.evaluator import make_evaluator, resolve_model
 from pal_evolver.evolution import Evolution
 from pal_evolver.robots import RobotsUnavailableError
@@ -714,9 +714,9 @@ def test_the_model_update_runs_with_the_speed_layout(tmp_path):
     run = started(cfg, tmp_path)
     assert run.run()
     assert run.anytime.version == 6
-    prior = run.anytime.start_tables
-    for table, start in zip(run.anytime.tables, prior):
+    for table, start in zip(run.anytime.tables, run.anytime.start_tables):
         assert table.has_speed and table.calibration['version'] == 6
+        assert table.calibration['prior_sha256'] == start.sha256 != table.sha256
         assert any(table.at_speed(s).cycles[g] for s in range(1, genes.SPEED_LEVELS)
                    for g in range(1, 32))
     log = anytime.TestLog(tmp_path / anytime.LOG).load()
