@@ -35,7 +35,7 @@ anytime:                    # anytime learning with the robots in the loop (doc/
   every: 25                 # m: a robot test every m punctuated periods of stage 2 (m * n gens)
   stage1_every: 50          # model update: a robot test every this many stage-1 generations
   extra_teams: 1            # teams run besides the elite at each robot test
-  predict_trials: 400       # noisy trials (execution noise 1) averaged for a tested team's prediction
+  predict_trials: 1000      # noisy trials (execution noise 1) averaged: a tested team's prediction
   spread_table: ''          # prior per-cycle spread; '' = the run's table if it has one, else servobot
   scale_sd: 0.5             # model update: prior sd of a robot's scale shared by all gaits
   distance_offset_sd: 1.0   # units per cycle: prior sd of its shared distance offset

@@ -2,8 +2,9 @@
 
 doc/anytime.md gives what this module implements: the schedule of robot tests ("Schedule",
 `test_due`), fitness biasing and its formula ("Fitness biasing", `bias_factor`, `BiasMemory`,
-`BiasedEvaluator`), the files it writes in the run folder ("Output files") and resume ("Resume
-and pause"); the model update's estimator is gait_estimate.py's.
+`BiasedEvaluator`), the honest prediction a robot test is judged by ("The honest prediction",
+`AnytimeLearning.predict`, `with_spread`), the files it writes in the run folder ("Output
+files") and resume ("Resume and pause"); the model update's estimator is gait_estimate.py's.
 
 An Evolution with `anytime.robots` other than off holds an AnytimeLearning, and the run's
 generation loop calls it through the narrow evolution.Learning interface, never handing it the
@@ -499,7 +500,7 @@ class AnytimeLearning:
         else:
             after, more = self.score(self.evaluator(), teams, STREAM_PREDICT, generation)
         spent += more
-        for i, (p, q, r, trial) in enumerate(zip(predicted, after, on_run, trials)):
+        for i, (p, q, own, trial) in enumerate(zip(predicted, after, on_run, trials)):
             self.robot_trials += 1
             obs = [len(gait_estimate.cycle_observations(trial, r, self.arena))
                    for r in ('a', 'b')]
@@ -509,7 +510,7 @@ class AnytimeLearning:
                 'predicted_fitness': p, 'measured_fitness': trial.fitness,
                 'reality_gap': team_trial.reality_gap(trial.fitness, p), 'predicted_after': q,
                 'reality_gap_after': team_trial.reality_gap(trial.fitness, q),
-                'predicted_run': r, 'steps': trial.steps,
+                'predicted_run': own, 'steps': trial.steps,
                 'end_reason': trial.end_reason, 'cycles_a': obs[0], 'cycles_b': obs[1]})
         if counts is not None:
             self.models.append(self._model_row(stage, generation, self.robot_trials, counts))

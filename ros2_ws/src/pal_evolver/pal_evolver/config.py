@@ -139,9 +139,10 @@ SCHEMA = {
                                   "fitness (execution noise 1: the model's measured spread, "
                                   "whatever the run's level); 0: the run's own evaluation, as "
                                   'runs before this key', 0, 10000),
-    'anytime.spread_table': Key(str, 'Model update: gait table (name or file) whose measured '
-                                "spread is the prior per-cycle spread; empty: the run's own "
-                                'table if it has a spread, else servobot'),
+    'anytime.spread_table': Key(str, 'Gait table (name or file) whose measured spread is the '
+                                "model update's prior per-cycle spread, and the prediction's "
+                                "for a table without one; empty: the run's own table if it "
+                                'has a spread, else servobot'),
     'anytime.scale_sd': Key(float, 'Model update: prior sd of the scale shared by all gaits of '
                             'a robot (distance and turn), around 1', 0.001, 10.0),
     'anytime.distance_offset_sd': Key(float, 'Model update: prior sd of the distance offset '

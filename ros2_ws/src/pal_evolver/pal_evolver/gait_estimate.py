@@ -2,7 +2,8 @@
 
 doc/anytime.md, "Model update", gives the estimator this module implements: which gait cycles
 count as observations (`cycle_observations`) and the closed-form estimate
-(`estimate_table`: pooled spread, shared correction of the prior table, shrinkage per gait).
+(`estimate_table`: pooled spread, shared correction of the prior table, shrinkage per gait;
+each speed level of a table with a speed axis on its own). Gaits are codes (turn + 32 x speed).
 Distances are in units and turns in degrees per gait cycle, as in servobot_sim's gait tables.
 No rclpy here.
 """

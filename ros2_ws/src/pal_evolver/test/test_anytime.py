@@ -609,6 +609,13 @@ def test_robot_tests_are_judged_on_the_honest_prediction(tmp_path, tested_team, 
     assert entry['trial']['server_predicted'] == 123456.0
     same_files(tmp_path / 'b', tmp_path / 'a', ('generations.csv', anytime.ROWS_CSV,
                                                 anytime.MODELS_CSV, 'best_team.yaml'))
+    if update == 'model':
+        # predict_trials 0: the run's own evaluation, as runs from before the key
+        legacy = started(dict(cfg, **{'anytime.predict_trials': 0}), tmp_path / 'c')
+        assert legacy.run()
+        rows = _rows(tmp_path / 'c' / anytime.ROWS_CSV)
+        assert rows[0]['predicted_fitness'] == 15625.0
+        assert all(r['predicted_fitness'] == r['predicted_run'] for r in rows)
 
 
 RESUMED = {'default': {}, 'honest': HONEST,
