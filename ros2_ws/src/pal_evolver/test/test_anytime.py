@@ -551,6 +551,36 @@ def _rows(path):
             for r in rows]
 
 
+def test_a_table_without_a_spread_is_predicted_with_the_spread_tables():
+    """Each speed level's spread from the spread table's level, or its speed-0 rows; a table
+    with a spread keeps its own."""
+    from servobot_testing.tables import with_speeds
+    bare = with_speeds(gait_tables.load_gait_table('ideal'), seed=3)
+    assert not bare.has_spread
+    speed = gait_tables.load_gait_table('servobot_speed')
+    paper = gait_tables.load_gait_table('servobot')
+    for spread, level_of in ((speed, lambda s: speed.at_speed(s)), (paper, lambda s: paper)):
+        table = anytime.with_spread(bare, spread)
+        for s in range(genes.SPEED_LEVELS):
+            got, want = table.at_speed(s), level_of(s)
+            assert np.array_equal(got.distance, bare.at_speed(s).distance)
+            assert np.array_equal(got.distance_sd, want.distance_sd)
+            assert np.array_equal(got.turn_sd, want.turn_sd)
+    assert anytime.with_spread(speed, paper) is speed
+
+
+def test_a_checkpoint_from_before_the_honest_prediction_restores(tmp_path):
+    """Its rows lack predicted_run: their prediction was the run's own evaluation."""
+    cfg = small()
+    learning = anytime.AnytimeLearning(cfg, resolve_model(cfg), tmp_path)
+    state = learning.state()
+    row = {f: 0 for f in anytime.ROW_FIELDS if f != 'predicted_run'}
+    row.update(predicted_fitness=1234.5, end_reason='max_steps')
+    state['rows'] = [row]
+    learning.restore(state)
+    assert _rows(tmp_path / anytime.ROWS_CSV)[0]['predicted_run'] == 1234.5
+
+
 # the ideal model until the first robot test, which comes in stage 2 and runs TEAM
 HONEST = {'evaluator.gait_table': 'ideal', 'evaluator.arena': 'classic',
           'anytime.stage1_every': 0}
