@@ -237,6 +237,18 @@ def predictor(arena, tables):
                                         list(tables)))
 
 
+def honest_prediction(arena, tables, spread_tables, genes_a, genes_b, key, trials):
+    """A team's mean fitness over `trials` trials of the model (arena, tables) at the model's
+    noise (PREDICT_NOISE; a table without a spread takes its spread table's), keyed
+    (*key, 0..trials - 1), key = (seed, stream, generation)."""
+    evaluator = predictor(arena, [with_spread(t, s) for t, s in zip(tables, spread_tables)])
+    evaluator.set_noise_key(key)
+    index = np.zeros(trials, np.int64)
+    return float(np.mean(evaluator.evaluate_team(
+        np.asarray(genes_a, np.uint8)[None], np.asarray(genes_b, np.uint8)[None], index, index,
+        trial_ids=np.arange(trials, dtype=np.int64), each_trial=True)))
+
+
 # --------------------------------------------------------------------------------------------
 # The learning
 

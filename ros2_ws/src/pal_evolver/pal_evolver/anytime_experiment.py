@@ -23,7 +23,12 @@ import yaml
 from pal_evolver import anytime, cli, runner
 from pal_evolver import config as config_mod
 from pal_evolver.errors import RunError
-from pal_evolver.evaluator import make_evaluator, resolve_model
+from pal_evolver.evaluator import (
+    STREAM_DEPLOYED,
+    make_evaluator,
+    model_from_resolved,
+    resolve_model,
+)
 from pal_evolver.evolution import Evolution
 from pal_evolver.plots import pyplot
 from pal_evolver.run_files import atomic_write
@@ -42,6 +47,7 @@ SHIPPED_TABLE_SEED = 1          # the lab robot gait_table_servobot.yaml was mea
 STREAM_DEPLOY, STREAM_CALIBRATE, STREAM_LEARN = 1, 2, 3
 CYCLE_S = 29 * 0.025            # s of one gait cycle at the Stamp's 25 ms pulse
 ABOVE = 1000.0                  # a run "works" on the robots when it measures above this
+PREDICT_TRIALS = 1000           # noisy trials of a deployed team's honest prediction
 PAPER = ('"at every n generations the computer runs tests on the actual robot and uses these '
          'results for fitness biasing in the GA [5] or in the co-evolution of model parameters '
          '[3]"; future work: "tests on the actual robot"')
@@ -251,6 +257,32 @@ def condition_config(condition, config, seeds, arena, folder):
     return config_mod.validate(config), trials, cycles
 
 
+def final_model(output):
+    """(arena, tables) of the model an evolve folder's run ended on: its last model version
+    (anytime learning's model update), else the model it started with."""
+    with open(output / 'config.yaml') as f:
+        saved = yaml_files.load(f)
+    arena, tables = model_from_resolved(saved['resolved'], str(output / 'config.yaml'))
+    models = output / anytime.MODELS_CSV
+    if models.exists():
+        with open(models, newline='') as f:
+            last = list(csv.DictReader(f))[-1]
+        if int(last['version']) > 0:
+            tables = tuple(gait_tables.load_gait_table(str(output / last[f'file_{r}']))
+                           for r in ('a', 'b'))
+    return arena, tables
+
+
+def honest_prediction(output, team, seed):
+    """The deployed team's honest prediction: its mean fitness under the noise of the model it
+    was evolved on (a table without a spread takes servobot's, as anytime learning does),
+    on the experiment's own stream."""
+    arena, tables = final_model(output)
+    spread = gait_tables.load_gait_table('servobot')
+    return anytime.honest_prediction(arena, tables, (spread, spread), team.genes_a, team.genes_b,
+                                     (seed, STREAM_DEPLOYED, 0), PREDICT_TRIALS)
+
+
 def run_condition(job):
     """Run one job (runner.run_local's worker function); returns its result, or {'finished':
     False} when stopped. The result file is written once the team is deployed."""
@@ -296,6 +328,7 @@ def run_condition(job):
         learn_cycles = sum(int(r['steps']) for r in rows)
         curve = [[int(r['robot_trial']), float(r['measured_fitness'])] for r in rows
                  if int(r['team']) == 0]
+    honest = honest_prediction(output, team, job['config']['seed'])
     deploy = lab_robots.LabRobots((seeds['a'], seeds['b']), stream=STREAM_DEPLOY)
     measured = [deploy.run_team(team.genes_a, team.genes_b, arena.max_steps, (0, 0, j)).fitness
                 for j in range(job['deploy_trials'])]
@@ -306,6 +339,8 @@ def run_condition(job):
               'predicted_fitness': predicted, 'measured_fitness': mean,
               'deploy_fitness': [float(m) for m in measured],
               'reality_gap': _finite(team_trial.reality_gap(mean, predicted)),
+              'predicted_noisy': honest,
+              'reality_gap_noisy': _finite(team_trial.reality_gap(mean, honest)),
               'robot_trials': int(learn_trials), 'robot_cycles': int(learn_cycles),
               'curve': curve, 'wall_s': round(time.perf_counter() - started, 3)}
     _atomic_yaml(result_path, result)
@@ -380,15 +415,18 @@ def summarise(results, conditions):
         c = condition['name']
         rs = [r for r in results if r['condition'] == c]
         measured = quartiles([r['measured_fitness'] for r in rs])
-        gap = quartiles([r['reality_gap'] for r in rs])
-        predicted = quartiles([r['predicted_fitness'] for r in rs])
+        gap = quartiles([r['reality_gap_noisy'] for r in rs])
+        predicted = quartiles([r['predicted_noisy'] for r in rs])
         out[c] = {'runs': len(rs), 'measured_median': measured[0],
                   'measured_iqr': [measured[1], measured[2]],
                   'runs_measured_above_1000': sum(1 for r in rs
                                                   if r['measured_fitness'] > ABOVE),
+                  # against the honest (noisy) prediction; the run's own figure beside it
                   'predicted_median': predicted[0],
                   'reality_gap_median': gap[0], 'reality_gap_iqr': [gap[1], gap[2]],
-                  'gap_defined': sum(1 for r in rs if r['reality_gap'] is not None),
+                  'gap_defined': sum(1 for r in rs if r['reality_gap_noisy'] is not None),
+                  'predicted_run_median': quartiles([r['predicted_fitness'] for r in rs])[0],
+                  'reality_gap_run_median': quartiles([r['reality_gap'] for r in rs])[0],
                   'robot_trials_median': quartiles([r['robot_trials'] for r in rs])[0],
                   'robot_minutes_median': quartiles([r['robot_cycles'] * CYCLE_S / 60.0
                                                      for r in rs])[0],
@@ -412,9 +450,10 @@ def _n(v, fmt='{:,.0f}'):
 def format_table(summary, model_info, notes):
     lines = [f'arena {model_info["arena"]}, default table {model_info["gait_table"]}', '',
              '| condition | runs | measured fitness: median (IQR) | runs measured > 1,000 | '
-             'predicted (median) | reality gap: median (IQR) | robot trials spent (median) | '
+             'predicted, noisy (median) | reality gap against it: median (IQR) | '
+             'predicted by the run (median) | robot trials spent (median) | '
              'robot time (min, median) | hand placements (median) |',
-             '|---|---|---|---|---|---|---|---|---|']
+             '|---|---|---|---|---|---|---|---|---|---|']
     for c, s in summary.items():
         lines.append(
             f'| {c}: {notes[c]} | {s["runs"]} | {_n(s["measured_median"])} '
@@ -422,7 +461,7 @@ def format_table(summary, model_info, notes):
             f'{s["runs_measured_above_1000"]} | '
             f'{_n(s["predicted_median"])} | {_n(s["reality_gap_median"], "{:+.3f}")} '
             f'({_n(s["reality_gap_iqr"][0], "{:+.3f}")} - '
-            f'{_n(s["reality_gap_iqr"][1], "{:+.3f}")}) | '
+            f'{_n(s["reality_gap_iqr"][1], "{:+.3f}")}) | {_n(s["predicted_run_median"])} | '
             f'{_n(s["robot_trials_median"])} | {_n(s["robot_minutes_median"], "{:.1f}")} | '
             f'{_n(s["hand_placements_median"])} |')
     return '\n'.join(lines)
@@ -459,13 +498,14 @@ def plot(results, summary, path, model_info):
            title=f'measured fitness against robot trials (arena {model_info["arena"]}, '
            f'default table {spec_label(model_info["gait_table"])})')
     ax.legend(fontsize=7, loc='upper left')
-    data = [[r['reality_gap'] for r in results if r['condition'] == c and
-             r['reality_gap'] is not None] for c in summary]
+    data = [[r['reality_gap_noisy'] for r in results if r['condition'] == c and
+             r['reality_gap_noisy'] is not None] for c in summary]
     gx.boxplot([d if d else [math.nan] for d in data])
     gx.set_xticks(range(1, len(summary) + 1), list(summary), rotation=30, ha='right',
                   fontsize=8)
     gx.axhline(0.0, color='grey', lw=0.8, ls=':')
-    gx.set(ylabel='reality gap (measured - predicted) / predicted', title='reality gap per run')
+    gx.set(ylabel='reality gap (measured - predicted) / predicted',
+           title='reality gap per run, against the noisy prediction')
     fig.tight_layout()
     fig.savefig(path, dpi=100)
     plt.close(fig)

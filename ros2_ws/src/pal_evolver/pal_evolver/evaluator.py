@@ -26,6 +26,7 @@ STREAM_RESCORE = 3     # the re-scoring of stage 2's elite team
 STREAM_PREDICT = 4     # anytime learning: a tested team's fitness on the run's own evaluation
 STREAM_BEST = 5        # anytime learning: the best team so far, judged on a new model
 STREAM_HONEST = 6      # anytime learning: a tested team's mean fitness under the model's noise
+STREAM_DEPLOYED = 7    # make anytime: a deployed team's mean fitness under its model's noise
 
 PARALLEL_MIN_TRIALS = 1024
 ROBUST_MEAN = config_mod.ROBUST_MEAN

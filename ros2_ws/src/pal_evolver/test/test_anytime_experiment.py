@@ -51,6 +51,17 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
     assert yaml.safe_load((out / 'runs' / 'run-1' / 'anytime-robust' / 'evolve' /
                            'config.yaml').read_text())['evaluator']['gait_table'] == \
         'servobot_full'
+    # the honest prediction is on the model the run ended on: anytime's last version
+    import csv
+    folder = out / 'runs' / 'run-1' / 'anytime' / 'evolve'
+    with open(folder / 'models.csv', newline='') as f:
+        last = list(csv.DictReader(f))[-1]
+    assert int(last['version']) > 0
+    _, tables = anytime_experiment.final_model(folder)
+    assert [t.sha256 for t in tables] == [last['sha256_a'], last['sha256_b']]
+    for name in ('ideal', 'calibrated-robust', 'anytime'):
+        done = yaml.safe_load((out / 'results' / f'run-1-{name}.yaml').read_text())
+        assert done['predicted_noisy'] >= 0.0 and 'reality_gap_noisy' in done
     for c in ('ideal', 'calibrated_robust', 'anytime_robust'):
         assert f'BENCH anytime_runs_above_1000_{c} ' in printed
     # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each
