@@ -12,8 +12,9 @@
 #   anytime         off | model (model update) | bias (fitness biasing): robot tests in the run
 #   config          evolver keys laid over the experiment's config (never the table, arena
 #                   or anytime.robots keys, which the condition sets)
-# Robust evaluation's K and quantile here were fixed before any run of these conditions, from
-# the spread of the calibrated teams (doc/experiments.md gives the reasons).
+# Robust evaluation: the mean of K = 8 noisy trials. The mean, because what deployment measures
+# is a team's mean over its trials; K = 8 from probes on robot seeds 3 to 10 (doc/experiments.md,
+# "Teams that tolerate the spread").
 description: the models a team can be evolved on before it meets the lab robots
 default: [ideal, default, calibrated, anytime]
 conditions:
@@ -36,7 +37,7 @@ conditions:
     table: calibrated
     form: full
     execution_noise: 1.0
-    config: {evaluator: {noise_trials: 8, robust: q25}}
+    config: {evaluator: {noise_trials: 8, robust: mean}}
   - name: calibrated-speed
     note: calibrate every speed level, evolve the speed layout, deploy
     table: calibrated
@@ -52,7 +53,7 @@ conditions:
     table: servobot_full
     anytime: model
     execution_noise: 1.0
-    config: {evaluator: {noise_trials: 8, robust: q25}}
+    config: {evaluator: {noise_trials: 8, robust: mean}}
   - name: anytime-bias
     note: anytime learning, fitness biasing
     table: default

@@ -45,7 +45,7 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
     assert summary['calibrated-robust']['robot_trials_median'] == 2 * placements > 2 * 32 * 3
     robust = yaml.safe_load((out / 'runs' / 'run-1' / 'calibrated-robust' / 'evolve' /
                              'config.yaml').read_text())
-    assert robust['evaluator']['noise_trials'] == 8 and robust['evaluator']['robust'] == 'q25'
+    assert robust['evaluator']['noise_trials'] == 8 and robust['evaluator']['robust'] == 'mean'
     assert robust['resolved']['arena']['execution_noise'] == 1.0
     assert 'lateral' in robust['resolved']['gait_tables']['a']['table']['gaits'][0]
     assert yaml.safe_load((out / 'runs' / 'run-1' / 'anytime-robust' / 'evolve' /
