@@ -330,14 +330,16 @@ def run_condition(job):
                  if int(r['team']) == 0]
     honest = honest_prediction(output, team, job['config']['seed'])
     deploy = lab_robots.LabRobots((seeds['a'], seeds['b']), stream=STREAM_DEPLOY)
-    measured = [deploy.run_team(team.genes_a, team.genes_b, arena.max_steps, (0, 0, j)).fitness
-                for j in range(job['deploy_trials'])]
+    trials = [deploy.run_team(team.genes_a, team.genes_b, arena.max_steps, (0, 0, j))
+              for j in range(job['deploy_trials'])]
+    measured = [t.fitness for t in trials]
     mean = float(np.mean(measured))
     result = {'name': job['name'], 'finished': True, 'spec': job['spec'],
               'run': job['run'], 'condition': condition['name'], 'seed': job['config']['seed'],
               'robot_seeds': list(job['robot_seeds']),
               'predicted_fitness': predicted, 'measured_fitness': mean,
               'deploy_fitness': [float(m) for m in measured],
+              'deploy_ends': [[t.end_reason, int(t.steps)] for t in trials],
               'reality_gap': _finite(team_trial.reality_gap(mean, predicted)),
               'predicted_noisy': honest,
               'reality_gap_noisy': _finite(team_trial.reality_gap(mean, honest)),
@@ -435,8 +437,18 @@ def summarise(results, conditions):
                   'runs_measured_above_0': sum(1 for r in rs if r['measured_fitness'] > 0),
                   'deploy_trials_above_0': sum(1 for r in rs for m in r['deploy_fitness']
                                                if m > 0),
-                  'deploy_trials': sum(len(r['deploy_fitness']) for r in rs)}
+                  'deploy_trials': sum(len(r['deploy_fitness']) for r in rs),
+                  'deploy_ends': _ends(rs)}
     return out
+
+
+def _ends(results):
+    """How the deployment trials ended: {end reason: trials}."""
+    ends = {}
+    for r in results:
+        for reason, _ in r.get('deploy_ends', ()):
+            ends[reason] = ends.get(reason, 0) + 1
+    return dict(sorted(ends.items()))
 
 
 def bench_name(condition):
@@ -464,6 +476,10 @@ def format_table(summary, model_info, notes):
             f'{_n(s["reality_gap_iqr"][1], "{:+.3f}")}) | {_n(s["predicted_run_median"])} | '
             f'{_n(s["robot_trials_median"])} | {_n(s["robot_minutes_median"], "{:.1f}")} | '
             f'{_n(s["hand_placements_median"])} |')
+    ends = [f'{c} ' + ', '.join(f'{reason} {n}' for reason, n in s['deploy_ends'].items())
+            for c, s in summary.items() if s['deploy_ends']]
+    if ends:
+        lines += ['', 'How the deployment trials ended: ' + '; '.join(ends) + '.']
     return '\n'.join(lines)
 
 

@@ -33,8 +33,9 @@ FLAG_KEYS = {
 def add_config_flags(parser):
     """The flags that build a config: --config FILE, the common keys, and --set KEY=VALUE."""
     g = parser.add_argument_group('configuration (defaults: config/default.yaml)')
-    g.add_argument('--config', metavar='FILE', help='YAML config laid over the defaults '
-                   '(any subset of the keys)')
+    g.add_argument('--config', metavar='FILE|NAME', help='YAML config laid over the defaults '
+                   '(any subset of the keys), or a shipped recipe: robots (for two real '
+                   'ServoBots: their calibrated tables, robust evaluation, anytime learning)')
     g.add_argument('--seed', type=int, help='random seed (seed)')
     g.add_argument('--scheme', help='partner scheme: pal, pal-sampled, cca, single, random')
     g.add_argument('--population', type=int, metavar='K', help='population size k')

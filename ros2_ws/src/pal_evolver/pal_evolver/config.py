@@ -173,6 +173,8 @@ SCHEMA = {
 FILE_KEYS = ('evaluator.gait_table', 'evaluator.gait_table_b', 'evaluator.arena')
 # Keys --set may change on --resume: they decide when a run pauses, never what it computes.
 RESUME_KEYS = ('anytime.server_timeout', 'anytime.trial_timeout')
+# configs shipped in config/ that --config may name: the recipes (doc/evolution.md)
+NAMED_CONFIGS = ('robots',)
 # Keys added after runs were first written, with the values that reproduce those runs: a run
 # folder or replicate record without them resumes as it ran (ideal table, classic arena).
 LEGACY = {'layout': genes.DEFAULT_LAYOUT,   # runs from before layouts had the paper's
@@ -292,18 +294,36 @@ def anytime_action(config):
     return config['anytime.action'] or RUN_TEAM_ACTIONS.get(config['anytime.robots'], '')
 
 
+def named_config(spec):
+    """The shipped config file a --config names (NAMED_CONFIGS, when no such file is in the
+    working directory), else None."""
+    if spec in NAMED_CONFIGS and not os.path.exists(spec):
+        return str(config_file('pal_evolver', f'{spec}.yaml'))
+    return None
+
+
 def load(path=None, overrides=None):
-    """Defaults, then the YAML file at `path` (partial), then `overrides` (flat dict)."""
+    """Defaults, then the YAML file at `path` (partial; or a NAMED_CONFIGS name), then
+    `overrides` (flat dict). A named config's file keys are relative to its own folder."""
     config = default_config()
     if path is not None:
+        named = named_config(path)
+        source = named or path
         try:
-            data = yaml_files.load(yaml_files.read_bytes(path))
+            data = yaml_files.load(yaml_files.read_bytes(source))
         except OSError as exc:
             raise ValueError(f'config file {path}: {exc.strerror}') from None
         except yaml.YAMLError as exc:
             raise ValueError(f'config file {path}: not valid YAML ({yaml_files.describe(exc)})') \
                 from None
-        config.update(flatten(data, str(path)))
+        flat = flatten(data, str(path))
+        if named:
+            for key in FILE_KEYS + ('anytime.spread_table',):
+                value = flat.get(key)
+                if isinstance(value, str) and value.endswith('.yaml') and \
+                        not os.path.isabs(value):
+                    flat[key] = os.path.join(os.path.dirname(named), value)
+        config.update(flat)
     if overrides:
         config.update(flatten(nest(overrides), 'override'))
     config = absolute_paths(validate(config))

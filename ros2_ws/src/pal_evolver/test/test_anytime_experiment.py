@@ -62,6 +62,10 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
     for name in ('ideal', 'calibrated-robust', 'anytime'):
         done = yaml.safe_load((out / 'results' / f'run-1-{name}.yaml').read_text())
         assert done['predicted_noisy'] >= 0.0 and 'reality_gap_noisy' in done
+        assert [e[0] for e in done['deploy_ends']] == \
+            [e[0] for e in done['deploy_ends'] if e[0] in ('left_arena', 'max_steps')]
+        assert len(done['deploy_ends']) == 2 and sum(summary[name]['deploy_ends'].values()) == 2
+    assert 'How the deployment trials ended: ideal ' in printed
     for c in ('ideal', 'calibrated_robust', 'anytime_robust'):
         assert f'BENCH anytime_runs_above_1000_{c} ' in printed
     # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each
