@@ -32,7 +32,7 @@ import textwrap
 import numpy as np
 import yaml
 
-from servobot_sim import genes
+from servobot_sim import gait_tables, genes
 from servobot_sim.poses import cycle_motion, wrap_angle
 
 GAITS = tuple(range(genes.TURN_MAX + 1))    # stand-still and the 31 gaits
@@ -758,6 +758,43 @@ def _saved_and_shown(saved, new):
             print(format_transition(pair, sample), flush=True)
 
 
+CHECK_LIMIT = 3.0   # standard errors: a larger difference from the table is a drift
+
+
+def drift(calibration, table, limit=CHECK_LIMIT):
+    """Each measured gait's steady motion against `table` (a GaitTable): [(gait code,
+    quantity, measured, table's, difference in standard errors, drifted)]. The standard error
+    pools the new measurement's and the table's (its sd over its cycles; a table without a
+    spread or a cycle count is taken as precise as the new measurement)."""
+    rows = []
+    for code in sorted(calibration.results):
+        if code == genes.TURN_STAND_STILL:
+            continue
+        result = calibration.results[code]
+        s = result.stats()
+        level, turn = table.at_speed(genes.gait_speed(code)), genes.gait_turn(code)
+        n = max(result.cycles, 1)
+        n_table = level.cycles[turn] or n
+        quantities = [('distance', s.distance, s.distance_sd, level.distance[turn],
+                       level.distance_sd[turn]),
+                      ('turn', s.turn, s.turn_sd, level.turn[turn], level.turn_sd[turn])]
+        if level.has_lateral:
+            quantities.append(('lateral', s.lateral, s.lateral_sd, level.lateral[turn],
+                               level.lateral_sd[turn]))
+        for name, value, sd, expected, expected_sd in quantities:
+            expected_sd = expected_sd if expected_sd > 0 else sd
+            se = max(math.sqrt(sd * sd / n + expected_sd * expected_sd / n_table), 1e-3)
+            z = (value - float(expected)) / se
+            rows.append((code, name, value, float(expected), z, abs(z) > limit))
+    return rows
+
+
+def format_drift(rows):
+    return [f"gait {genes.gait_label(code):>2} {name:8s}: {value:+8.3f} against the table's "
+            f'{expected:+8.3f} ({z:+.1f} standard errors){"  DRIFTED" if bad else ""}'
+            for code, name, value, expected, z, bad in rows]
+
+
 def measure(options, gaits, start, mode, source_factory, provenance=None, command=None):
     """The run of every mode: resume saved progress, measure, report, write. Returns the exit
     code (0; 2 if a measurement failed with a reason)."""
@@ -774,7 +811,9 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
         gaits_done = sorted(g for g in done if g != 'transitions')
         print(f'calibrate: resuming from {saved.path}: gaits {gaits_done} and '
               f'{len(done.get("transitions", {}))} transitions already measured', flush=True)
-    design = 'none' if options.form == 'paper' else options.transitions
+    check = getattr(options, 'check', None)
+    # a drift check compares the steady cycles only: no transition runs
+    design = 'none' if options.form == 'paper' or check else options.transitions
     n, placements, minutes = robot_time(gaits, options.repetitions, options.cycles, design)
     speeds = sorted({genes.gait_speed(g) for g in gaits})
     at = '' if speeds == [0] else f', speed levels {",".join(map(str, speeds))}'
@@ -796,6 +835,9 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
                   'resume', file=sys.stderr)
         return 2
     report(calibration)
+    if check:
+        saved.remove()
+        return check_drift(calibration, check)
     if len(calibration.rows()) == genes.TURN_MAX:
         try:
             write_table(calibration, output, header_lines(calibration, command))
@@ -807,6 +849,23 @@ def measure(options, gaits, start, mode, source_factory, provenance=None, comman
     else:
         print('calibrate: not every gait 1..31 was measured: no table written')
     saved.remove()
+    return 0
+
+
+def check_drift(calibration, spec):
+    """--check TABLE: print each measured gait against the table; 0 if none drifted, 1 if
+    one did (re-calibrate before a long run)."""
+    table = gait_tables.load_gait_table(spec)
+    rows = drift(calibration, table)
+    for line in format_drift(rows):
+        print(line)
+    drifted = [genes.gait_label(code) for code in sorted({c for c, *_, bad in rows if bad})]
+    if drifted:
+        print(f'calibrate: gaits {", ".join(drifted)} drifted from {spec} (more than '
+              f'{CHECK_LIMIT:g} standard errors): calibrate the robot again before a long run')
+        return 1
+    print(f'calibrate: no drift from {spec}: every measured gait is within {CHECK_LIMIT:g} '
+          'standard errors of it')
     return 0
 
 

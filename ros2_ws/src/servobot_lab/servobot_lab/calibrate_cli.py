@@ -9,7 +9,7 @@ import math
 import os
 import sys
 
-from servobot_sim import genes
+from servobot_sim import gait_tables, genes
 from servobot_sim.units import to_metres, to_units
 
 from .calibrate import (
@@ -91,6 +91,10 @@ def build_parser():
                         help="the bridge's GaitCommand topic (default gait_command)")
     parser.add_argument('--frame-topic',
                         help="the bridge's ActivationFrame topic (default activation_frame)")
+    parser.add_argument('--check', metavar='TABLE',
+                        help='a drift check: measure --gaits (e.g. 1,16,31) and compare them '
+                             'with this gait table (name or file) instead of writing one; exit '
+                             '1 if a gait drifted more than 3 standard errors')
     parser.add_argument('--restart', action='store_true',
                         help='discard the saved progress of an interrupted calibration '
                              '(OUTPUT.partial.yaml) instead of resuming it')
@@ -122,6 +126,14 @@ def check_options(options):
         raise ValueError(f'--speeds = {options.speeds!r} must list distinct speed levels '
                          f'0..{genes.SPEED_MAX}')
     gaits = speed_codes(gaits, sorted(speeds))
+    if options.check is not None:
+        try:
+            table = gait_tables.load_gait_table(options.check)
+        except (OSError, ValueError) as exc:
+            raise ValueError(f'--check = {options.check!r}: {exc}') from None
+        if max(speeds) > 0 and not table.has_speed:
+            raise ValueError(f'--check = {options.check!r} has no speed axis for --speeds '
+                             f'{options.speeds}')
     try:
         check_counts(options.repetitions, options.cycles)
     except ValueError as exc:

@@ -210,6 +210,9 @@ def run_cli(*args, cwd=None):
     (['--gaits', '16', '-o', 'missing/table.yaml'],
      "--output = 'missing/table.yaml': missing is not a folder"),
     (['--gaits', '16', '-o', '.'], "--output = '.' is a folder"),
+    (['--gaits', '16', '--check', 'missing.yaml'], "--check = 'missing.yaml': "),
+    (['--gaits', '16', '--speeds', '0..1', '--check', 'servobot'],
+     "--check = 'servobot' has no speed axis"),
 ])
 def test_bad_options_exit_2_with_one_line(tmp_path, args, message):
     proc = run_cli('--in-process', *args, cwd=tmp_path)
@@ -231,6 +234,27 @@ def test_cli_in_process_writes_a_table_servobot_sim_loads(tmp_path):
     assert table.turn[1] > 0 > table.turn[31]
     assert '# Command: calibrate --in-process --robot b' in out.read_text()
     assert not (tmp_path / 'mine.yaml.partial.yaml').exists()
+
+
+def test_a_drift_check_compares_a_few_gaits_with_the_table_and_writes_none(tmp_path):
+    # robot a of the in-process lab is the robot servobot was measured on; robot b is not
+    proc = run_cli('--in-process', '--gaits', '1,16,31', '--check', 'servobot', cwd=tmp_path)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert 'no drift from servobot' in proc.stdout and 'transition ' not in proc.stdout
+    assert list(tmp_path.iterdir()) == []
+    proc = run_cli('--in-process', '--robot', 'b', '--gaits', '1,16,31', '--check', 'servobot',
+                   cwd=tmp_path)
+    assert proc.returncode == 1, proc.stdout + proc.stderr
+    assert 'DRIFTED' in proc.stdout and 'calibrate the robot again' in proc.stdout
+    # one gait moved in a copy of the table: that gait drifts, the others do not
+    data = gait_tables.load_gait_table('servobot').to_dict()
+    data['gaits'][15]['distance'] += 1.0
+    moved = tmp_path / 'moved.yaml'
+    moved.write_text(yaml.safe_dump(data))
+    proc = run_cli('--in-process', '--gaits', '1,16,31', '--check', str(moved), cwd=tmp_path)
+    assert proc.returncode == 1
+    assert f'calibrate: gaits 16 drifted from {moved}' in proc.stdout
+    assert [line.split()[1] for line in proc.stdout.splitlines() if 'DRIFTED' in line] == ['16']
 
 
 def test_calibrate_over_ros_refuses_what_cannot_work(tmp_path):
