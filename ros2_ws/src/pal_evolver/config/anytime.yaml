@@ -54,6 +54,13 @@ conditions:
     anytime: model
     execution_noise: 1.0
     config: {evaluator: {noise_trials: 8, robust: mean}}
+  - name: calibrated-robust-anytime
+    note: calibrate every term, evolve with robust evaluation and anytime learning (model update)
+    table: calibrated
+    form: full
+    anytime: model
+    execution_noise: 1.0
+    config: {evaluator: {noise_trials: 8, robust: mean}}
   - name: anytime-bias
     note: anytime learning, fitness biasing
     table: default
