@@ -51,3 +51,9 @@ def team_msg(robot_a, robot_b, stage=STAGE_TEAM, fitness=math.nan, partner_schem
     from servobot_msgs.msg import Team  # ROS messages: only where they are used
     return Team(robot_a=robot_a, robot_b=robot_b, stage=stage, fitness=fitness,
                 partner_scheme=partner_scheme)
+
+
+def regain_chromosome(approach, push=(), regain=(), layout='regain'):
+    """A (3, 9, 2) uint8 chromosome of the regain layout (its third cycle: `regain`)."""
+    return genes.genes_from_cycles(cycle(approach), cycle(push), layout=layout,
+                                   regain_cycle=cycle(regain))

@@ -6,15 +6,18 @@ that `encode` and `decode` implement, and of the single scheme's 360-bit two-rob
 significant bit first). A population is a uint8 array (k, layout.bits) of 0/1 values.
 
 Operators take a `mask` of evolving bits: stage 1 evolves the approach bits only, stage 2 the
-push bits only, so an operator can never change a bit outside the mask. No rclpy here.
+push bits (and a regain layout's regain bits: `stage_mask`), so an operator can never change a
+bit outside the mask. No rclpy here.
 """
 import numpy as np
 
+from servobot_sim.arena_config import STAGE_APPROACH
 from servobot_sim.genes import (
     APPROACH,
     LAYOUTS,
     PAPER,
     PUSH,
+    REGAIN,
     layout_named,
     layout_of,
     validate_genes,
@@ -73,13 +76,29 @@ def _layout_of_bits(n):
 
 
 def cycle_mask(cycle, robots=1, layout=PAPER):
-    """Boolean mask (layout.bits * robots,) of the bits of `cycle` (0 approach, 1 push) of
-    every robot."""
+    """Boolean mask (layout.bits * robots,) of the bits of `cycle` (0 approach, 1 push,
+    2 regain; or a tuple of them) of every robot."""
     layout = layout_named(layout)
     per_cycle = layout.genes_per_cycle * layout.gene_bits
     one = np.zeros(layout.bits, dtype=bool)
-    one[cycle * per_cycle:(cycle + 1) * per_cycle] = True
+    for c in np.atleast_1d(cycle):
+        if not 0 <= c < len(layout.cycles):
+            raise ValueError(f'cycle = {c} is out of range 0..{len(layout.cycles) - 1} '
+                             f'(layout {layout.name}: {", ".join(layout.cycles)})')
+        one[c * per_cycle:(c + 1) * per_cycle] = True
     return np.tile(one, robots)
+
+
+def stage_cycles(stage, layout=PAPER):
+    """The cycles that evolve in `stage`: 1, the approach; 2, the push (and regain)."""
+    if stage == STAGE_APPROACH:
+        return (APPROACH,)
+    return (PUSH, REGAIN) if layout_named(layout).regain else (PUSH,)
+
+
+def stage_mask(stage, robots=1, layout=PAPER):
+    """cycle_mask of the cycles that evolve in `stage` (stage_cycles)."""
+    return cycle_mask(stage_cycles(stage, layout), robots, layout)
 
 
 def random_bits(rng, k, robots=1, layout=PAPER):
@@ -185,13 +204,15 @@ def stage1_genes(genes, push_cycle):
 
     'stand': the push cycle stands still (the trial scores where the approach left the box);
     'approach': the push cycle repeats the approach cycle; 'random': the push bits as they are
-    (random, never evolved in stage 1). Returns a new array; `genes` is not changed.
+    (random, never evolved in stage 1). A regain cycle is treated as the push cycle. Returns a
+    new array; `genes` is not changed.
     """
     out = np.array(genes, dtype=np.uint8, copy=True)
+    later = slice(PUSH, None)   # the push cycle and a regain layout's regain cycle
     if push_cycle == 'stand':
-        out[..., PUSH, :, :] = 0
+        out[..., later, :, :] = 0
     elif push_cycle == 'approach':
-        out[..., PUSH, :, :] = out[..., APPROACH, :, :]
+        out[..., later, :, :] = out[..., APPROACH:APPROACH + 1, :, :]
     elif push_cycle != 'random':
         raise ValueError(f'stage1.push_cycle = {push_cycle!r} is not one of '
                          f'{", ".join(STAGE1_PUSH)}')

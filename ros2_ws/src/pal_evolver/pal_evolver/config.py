@@ -77,8 +77,10 @@ SCHEMA = {
     'seed': Key(int, "Seed of the run's one random generator (PCG64)", 0, SEED_MAX),
     'scheme': Key(str, 'Stage-2 partner scheme', choices=SCHEMES),
     'layout': Key(str, "Chromosome layout: paper (the paper's gene: turn and repetitions, 180 "
-                  'bits) or speed (each gene also a speed level 0..3, 216 bits; needs gait '
-                  'tables with a speed axis, such as servobot_speed)',
+                  'bits), speed (each gene also a speed level 0..3, 216 bits; needs gait '
+                  'tables with a speed axis, such as servobot_speed), regain (a third cycle '
+                  f'that runs after {genes.REGAIN_AFTER} push gait cycles without a bumper '
+                  'contact, 270 bits) or speed_regain (both, 324 bits)',
                   choices=tuple(genes.LAYOUTS)),
     'population_size': Key(int, "Individuals per population (k); the single scheme's "
                            'one population has this many two-robot chromosomes',
@@ -251,10 +253,11 @@ def validate(flat):
         if out.get('scheme') == 'pal-sampled' and out.get('pal.sample_size', 1) > k:
             raise ValueError(f'pal.sample_size = {out["pal.sample_size"]} is out of range '
                              f'1..{k} (at most population_size = {k})')
-    if out.get('layout') == genes.SPEED_LAYOUT.name and out.get('anytime.robots', 'off') != 'off' \
-            and out.get('anytime.update') == 'model':
+    layout = out.get('layout')
+    if layout in genes.LAYOUTS and genes.LAYOUTS[layout].speed \
+            and out.get('anytime.robots', 'off') != 'off' and out.get('anytime.update') == 'model':
         raise ValueError("anytime.update = 'model' re-estimates gait tables that have no speed "
-                         "axis; with layout = 'speed' use anytime.update = 'bias', or "
+                         f"axis; with layout = {layout!r} use anytime.update = 'bias', or "
                          "anytime.robots = 'off'")
     action = out.get('anytime.action')
     if action and not _ROS_NAME.match(action):

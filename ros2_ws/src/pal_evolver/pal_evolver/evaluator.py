@@ -42,14 +42,15 @@ def resolve_model(config):
     table_a = _load_table(config['evaluator.gait_table'], 'evaluator.gait_table')
     spec_b = config['evaluator.gait_table_b']
     table_b = _load_table(spec_b, 'evaluator.gait_table_b') if spec_b else table_a
-    if genes.layout_named(config.get('layout', '')).speed:
+    layout = genes.layout_named(config.get('layout', ''))
+    if layout.speed:
         for key, table in (('evaluator.gait_table', table_a),
                            ('evaluator.gait_table_b', table_b)):
             if not table.has_speed:
                 spec = config[key] or config['evaluator.gait_table']
-                raise ValueError(f'{key} = {spec!r} has no speed axis, which layout speed '
-                                 'needs (a table measured with calibrate --speeds 0..3, such '
-                                 'as servobot_speed)')
+                raise ValueError(f'{key} = {spec!r} has no speed axis, which layout '
+                                 f'{layout.name} needs (a table measured with calibrate '
+                                 '--speeds 0..3, such as servobot_speed)')
 
     def record(spec, table):
         return {'name': spec, 'source': table.source, 'sha256': table.sha256,

@@ -51,7 +51,6 @@ from pal_evolver.plots import plot_run
 from pal_evolver.run_files import CHECKPOINT, CHECKPOINT_VERSION, team_dict, team_genes, write_team
 from pal_evolver.schemes import make_scheme
 from servobot_sim import genes as genes_mod
-from servobot_sim.genes import APPROACH, PUSH
 from servobot_sim.team_io import STAGE_APPROACH, STAGE_TEAM
 
 
@@ -314,11 +313,10 @@ class Evolution:
         if self.generation < self.last_generation():
             if self.bits is not None:
                 self.bits = cga.next_generation(self.rng, self.bits, fa,
-                                                cga.cycle_mask(PUSH, 2, self.layout),
+                                                cga.stage_mask(STAGE_TEAM, 2, self.layout),
                                                 self.params)
             else:
-                mask = cga.cycle_mask(APPROACH if self.stage == STAGE_APPROACH else PUSH,
-                                      layout=self.layout)
+                mask = cga.stage_mask(self.stage, layout=self.layout)
                 self.bits_a = cga.next_generation(self.rng, self.bits_a, fa, mask, self.params)
                 self.bits_b = cga.next_generation(self.rng, self.bits_b, fb, mask, self.params)
             self.generation += 1
@@ -329,8 +327,8 @@ class Evolution:
             self.finished = True
 
     def _start_stage2(self):
-        """Keep each individual's approach cycle; new random push cycles."""
-        push = cga.cycle_mask(PUSH, layout=self.layout)
+        """Keep each individual's approach cycle; new random push (and regain) cycles."""
+        push = cga.stage_mask(STAGE_TEAM, layout=self.layout)
         for bits in (self.bits_a, self.bits_b):
             bits[:, push] = self.rng.integers(0, 2, size=(self.k, int(push.sum())),
                                               dtype=np.uint8)

@@ -26,6 +26,7 @@ from servobot_sim.genes import (
     APPROACH,
     DEFAULT_LAYOUT,
     PUSH,
+    REGAIN,
     layout_named,
     layout_of,
     validate_genes,
@@ -112,9 +113,12 @@ def team_dict(genes_a, genes_b, fitness, stage, generation, scheme,
               ids=(0, 0), member_fitness=(math.nan, math.nan)):
     """A team as plain data (the Team message's fields), for YAML."""
     def robot(genes, index, own):
-        return {'id': int(index), 'fitness': float(own),
-                'approach_cycle': [[int(v) for v in gene] for gene in genes[APPROACH]],
-                'push_cycle': [[int(v) for v in gene] for gene in genes[PUSH]]}
+        out = {'id': int(index), 'fitness': float(own),
+               'approach_cycle': [[int(v) for v in gene] for gene in genes[APPROACH]],
+               'push_cycle': [[int(v) for v in gene] for gene in genes[PUSH]]}
+        if layout_of(genes).regain:
+            out['regain_cycle'] = [[int(v) for v in gene] for gene in genes[REGAIN]]
+        return out
     out = {'fitness': float(fitness), 'stage': int(stage), 'generation': int(generation),
            'partner_scheme': scheme, 'robot_a': robot(genes_a, ids[0], member_fitness[0]),
            'robot_b': robot(genes_b, ids[1], member_fitness[1])}
@@ -132,8 +136,10 @@ def write_team(team, path):
 
 
 def team_genes(team):
-    """(genes_a, genes_b) uint8 (2, 9, fields) of a team dict."""
-    return tuple(np.array([team[r]['approach_cycle'], team[r]['push_cycle']], dtype=np.uint8)
+    """(genes_a, genes_b) uint8 (cycles, 9, fields) of a team dict (a regain layout's has
+    regain_cycle too)."""
+    keys = ('approach_cycle', 'push_cycle', 'regain_cycle')
+    return tuple(np.array([team[r][k] for k in keys if k in team[r]], dtype=np.uint8)
                  for r in ('robot_a', 'robot_b'))
 
 
@@ -230,7 +236,7 @@ def _check_team(team):
             raise ValueError(f'{robot} must be a mapping with an integer id and a fitness')
     if not _is_number(team.get('fitness')):
         raise ValueError(f'fitness = {team.get("fitness")!r} must be a number')
-    team_from_dict({key: ({c: value[c] for c in ('approach_cycle', 'push_cycle')
+    team_from_dict({key: ({c: value[c] for c in ('approach_cycle', 'push_cycle', 'regain_cycle')
                            if c in value} if key.startswith('robot_') else value)
                     for key, value in team.items()})
 

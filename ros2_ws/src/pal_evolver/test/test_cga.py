@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from pal_evolver import cga
-from servobot_sim.genes import APPROACH, PUSH, REPETITIONS, TURN
+from servobot_sim.genes import APPROACH, PUSH, REPETITIONS, TURN, layout_named, layout_of
 
 
 def rng(seed=0):
@@ -211,3 +211,29 @@ def test_the_speed_layouts_bits():
     assert mask.sum() == 108 and mask[108:].all()
     with pytest.raises(ValueError, match='a chromosome has 180 bits .* or 216 bits .*got 200'):
         cga.decode(np.zeros(200, np.uint8))
+
+
+@pytest.mark.parametrize('layout, bits', [('regain', 270), ('speed_regain', 324)])
+def test_the_regain_layouts_bits_and_what_each_stage_evolves(layout, bits):
+    """A regain layout's third cycle follows the push cycle's bits; stage 1 evolves the
+    approach bits only, stage 2 the push and the regain bits."""
+    lay = layout_named(layout)
+    r = np.random.default_rng(4)
+    raw = cga.random_bits(r, 30, layout=layout)
+    assert raw.shape == (30, bits)
+    genes = cga.decode(raw)
+    assert genes.shape == (30,) + lay.shape and layout_of(genes) is lay
+    np.testing.assert_array_equal(cga.encode(genes), raw)
+    third = bits // 3
+    approach, later = cga.stage_mask(1, layout=layout), cga.stage_mask(2, 2, layout)
+    assert approach[:third].all() and not approach[third:].any()
+    assert later.shape == (2 * bits,) and later.sum() == 4 * third
+    assert not later[:third].any() and later[third:bits].all()
+    np.testing.assert_array_equal(cga.stage_mask(2, layout='paper'), cga.cycle_mask(PUSH))
+    with pytest.raises(ValueError, match=r'cycle = 2 is out of range 0\.\.1 \(layout paper'):
+        cga.cycle_mask(2)
+    # stage 1's push-cycle rule covers the regain cycle too
+    stood = cga.stage1_genes(genes, 'stand')
+    assert not stood[:, 1:].any() and np.array_equal(stood[:, 0], genes[:, 0])
+    copied = cga.stage1_genes(genes, 'approach')
+    assert np.array_equal(copied[:, 2], genes[:, 0]) and np.array_equal(copied[:, 1], genes[:, 0])

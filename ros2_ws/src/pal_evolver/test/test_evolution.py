@@ -19,7 +19,7 @@ from pal_evolver.evaluator import make_evaluator, model_from_resolved
 from pal_evolver.evolution import Evolution
 from pal_evolver.run_files import read_csv, team_genes
 from servobot_sim import arena_config, gait_tables, model, team_io
-from servobot_sim.genes import APPROACH
+from servobot_sim.genes import APPROACH, REGAIN
 
 ROOT = pathlib.Path(__file__).resolve().parents[4]
 EVOLVE = ROOT / 'ros2_ws' / 'install' / 'pal_evolver' / 'lib' / 'pal_evolver' / 'evolve'
@@ -482,3 +482,44 @@ def test_the_model_update_refuses_the_speed_layout():
                                          "that have no speed axis"):
         small(layout='speed', **{'anytime.robots': 'lab', 'anytime.update': 'model'})
     small(layout='speed', **{'anytime.robots': 'lab', 'anytime.update': 'bias'})
+
+
+@pytest.mark.parametrize('scheme', ['pal', 'single'])
+def test_the_regain_layout_evolves_its_regain_cycle_in_stage_2_and_resumes(tmp_path, scheme):
+    """Stage 1 evolves the approach cycle only; stage 2 the push and the regain cycles, its
+    approach cycles kept. The team file holds the regain cycles; a resume is byte-identical."""
+    cfg = small(scheme=scheme, layout='regain', **{'stage2.generations': 12,
+                                                   'output.checkpoint_every': 4})
+    ref = tmp_path / 'ref'
+    run = Evolution(cfg, make_evaluator(cfg), ref)
+    run.start()
+    assert run.layout.name == 'regain'
+    def cycles(population, which):   # the set of a population's cycles (selection reorders)
+        return {population[j, which].tobytes() for j in range(len(population))}
+    start_a, _ = run.genes()
+    while run.stage == 1:
+        run.step()
+        if run.stage == 1:   # push and regain cycles: only those drawn at the start
+            assert cycles(run.genes()[0], slice(1, None)) <= cycles(start_a, slice(1, None))
+    stage2, _ = run.genes()
+    assert cycles(stage2, 0) - cycles(start_a, 0)            # the approach evolved
+    assert run.run() is True
+    final, _ = run.genes()
+    assert cycles(final, 0) <= cycles(stage2, 0)               # approach kept in stage 2
+    assert cycles(final, REGAIN) - cycles(stage2, REGAIN)      # the regain cycle evolved
+    team = team_io.load_team_yaml(ref / 'best_team.yaml')
+    assert team.layout.name == 'regain' and team.genes_a.shape == (3, 9, 2)
+    assert team_genes(yaml.safe_load((ref / 'best_team.yaml').read_text()))[0].shape == (3, 9, 2)
+    stop = threading.Event()
+
+    def stop_at(run, record, changed):
+        if record['stage'] == 2 and record['generation'] == 6:
+            stop.set()
+    part = tmp_path / 'part'
+    run = Evolution(cfg, make_evaluator(cfg), part, stop_at)
+    run.start()
+    assert run.run(stop) is False
+    resumed = Evolution.resume(part)
+    assert resumed.layout.name == 'regain' and resumed.run() is True
+    for name in ('generations.csv', 'best_team.yaml', 'elite_team.yaml'):
+        assert _read(part / name) == _read(ref / name), name

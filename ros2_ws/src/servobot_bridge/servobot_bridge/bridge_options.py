@@ -145,7 +145,7 @@ def chromosome_genes(chromosome, robot, field):
                          f'bridge drives robot {robot}')
     layout = genes.layout_named(chromosome.layout, f'{field}.layout')
     return genes.genes_from_cycles(chromosome.approach_cycle, chromosome.push_cycle, field,
-                                   layout)
+                                   layout, chromosome.regain_cycle)
 
 
 def start_request(request, robot, now, ros_now):
@@ -153,7 +153,8 @@ def start_request(request, robot, now, ros_now):
     armed one) and its start time as a monotonic time (None: one pulse from now), given the
     monotonic time `now` and the ROS time `ros_now`; ValueError naming the field."""
     chromosome = None
-    if len(request.chromosome.approach_cycle) or len(request.chromosome.push_cycle):
+    if len(request.chromosome.approach_cycle) or len(request.chromosome.push_cycle) \
+            or len(request.chromosome.regain_cycle):
         chromosome = chromosome_genes(request.chromosome, robot, 'start.chromosome')
     stamp = request.start_time
     if stamp.nanosec >= 10 ** 9:   # not a time: it would be echoed back as given

@@ -63,7 +63,7 @@ class CycleStart:
     run: int
     step: int              # gait cycle index in the run, 0 = the first
     gait: int
-    cycle: int             # genes.APPROACH or genes.PUSH
+    cycle: int             # genes.APPROACH, genes.PUSH or genes.REGAIN
     scheduled: float       # monotonic time it was due
     offset_pulses: int     # how late it started, in pulses (0 = on schedule)
     dropped_pulses: int    # frames dropped in the previous cycle to make up lag
@@ -311,7 +311,7 @@ class Commander:
             run = self._run
             if run is not None:
                 status.update(run=run.run, run_kind=run.kind, run_id=run.ident, step=run.step,
-                              max_steps=run.max_steps, cycle=genes.CYCLE_NAMES[
+                              max_steps=run.max_steps, cycle=genes.REGAIN_CYCLE_NAMES[
                                   run.controller.cycle], gene=run.controller.current_gene,
                               dropped_pulses=run.dropped_total, skipped_cycles=run.skipped_total,
                               worst_offset_pulses=run.worst_offset)

@@ -12,7 +12,7 @@ from servobot_bridge.commands import (
 )
 from servobot_bridge.frames import PULSES_PER_CYCLE, load_gait_table
 from servobot_sim import gait_command, genes
-from servobot_testing.genes import chromosome
+from servobot_testing.genes import chromosome, regain_chromosome
 
 P = 0.025
 SHORT = ((16, 1),)   # a push cycle of one straight gait cycle
@@ -364,3 +364,58 @@ def test_gait_commands_and_runs_at_a_speed_level(table):
     frames = Driver(commander).take(29 * 3)
     assert [f.gait for f in frames[::29]] == [80, 80, 20]
     assert [f.servos for f in frames] == [s for g in (80, 80, 20) for s in table.cycle(g)]
+
+
+def test_the_bumper_drives_the_regain_cycle_of_a_regain_layout(table):
+    """Issue 21: in the push cycle, N gait cycles without the bumper closing start the regain
+    cycle at its first gene; the bumper closing again starts the push cycle at its first gene.
+    The bumper is sampled at every status, before each frame, as the bridge node does."""
+    n = genes.REGAIN_AFTER
+    genome = regain_chromosome([(16, 9)], push=[(17, 1), (18, 1), (19, 1), (20, 1)],
+                               regain=[(1, 1), (2, 1)])
+    steps = 2 + n + 4
+    commander = Commander(table, bumper_debounce=2, max_steps=steps)
+    started(commander, genome)
+    # closed for 5 statuses mid cycle 0, and from the middle of cycle n + 3 (in regain) on
+    closed = set(range(10, 15)) | set(range((n + 3) * 29 + 10, (n + 3) * 29 + 12))
+    starts, k = [], 0
+    while len(starts) < steps:
+        commander.bumper(k in closed, k * P)
+        starts += commander.next_frame(k * P).cycle_starts
+        k += 1
+    got = [(s.cycle, s.gait) for s in starts]
+    APPROACH, PUSH, REGAIN = genes.APPROACH, genes.PUSH, genes.REGAIN
+    assert got[0] == (APPROACH, 16)
+    assert got[1:1 + n] == [(PUSH, 17), (PUSH, 18), (PUSH, 19)][:n]   # no contact since
+    assert got[1 + n:3 + n] == [(REGAIN, 1), (REGAIN, 2)]
+    assert got[3 + n] == (REGAIN, 1)            # closed during this cycle ...
+    assert got[4 + n:] == [(PUSH, 17), (PUSH, 18), (PUSH, 19)][:steps - 4 - n]   # ... push again
+
+
+def test_a_bumper_closed_while_pushing_keeps_the_push_cycle(table):
+    genome = regain_chromosome([(16, 9)], push=[(17, 1), (18, 1)], regain=[(1, 1)])
+    commander = Commander(table, bumper_debounce=2, max_steps=12)
+    started(commander, genome)
+    starts, k = [], 0
+    while len(starts) < 12:
+        commander.bumper(k > 5, k * P)
+        starts += commander.next_frame(k * P).cycle_starts
+        k += 1
+    assert [s.cycle for s in starts] == [genes.APPROACH] + [genes.PUSH] * 11
+
+
+def test_a_regain_chromosome_message_reaches_the_controller():
+    from servobot_bridge.bridge_options import chromosome_genes
+    from servobot_testing.genes import chromosome_msg
+    msg = chromosome_msg([(16, 9)], [(17, 1)])
+    msg.layout = msg.LAYOUT_REGAIN
+    with pytest.raises(ValueError, match=r'start\.chromosome\.regain_cycle must have 9 genes'):
+        chromosome_genes(msg, 'a', 'start.chromosome')
+    msg.regain_cycle = [type(msg.approach_cycle[0])(turn=1, repetitions=2)] * 9
+    got = chromosome_genes(msg, 'a', 'start.chromosome')
+    assert got.shape == (3, 9, 2) and genes.layout_of(got) is genes.REGAIN_LAYOUT
+    assert got[genes.REGAIN].tolist() == [[1, 2]] * 9
+    msg.layout = msg.LAYOUT_PAPER
+    with pytest.raises(ValueError, match=r'regain_cycle has 9 genes: a regain cycle needs a '
+                                         'regain layout'):
+        chromosome_genes(msg, 'a', 'start.chromosome')

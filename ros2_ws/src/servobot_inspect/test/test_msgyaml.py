@@ -24,7 +24,8 @@ def test_chromosome_prints_in_field_order_with_nan():
         '  speed: 0\n'
         'push_cycle: []\n'
         'fitness: .nan\n'
-        "layout: ''\n")
+        "layout: ''\n"
+        'regain_cycle: []\n')
 
 
 def test_nested_message_strings_and_floats():
@@ -35,7 +36,7 @@ def test_nested_message_strings_and_floats():
     assert doc['fitness'] == 15625.0 and isinstance(doc['fitness'], float)
     assert doc['partner_scheme'] == 'pal'
     assert doc['robot_b'] == {'robot': 0, 'id': 0, 'approach_cycle': [], 'push_cycle': [],
-                              'fitness': 0.0, 'layout': ''}
+                              'fitness': 0.0, 'layout': '', 'regain_cycle': []}
 
 
 def test_arrays_numpy_and_bytes_become_plain_lists():

@@ -383,8 +383,9 @@ OLD_BAG = HERE / 'data' / 'bag_before_speed'   # recorded before Gene.speed and 
 def test_a_bag_from_before_the_speed_fields_plays_as_the_installed_types(procs, ros_context):
     """The bag's Team and ArenaState were recorded by older definitions: play reads them by
     the definitions stored in the bag and publishes the installed types, every shared field
-    as recorded and the new ones (Gene.speed, Chromosome.layout, RobotState.speed) at their
-    defaults; a topic whose type did not change goes out byte for byte."""
+    as recorded and the new ones (Gene.speed, Chromosome.layout and regain_cycle,
+    RobotState.speed) at their defaults; a topic whose type did not change goes out byte for
+    byte."""
     node, got = sink(ros_context, KINDS)
     executor = SingleThreadedExecutor(context=ros_context)
     executor.add_node(node)
@@ -407,7 +408,7 @@ def test_a_bag_from_before_the_speed_fields_plays_as_the_installed_types(procs, 
     for team in teams:
         assert any(_same_but_new(to_plain(make('team', i)), team) for i in range(40))
     for robot in ('robot_a', 'robot_b'):
-        assert teams[-1][robot]['layout'] == ''
+        assert teams[-1][robot]['layout'] == '' and teams[-1][robot]['regain_cycle'] == []
         assert all(g['speed'] == 0 for g in teams[-1][robot]['approach_cycle'])
     states = [decode_raw('arena', raw) for t, raw, _ in got if t == '/arena_state']
     assert [s['robot_a']['speed'] for s in states] == [0] * len(states)
@@ -418,7 +419,7 @@ def test_a_bag_from_before_the_speed_fields_plays_as_the_installed_types(procs, 
     assert set(poses) <= set(stored) and poses
 
 
-NEW_FIELDS = {'speed', 'layout'}
+NEW_FIELDS = {'speed', 'layout', 'regain_cycle'}
 
 
 def _same_but_new(made, played):

@@ -276,3 +276,18 @@ def test_resolve_contact_is_resolve_step_for_displacement_callers():
     assert short == (full[0], full[1], full[2], full[3], full[6], full[7], full[8], full[9],
                      full[12], full[13])
     assert short[1] == pytest.approx(125.0 + 4.0 * 0.7)   # the load applies
+
+
+def test_the_models_bumper_rule_is_the_labs(lab):
+    """The regain layouts' contact in the model (kernel_helpers.bumper_closed, reach
+    arena_config.BUMPER_REACH) is the lab's bumper: near a face at any heading, not beyond."""
+    assert arena_config.BUMPER_REACH == lab_config.LabConfig().bumper_reach
+    reach = lab.half_box + arena_config.BUMPER_REACH
+    rng = np.random.default_rng(5)
+    for _ in range(200):
+        x, y = rng.uniform(125.0 - 11.0, 125.0 + 11.0, 2)
+        if max(abs(x - 125.0), abs(y - 125.0)) < lab.half_box:
+            continue   # a robot is never placed inside the box
+        lab.place(robot_a=(float(x), float(y), float(rng.uniform(-math.pi, math.pi))),
+                  robot_b=(20.0, 20.0, 0.0), box=(125.0, 125.0))
+        assert lab.bumper('a') == kernel_helpers.bumper_closed(x, y, 125.0, 125.0, reach)

@@ -9,7 +9,7 @@ uint32 run                         # The run (StartRun response `run`), from 1
 uint32 step                        # Gait cycle index in the run, 0 = the first
 uint8 gait                         # Gait index of this cycle, 0..31 (as Gene.turn)
 uint8 speed                        # Its speed level, 0..3 (as Gene.speed)
-uint8 cycle                        # CGA cycle it came from: 0 = approach, 1 = push
+uint8 cycle                        # CGA cycle it came from: 0 = approach, 1 = push, 2 = regain
 builtin_interfaces/Time scheduled  # When it was due: start_time + step * 29 * pulse_period
 int32 offset_pulses                # How many pulses late it started; at most the bridge's
                                    # align tolerance unless skipped (then: the lag that was)

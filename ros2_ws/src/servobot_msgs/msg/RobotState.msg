@@ -3,6 +3,7 @@
 
 uint8 CYCLE_APPROACH=0   # Running the approach cycle (before the first box contact)
 uint8 CYCLE_PUSH=1       # Running the push cycle (after the first box contact)
+uint8 CYCLE_REGAIN=2     # Running the regain cycle (regain layouts: no contact for N cycles)
 
 std_msgs/Header header   # Frame "arena"; stamp of the step
 uint32 step              # Gait cycles this robot has taken in the trial, 0..200
@@ -13,7 +14,7 @@ float64 y                # Centre y, units, 0..250 while in the arena
 float64 heading          # Heading, radians counter-clockwise from +x, in (-pi, pi]
 uint8 endurance          # Endurance factor E: unaided pushes since the last joint push, 0..200;
                          # a lone push has force F/2^E
-uint8 cycle              # CYCLE_APPROACH or CYCLE_PUSH
+uint8 cycle              # CYCLE_APPROACH, CYCLE_PUSH or CYCLE_REGAIN
 uint8 gene               # Index of the gene now running within the cycle, 0..8
 uint8 repetition         # Gait cycles of the current gene already run, 0..30
 uint8 turn               # Gait index of the last gait cycle run, 0..31 (as Gene.turn)

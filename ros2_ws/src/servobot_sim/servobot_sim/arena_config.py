@@ -100,6 +100,11 @@ DEFAULT_ARENA = 'paper'
 _DEFAULT_OPTIONS = ARENA_PRESETS[DEFAULT_ARENA]
 
 
+# The bumper's reach (units) past a face of the box: the regain layouts' contact in the model
+# (kernel_helpers.bumper_closed); the lab's shipped bumper_reach, which a test holds equal.
+BUMPER_REACH = 0.5
+
+
 @dataclasses.dataclass(frozen=True)
 class ArenaConfig:
     """The arena's geometry, the trial length and the model options (the paper's values and

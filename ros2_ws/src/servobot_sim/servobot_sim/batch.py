@@ -30,10 +30,10 @@ SERIAL_BELOW = 8  # smaller batches skip the thread pool: its wake-up costs more
 # numba's cache keys a function on its own bytecode and closure values, not on the functions it
 # calls, so every compiled function closes over a digest of the code it depends on: an edit to
 # kernel_helpers.py or genes.py's constants then recompiles instead of loading a stale kernel.
-_SOURCES = [inspect.getsource(f) for f in kernel_helpers.KERNEL_HELPERS]
+_SOURCES = [inspect.getsource(f) for f in kernel_helpers.KERNEL_HELPERS + (genes.switch_cycle,)]
 _SOURCES.append(repr((genes.GENES_PER_CYCLE, genes.CYCLES, genes.TURN, genes.REPETITIONS,
-                      genes.APPROACH, genes.PUSH, genes.REPETITIONS_MAX, genes.SPEED,
-                      genes.TURN_MAX,
+                      genes.APPROACH, genes.PUSH, genes.REGAIN, genes.REPETITIONS_MAX,
+                      genes.SPEED, genes.TURN_MAX,
                       kernel_helpers.AXIS_NONE, arena_config.STAGE_APPROACH,
                       kernel_helpers.MASK32, execution_noise.NOISE_BITS)))
 _SALT = int(hashlib.sha256('\0'.join(_SOURCES).encode()).hexdigest()[:15], 16)
@@ -63,20 +63,23 @@ _resolve_step = _compile(
 _mix32 = _compile(_k.mix32, inline=True, _mul32=_compile(_k._mul32, inline=True))
 _noise_stream = _compile(_k.noise_stream, mix32=_mix32)
 _noise_draw = _compile(_k.noise_draw, inline=True, mix32=_mix32)
+_bumper_closed = _compile(_k.bumper_closed, inline=True)
+_switch_cycle = _compile(genes.switch_cycle, inline=True)   # the controller's own rule
 
 
 def _make_expand(salt):
     def expand_cycles(chromosomes):
-        """(k, 2, 9, F) chromosomes -> each cycle's sequence of gait codes (k, 2, 279) and
+        """(k, C, 9, F) chromosomes -> each cycle's sequence of gait codes (k, C, 279) and
         length (genes.gait_code: a gene's speed field, if its layout has one)."""
         k = chromosomes.shape[0]
+        cycles = chromosomes.shape[1]
         speed = chromosomes.shape[3] > genes.SPEED
-        sequence = np.zeros((k, genes.CYCLES, SEQUENCE_MAX), np.uint8)
-        length = np.zeros((k, genes.CYCLES), np.int64)
+        sequence = np.zeros((k, cycles, SEQUENCE_MAX), np.uint8)
+        length = np.zeros((k, cycles), np.int64)
         if salt < 0:
             return sequence, length
         for j in range(k):
-            for c in range(genes.CYCLES):
+            for c in range(cycles):
                 n = 0
                 for g in range(genes.GENES_PER_CYCLE):
                     code = chromosomes[j, c, g, genes.TURN]
@@ -96,7 +99,7 @@ expand_cycles = numba.njit(cache=True)(_make_expand(_SALT))
 def _make_trial(salt):
     def trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
               motion, first, transitions, noise_mask, noise_key, trial_ids, rules, geometry,
-              max_steps, fitness, steps_out, state):
+              regain, max_steps, fitness, steps_out, state):
         distance, cos_half, sin_half, lateral = motion[0], motion[1], motion[2], motion[3]
         first_d, first_l, first_c, first_s = first[0], first[1], first[2], first[3]
         if salt < 0:
@@ -112,16 +115,18 @@ def _make_trial(salt):
         box0_y = geometry[4]
         xa, ya, hxa, hya = geometry[5], geometry[6], geometry[7], geometry[8]
         xb, yb, hxb, hyb = geometry[9], geometry[10], geometry[11], geometry[12]
+        reach = geometry[13]
+        # each robot's layout.regain_after: > 0 senses contact by the bumper's rule
+        after_a = regain[0]
+        after_b = regain[1]
         ia = index_a[i]
         ib = index_b[i]
-        len_a0, len_a1 = len_a[ia, 0], len_a[ia, 1]
-        len_b0, len_b1 = len_b[ib, 0], len_b[ib, 1]
         box_x = box0_x
         box_y = box0_y
         # Per robot: endurance E and 2^-E, cycle, position in the cycle's gait sequence, a
-        # contact waiting for the end of the gait cycle, pushes made.
-        ea, sa, ca, pos_a, pend_a, pushes_a = 0, 1.0, 0, 0, False, 0
-        eb, sb, cb, pos_b, pend_b, pushes_b = 0, 1.0, 0, 0, False, 0
+        # contact in the last gait cycle, push gait cycles without one, pushes made.
+        ea, sa, ca, pos_a, pend_a, gap_a, pushes_a = 0, 1.0, 0, 0, False, 0, 0
+        eb, sb, cb, pos_b, pend_b, gap_b, pushes_b = 0, 1.0, 0, 0, False, 0, 0
         prev_a = prev_b = 0     # the gait of the last cycle (0: at rest)
         joints = 0
         steps = 0
@@ -129,9 +134,11 @@ def _make_trial(salt):
             dxa = dya = dxb = dyb = 0.0
             level_d = level_t = level_l = 0
             if present_a:
-                if pend_a:
-                    ca, pos_a, pend_a = 1, 0, False
-                n = len_a1 if ca == 1 else len_a0
+                ca, gap_a, restart = _switch_cycle(ca, pend_a, gap_a, after_a)
+                if restart:
+                    pos_a = 0
+                pend_a = False
+                n = len_a[ia, ca]
                 g = 0
                 if n > 0:
                     g = seq_a[ia, ca, pos_a]
@@ -152,9 +159,11 @@ def _make_trial(salt):
                 prev_a = g
                 dxa, dya, hxa, hya = _move(d, lat, c, s, hxa, hya)
             if present_b:
-                if pend_b:
-                    cb, pos_b, pend_b = 1, 0, False
-                n = len_b1 if cb == 1 else len_b0
+                cb, gap_b, restart = _switch_cycle(cb, pend_b, gap_b, after_b)
+                if restart:
+                    pos_b = 0
+                pend_b = False
+                n = len_b[ib, cb]
                 g = 0
                 if n > 0:
                     g = seq_b[ib, cb, pos_b]
@@ -179,6 +188,10 @@ def _make_trial(salt):
                 xa, ya, dxa, dya, hxa, hya, sa, present_a, xb, yb, dxb, dyb, hxb, hyb, sb,
                 present_b, box_x, box_y, h, min_d2, rules)
             steps += 1
+            if after_a > 0 and present_a:
+                pend_a = pushed_a or moved_a or _bumper_closed(xa, ya, box_x1, box_y1, reach)
+            if after_b > 0 and present_b:
+                pend_b = pushed_b or moved_b or _bumper_closed(xb, yb, box_x1, box_y1, reach)
             if not (pushed_a or pushed_b or moved_a or moved_b):
                 # No contact (the common case): the box stays, nobody was put back, E is kept.
                 if present_a and _outside(xa, ya, size):
@@ -198,8 +211,8 @@ def _make_trial(salt):
                         ea, sa = 0, 1.0
                     else:
                         ea, sa = ea + 1, sa * 0.5
-                if (moved_a or pushed_a) and ca == 0:
-                    pend_a = True
+                if after_a == 0:
+                    pend_a = moved_a or pushed_a
             if present_b:
                 if pushed_b:
                     pushes_b += 1
@@ -207,8 +220,8 @@ def _make_trial(salt):
                         eb, sb = 0, 1.0
                     else:
                         eb, sb = eb + 1, sb * 0.5
-                if (moved_b or pushed_b) and cb == 0:
-                    pend_b = True
+                if after_b == 0:
+                    pend_b = moved_b or pushed_b
             if _outside(box_x, box_y, size):
                 break
             if present_a and _outside(xa, ya, size):
@@ -234,23 +247,23 @@ _trial = numba.njit(cache=True)(_make_trial(_SALT))
 def _make_runners(salt):
     def run_parallel(seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
                      motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
-                     geometry, max_steps, fitness, steps, state):
+                     geometry, regain, max_steps, fitness, steps, state):
         if salt < 0:
             return
         for i in numba.prange(index_a.shape[0]):
             _trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b,
                    stage, motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
-                   geometry, max_steps, fitness, steps, state)
+                   geometry, regain, max_steps, fitness, steps, state)
 
     def run_serial(seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b, stage,
                    motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
-                   geometry, max_steps, fitness, steps, state):
+                   geometry, regain, max_steps, fitness, steps, state):
         if salt < 0:
             return
         for i in range(index_a.shape[0]):
             _trial(i, seq_a, len_a, seq_b, len_b, index_a, index_b, present_a, present_b,
                    stage, motion, first, transitions, noise_mask, noise_key, trial_ids, rules,
-                   geometry, max_steps, fitness, steps, state)
+                   geometry, regain, max_steps, fitness, steps, state)
     return run_parallel, run_serial
 
 
@@ -285,8 +298,9 @@ def reference_state(arena):
 class BatchEvaluator:
     """Evaluate many trials at once with the compiled kernel.
 
-    Chromosomes are uint8 arrays (N, 2, 9, F) of one layout (genes.Layout; a single (2, 9, F)
-    chromosome is broadcast); the speed layout needs tables with a speed axis.
+    Chromosomes are uint8 arrays (N, C, 9, F) of one layout (genes.Layout; a single (C, 9, F)
+    chromosome is broadcast); a speed layout needs tables with a speed axis. A regain layout's
+    robot senses contact by the bumper's rule, as model.ArenaModel's does.
     With index arrays, genes are populations and trial i pairs genes_a[index_a[i]] with
     genes_b[index_b[i]], so all k^2 pairs need no copies. `trials` counts trials evaluated.
 
@@ -317,6 +331,7 @@ class BatchEvaluator:
         for name in arena_config.ROBOTS:
             x, y, angle = cfg.start(name)
             geometry += [x, y, *poses.heading_vector(angle)]
+        geometry.append(cfg.half_box + arena_config.BUMPER_REACH)
         self._geometry = np.array(geometry, dtype=np.float64)
         self._absent = (np.zeros((1, genes.CYCLES, SEQUENCE_MAX), np.uint8),
                         np.zeros((1, genes.CYCLES), np.int64))
@@ -367,9 +382,11 @@ class BatchEvaluator:
         steps = np.empty(n, np.int64)
         state = np.empty((n, len(STATE_FIELDS)), np.float64)
         run = _run_serial if n < SERIAL_BELOW else _run_parallel
+        regain = np.array([0 if side is None else genes.layout_of(side[0]).regain_after
+                           for side in (side_a, side_b)], np.int64)
         run(seq_a, len_a, seq_b, len_b, idx_a, idx_b, genes_a is not None, genes_b is not None,
             int(stage), self._motion, self._first, self._transitions, self._noise_mask, key,
-            ids, self._rules, self._geometry, self.config.max_steps, fitness, steps,
+            ids, self._rules, self._geometry, regain, self.config.max_steps, fitness, steps,
             state)
         self.trials += n
         return BatchResult(fitness, steps, state)

@@ -728,10 +728,11 @@ def robot_tables(table=None):
 def check_tables_run(tables, layout, field='genes'):
     """A chromosome of `layout` runs on these tables (a speed layout needs every table's speed
     axis); ValueError names the field and the table."""
-    if genes.layout_named(layout).speed:
+    layout = genes.layout_named(layout)
+    if layout.speed:
         for name, table in zip(ROBOTS, tables):
             if not table.has_speed:
-                raise ValueError(f'{field}: layout speed runs gaits at speed levels 1..'
+                raise ValueError(f'{field}: layout {layout.name} runs gaits at speed levels 1..'
                                  f'{genes.SPEED_MAX}, but the gait table of robot {name} '
                                  f'({table.source}) has no speed axis')
 

@@ -3,21 +3,24 @@
 A chromosome is held as a uint8 array of shape (cycles, genes per cycle, fields): cycle
 (approach, push), gene, and the gene's fields. Its `Layout` names the fields and their bits:
 the paper's layout (the default) is a 5-bit turn and 5-bit repetitions, shape (2, 9, 2); the
-speed layout adds a 2-bit speed level per gene (doc/evolution.md, "Chromosome layouts"). A gait
-is a turn at a speed level, indexed by its code (`gait_code`): at speed 0 the code is the turn,
-so the paper's layout runs exactly as before. The simulator's reference model, the evolver
-and the serial bridge all use this module; the batch kernel re-implements `CycleController`
-in numba and a test holds the two equal. No rclpy here.
+speed layout adds a 2-bit speed level per gene; the regain layouts add a third cycle, regain
+(doc/evolution.md, "Chromosome layouts"). A gait is a turn at a speed level, indexed by its
+code (`gait_code`): at speed 0 the code is the turn, so the paper's layout runs exactly as
+before. The simulator's reference model, the evolver
+and the serial bridge all use this module; the batch kernel compiles `switch_cycle` and
+re-implements the rest of `CycleController` in numba, and a test holds the two equal. No
+rclpy here.
 """
 import dataclasses
 import math
 
 import numpy as np
 
-CYCLES = 2
+CYCLES = 2                  # the paper's layout; a regain layout has a third (Layout.cycles)
 GENES_PER_CYCLE = 9
 APPROACH = 0
 PUSH = 1
+REGAIN = 2                  # the regain layouts' third cycle (doc/evolution.md, "Regain")
 TURN = 0
 REPETITIONS = 1
 GENOME_SHAPE = (CYCLES, GENES_PER_CYCLE, 2)
@@ -30,6 +33,13 @@ PULSES_PER_CYCLE = 29
 TURN_LEVELS = TURN_MAX - TURN_STRAIGHT  # 15 left turns, 15 right turns
 
 CYCLE_NAMES = ('approach', 'push')
+REGAIN_CYCLE_NAMES = CYCLE_NAMES + ('regain',)
+
+# The regain trigger: push-cycle gait cycles without a bumper contact before the regain cycle
+# starts. On the lab, pushing closes the bumper every cycle (gaps of 1 at most) and a robot that
+# slipped off leaves the arena about 13 cycles later (doc/evolution.md, "The regain cycle").
+REGAIN_AFTER = 3
+REGAIN_AFTER_MAX = 31
 
 # Speed variation (the paper's future work): at speed level s every leg gets SPEED_PULSES * s
 # fewer of the cycle's pulses of motion (frames.py, doc/hardware.md "Speed levels").
@@ -88,6 +98,20 @@ class Layout:
     cycles: tuple = CYCLE_NAMES
     genes_per_cycle: int = 9
     description: str = ''
+    regain_after: int = 0   # N of the regain trigger; 0 for a layout without a regain cycle
+
+    def __post_init__(self):
+        if self.cycles not in (CYCLE_NAMES, REGAIN_CYCLE_NAMES):
+            raise ValueError(f'layout {self.name}: cycles must be {CYCLE_NAMES} or '
+                             f'{REGAIN_CYCLE_NAMES}, got {self.cycles}')
+        if self.regain:
+            if isinstance(self.regain_after, bool) or not isinstance(self.regain_after, int) \
+                    or not 1 <= self.regain_after <= REGAIN_AFTER_MAX:
+                raise ValueError(f'layout {self.name}: regain_after = {self.regain_after!r} is '
+                                 f'out of range 1..{REGAIN_AFTER_MAX} gait cycles')
+        elif self.regain_after != 0:
+            raise ValueError(f'layout {self.name}: regain_after = {self.regain_after!r} needs '
+                             'a regain cycle')
 
     @property
     def shape(self):
@@ -115,13 +139,27 @@ class Layout:
         """True if each gene carries a speed level."""
         return 'speed' in self.field_names
 
+    @property
+    def regain(self):
+        """True if the layout has the regain cycle. Its contact is then the bumper's rule
+        (kernel_helpers.bumper_closed) in the model too, so that the trigger means the same
+        in the model and on a robot."""
+        return len(self.cycles) > REGAIN
+
 
 PAPER = Layout('paper', description="the paper's gene: 5-bit turn, 5-bit repetitions "
                                    '(180 bits)')
 SPEED_LAYOUT = Layout('speed', fields=(('turn', 5), ('repetitions', 5), ('speed', 2)),
                       description='each gene also runs its gait at a speed level 0..3 '
                                   '(216 bits)')
-LAYOUTS = {layout.name: layout for layout in (PAPER, SPEED_LAYOUT)}
+REGAIN_LAYOUT = Layout('regain', cycles=REGAIN_CYCLE_NAMES, regain_after=REGAIN_AFTER,
+                       description=f'a third cycle, regain, runs after {REGAIN_AFTER} push '
+                                   'gait cycles without a bumper contact (270 bits)')
+SPEED_REGAIN_LAYOUT = Layout('speed_regain', fields=SPEED_LAYOUT.fields,
+                             cycles=REGAIN_CYCLE_NAMES, regain_after=REGAIN_AFTER,
+                             description='the speed layout with the regain cycle (324 bits)')
+LAYOUTS = {layout.name: layout for layout in (PAPER, SPEED_LAYOUT, REGAIN_LAYOUT,
+                                              SPEED_REGAIN_LAYOUT)}
 DEFAULT_LAYOUT = PAPER.name
 
 
@@ -144,10 +182,11 @@ def layout_of(genes, field: str = 'genes') -> Layout:
     for layout in LAYOUTS.values():
         if shape == layout.shape:
             return layout
-    raise ValueError(f'{field} must have shape (..., {CYCLES}, {GENES_PER_CYCLE}, F): '
-                     f'{CYCLES} cycles of {GENES_PER_CYCLE} genes of F fields, '
-                     + '; '.join(f'F = {len(lay.fields)} ({", ".join(lay.field_names)}: '
-                                 f'layout {lay.name})' for lay in LAYOUTS.values())
+    raise ValueError(f'{field} must have shape (..., C, {GENES_PER_CYCLE}, F): C cycles of '
+                     f'{GENES_PER_CYCLE} genes of F fields, '
+                     + '; '.join(f'{lay.shape[0]} x {lay.shape[2]} ({", ".join(lay.cycles)}; '
+                                 f'{", ".join(lay.field_names)}: layout {lay.name})'
+                                 for lay in LAYOUTS.values())
                      + f'; got shape {np.shape(genes)}')
 
 
@@ -233,14 +272,21 @@ def _gene_field(field, idx, layout=PAPER):
 
 
 def genes_from_cycles(approach_cycle, push_cycle, field: str = 'chromosome',
-                      layout=None) -> np.ndarray:
-    """Build a chromosome from two sequences of genes: (turn, repetitions) pairs, (turn,
-    repetitions, speed) triples in the speed layout, or objects with those attributes (a
-    Gene message). layout: None or '' is the paper's; a gene whose speed is not 0 needs the
-    speed layout."""
+                      layout=None, regain_cycle=None) -> np.ndarray:
+    """Build a chromosome from sequences of genes: (turn, repetitions) pairs, (turn,
+    repetitions, speed) triples in a speed layout, or objects with those attributes (a
+    Gene message). layout: None or '' is the paper's; a gene whose speed is not 0 needs a
+    speed layout; a regain layout needs `regain_cycle`, the others refuse one that has genes."""
     layout = layout_named(layout)
+    given = [('approach_cycle', approach_cycle), ('push_cycle', push_cycle)]
+    regain_cycle = [] if regain_cycle is None else list(regain_cycle)
+    if layout.regain:
+        given.append(('regain_cycle', regain_cycle))
+    elif regain_cycle:
+        raise ValueError(f'{field}.regain_cycle has {len(regain_cycle)} genes: a regain cycle '
+                         f'needs a regain layout (this chromosome has layout {layout.name})')
     cycles = []
-    for name, cycle in (('approach_cycle', approach_cycle), ('push_cycle', push_cycle)):
+    for name, cycle in given:
         cycle = list(cycle)
         if len(cycle) != layout.genes_per_cycle:
             raise ValueError(f'{field}.{name} must have {layout.genes_per_cycle} genes, '
@@ -272,14 +318,44 @@ def _gene(gene, field, layout):
     return (turn, repetitions, speed)
 
 
+def switch_cycle(cycle, touched, gap, after):
+    """The cycle switch at a gait-cycle boundary: (cycle, gap, restart) for the next gait cycle.
+
+    cycle: the cycle the last gait cycle came from; touched: a contact during it; gap: push
+    gait cycles in a row without a contact so far; after: the layout's regain_after (0: the
+    paper's two cycles). restart: the cycle starts at its first gene. The paper's rule: the
+    first contact switches approach to push, for the rest of the trial. With a regain cycle,
+    `after` push gait cycles without a contact switch to regain, and its next contact back to
+    push. Plain integers only: the batch kernel compiles this function as it is.
+    """
+    if cycle == APPROACH:
+        if touched:
+            return PUSH, 0, True
+        return APPROACH, 0, False
+    if after == 0:
+        return cycle, 0, False
+    if cycle == PUSH:
+        if touched:
+            return PUSH, 0, False
+        if gap + 1 >= after:
+            return REGAIN, 0, True
+        return PUSH, gap + 1, False
+    if touched:
+        return PUSH, 0, True
+    return REGAIN, 0, False
+
+
 class CycleController:
     """Runs one robot's chromosome, one gait cycle at a time, as the paper's CGA controller.
 
     The genes of the current cycle run in order, each for its repetitions, and the cycle
     repeats. A gene with 0 repetitions is skipped; a cycle whose genes all have 0 repetitions
-    stands still. After `touch_box()`, the current gait cycle ends and the push cycle starts
-    from its first gene; that switch happens once per trial. `next_gait` gives gait codes
-    (`gait_code`): in the paper's layout, the turn.
+    stands still. `touch_box()` records a contact; at the next gait cycle `switch_cycle` decides
+    the cycle: in the paper's layouts the first contact ends the approach cycle and the push
+    cycle starts from its first gene, once per trial; a regain layout also switches to its
+    regain cycle after `layout.regain_after` push gait cycles without a contact, and back on the
+    next contact, each from its first gene. `next_gait` gives gait codes (`gait_code`): in the
+    paper's layout, the turn.
     """
 
     def __init__(self, genes, layout=None):
@@ -297,19 +373,23 @@ class CycleController:
         self.current_gene = 0  # gene the last gait cycle came from
         self.current_turn = TURN_STAND_STILL
         self.current_speed = 0
+        self.gap = 0           # push gait cycles in a row without a contact (regain layouts)
         self._contact = False
 
     def touch_box(self):
-        """Record a box contact; the push cycle begins with the next gait cycle."""
-        if self.cycle == APPROACH:
+        """Record a contact during the current gait cycle (the paper's layouts: only in the
+        approach cycle, whose end it is)."""
+        if self.cycle == APPROACH or self.layout.regain:
             self._contact = True
 
     def next_gait(self) -> int:
         """Return the gait code for the next gait cycle (the turn 0..31 at speed 0), and
         advance."""
-        if self._contact:
-            self._contact = False
-            self.cycle, self.gene, self.repetition = PUSH, 0, 0
+        self.cycle, self.gap, restart = switch_cycle(self.cycle, self._contact, self.gap,
+                                                     self.layout.regain_after)
+        if restart:
+            self.gene, self.repetition = 0, 0
+        self._contact = False
         cycle = self.genes[self.cycle]
         for _ in range(GENES_PER_CYCLE):
             repetitions = int(cycle[self.gene, REPETITIONS])

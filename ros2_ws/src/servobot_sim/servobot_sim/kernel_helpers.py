@@ -351,6 +351,19 @@ def resolve_step(xa, ya, dxa, dya, hxa, hya, scale_a, present_a,
             xb1, yb1, hxb1, hyb1, push_b, touched_b)
 
 
+def bumper_closed(x, y, box_x, box_y, reach):
+    """True if a robot centred at (x, y) is within `reach` (half the box's side plus the
+    bumper's reach) of the box's centre along both axes: the lab's bumper rule, at any
+    heading. The regain layouts' contact (a contact of the model's own also closes it)."""
+    dx = x - box_x
+    dy = y - box_y
+    if dx < 0.0:
+        dx = -dx
+    if dy < 0.0:
+        dy = -dy
+    return (dx if dx >= dy else dy) <= reach
+
+
 def outside(x, y, size):
     """True if (x, y) has left the arena [0, size]^2."""
     return x < 0.0 or x > size or y < 0.0 or y > size
@@ -412,5 +425,6 @@ def noise_draw(k1, k2, counter):
 
 # Functions numba compiles for the kernel; batch.py keys its compiled cache on their source.
 KERNEL_HELPERS = (move, first_cycle, robots_collide, box_entry, push_box, place_pusher,
-                  contact_slide, turn_to_face, _oblique, put_back, resolve_step, outside,
+                  contact_slide, turn_to_face, _oblique, put_back, resolve_step, bumper_closed,
+                  outside,
                   trial_fitness, _mul32, mix32, noise_stream, noise_draw)

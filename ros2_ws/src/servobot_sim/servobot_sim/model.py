@@ -13,6 +13,7 @@ import numpy as np
 
 from . import genes
 from .arena_config import (
+    BUMPER_REACH,
     OPTIONS,
     ROBOTS,
     STAGE_APPROACH,
@@ -25,6 +26,7 @@ from .arena_config import (
 from .execution_noise import NOISE_BITS, NOISE_MASK, check_noise_key
 from .gait_tables import GaitTable, check_tables_run, motion_arrays, robot_tables
 from .kernel_helpers import (
+    bumper_closed,
     first_cycle,
     move,
     noise_draw,
@@ -85,6 +87,7 @@ class Robot:
         self.endurance = 0       # E: unaided pushes since the last joint push
         self.gait = genes.TURN_STAND_STILL  # gait of the last step (0: at rest)
         self.box_contact = False  # touched the box in the last step (pushed, slid, moved)
+        self.bumper = False      # its bumper closed after the last step (regain layouts)
         self.pushing = False     # pushed the box in the last step
         self.pushes = 0          # steps in which it pushed, this trial
         if self.controller is not None:
@@ -104,7 +107,7 @@ class Robot:
             name=self.name, present=self.present, x=self.x, y=self.y, heading=self.heading,
             endurance=self.endurance, cycle=self.cycle, gene=c.gene if c else 0,
             repetition=c.repetition if c else 0, gait=self.gait,
-            box_contact=self.box_contact, pushing=self.pushing)
+            box_contact=self.box_contact, pushing=self.pushing, bumper=self.bumper)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -124,6 +127,7 @@ class RobotSnapshot:
     gait: int
     box_contact: bool
     pushing: bool
+    bumper: bool = False   # regain layouts: its bumper closed (the contact its controller sensed)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -289,6 +293,7 @@ class ArenaModel:
         joint = pushed_a and pushed_b
         if joint:
             self.joint_pushes += 1
+        reach = cfg.half_box + BUMPER_REACH
         for r, x, y, hx, hy, pushing, touched in (
                 (a, xa, ya, hxa, hya, pushed_a, touched_a),
                 (b, xb, yb, hxb, hyb, pushed_b, touched_b)):
@@ -303,7 +308,13 @@ class ArenaModel:
                 r.endurance = 0
             elif pushing:
                 r.endurance += 1
-            if r.box_contact and r.controller is not None:
+            if r.controller is None:
+                continue
+            contact = r.box_contact
+            if r.controller.layout.regain:   # the robot's sense: its bumper
+                r.bumper = contact or bumper_closed(r.x, r.y, self.box_x, self.box_y, reach)
+                contact = r.bumper
+            if contact:
                 r.controller.touch_box()
         self.steps += 1
         size = cfg.arena_size

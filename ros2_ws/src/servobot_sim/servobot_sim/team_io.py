@@ -16,7 +16,10 @@ Schema (every key except the robots' is optional; no other key is allowed)::
     generation: 4999          # informational
     partner_scheme: pal       # informational (Team.SCHEME_*)
     layout: paper             # the chromosomes' layout (genes.LAYOUTS); absent: paper. In
-                              # layout speed each gene is [turn, repetitions, speed 0..3]
+                              # layouts speed and speed_regain each gene is [turn,
+                              # repetitions, speed 0..3]; layouts regain and speed_regain
+                              # give each robot a third key, regain_cycle (9 genes), and fix
+                              # the regain trigger's N (genes.Layout.regain_after)
 
 In stage 1 exactly one robot is given (the other key omitted or null): the partner is absent.
 In stage 2 both are required, in one layout.
@@ -34,8 +37,10 @@ import yaml
 from servobot_sim import yaml_files
 from servobot_sim.genes import (
     APPROACH,
+    LAYOUTS,
     PAPER,
     PUSH,
+    REGAIN,
     genes_from_cycles,
     layout_named,
     layout_of,
@@ -48,13 +53,14 @@ STAGES = (STAGE_APPROACH, STAGE_TEAM)
 ROBOTS = ('robot_a', 'robot_b')
 ROBOT_IDS = {'robot_a': 0, 'robot_b': 1}  # Chromosome.ROBOT_A / ROBOT_B
 CYCLE_KEYS = ('approach_cycle', 'push_cycle')
+REGAIN_KEY = 'regain_cycle'     # the regain layouts' third cycle
 TOP_KEYS = ('stage',) + ROBOTS + ('fitness', 'generation', 'partner_scheme', 'layout')
 
 
 @dataclasses.dataclass
 class TeamSpec:
-    """Two chromosomes (uint8 (2, 9, fields) arrays of one layout, None = robot absent) and the
-    trial's stage."""
+    """Two chromosomes (uint8 (cycles, 9, fields) arrays of one layout, None = robot absent)
+    and the trial's stage."""
 
     genes_a: Optional[np.ndarray]
     genes_b: Optional[np.ndarray]
@@ -122,7 +128,8 @@ def team_from_dict(data) -> TeamSpec:
         raise ValueError(f'stage = {stage!r} must be 1 or 2')
     layout = data.get('layout', '')
     if not isinstance(layout, str):
-        raise ValueError(f'layout must be a string (paper or speed), got {layout!r}')
+        raise ValueError(f'layout must be a string (one of {", ".join(LAYOUTS)}), got '
+                         f'{layout!r}')
     genes = {name: _robot_from_dict(data.get(name), name, layout_named(layout, 'layout'))
              for name in ROBOTS}
     fitness = data.get('fitness')
@@ -153,13 +160,15 @@ def _robot_from_dict(entry, name, layout=PAPER):
     if not isinstance(entry, dict):
         raise ValueError(f'{name} must be a mapping with keys approach_cycle and push_cycle, '
                          f'got {type(entry).__name__}')
-    unknown = sorted(str(k) for k in entry if k not in CYCLE_KEYS)
+    keys = _cycle_keys(layout)
+    unknown = sorted(str(k) for k in entry if k not in keys)
     if unknown:
+        need = '' if layout.regain else ' (a regain_cycle needs a regain layout)'
         raise ValueError(f'{name}: unknown key {unknown[0]!r} '
-                         f'(allowed: {", ".join(CYCLE_KEYS)})')
+                         f'(allowed: {", ".join(keys)}){need}')
     cycles = []
     shape = f'[{", ".join(layout.field_names)}]'
-    for key in CYCLE_KEYS:
+    for key in keys:
         if key not in entry:
             raise ValueError(f'{name}.{key} is missing (9 {shape} genes)')
         cycle = entry[key]
@@ -176,7 +185,12 @@ def _robot_from_dict(entry, name, layout=PAPER):
                     raise ValueError(f'{name}.{key}[{i}].{part} must be an integer '
                                      f'0..{(1 << bits) - 1}, got {value!r}')
         cycles.append(cycle)
-    return genes_from_cycles(cycles[0], cycles[1], field=name, layout=layout)
+    return genes_from_cycles(*cycles[:2], field=name, layout=layout,
+                             regain_cycle=cycles[2] if layout.regain else None)
+
+
+def _cycle_keys(layout):
+    return CYCLE_KEYS + ((REGAIN_KEY,) if layout.regain else ())
 
 
 def team_to_dict(team: TeamSpec) -> dict:
@@ -184,7 +198,8 @@ def team_to_dict(team: TeamSpec) -> dict:
     for name, genes in zip(ROBOTS, (team.genes_a, team.genes_b)):
         if genes is not None:
             out[name] = {key: [[int(v) for v in gene] for gene in genes[cycle]]
-                         for key, cycle in zip(CYCLE_KEYS, (APPROACH, PUSH))}
+                         for key, cycle in zip(_cycle_keys(team.layout),
+                                               (APPROACH, PUSH, REGAIN))}
     if team.fitness is not None and math.isfinite(team.fitness):
         out['fitness'] = float(team.fitness)
     if team.generation is not None:
@@ -247,14 +262,16 @@ def team_from_msg(msg, field: str = 'team') -> TeamSpec:
     for name in ROBOTS:
         chromosome = getattr(msg, name)
         approach, push = list(chromosome.approach_cycle), list(chromosome.push_cycle)
-        if not approach and not push:
+        regain = list(getattr(chromosome, 'regain_cycle', ()))   # absent before regain layouts
+        if not approach and not push and not regain:
             genes.append(None)
             continue
         if int(chromosome.robot) != ROBOT_IDS[name]:
             raise ValueError(f'{field}.{name}.robot = {int(chromosome.robot)} must be '
                              f'{ROBOT_IDS[name]} (Chromosome.ROBOT_{name[-1].upper()})')
         layout = layout_named(getattr(chromosome, 'layout', ''), f'{field}.{name}.layout')
-        genes.append(genes_from_cycles(approach, push, field=f'{field}.{name}', layout=layout))
+        genes.append(genes_from_cycles(approach, push, field=f'{field}.{name}', layout=layout,
+                                       regain_cycle=regain))
     if genes[0] is not None and genes[1] is not None \
             and layout_of(genes[0]) != layout_of(genes[1]):
         raise ValueError(f'{field}.robot_b.layout = {layout_of(genes[1]).name!r}: a team has '
@@ -289,8 +306,10 @@ def chromosome_to_msg(genes, robot, index=0, fitness=math.nan):
         layout = layout_of(genes)
         chromosome.layout = layout.name
         cycles = []
-        for cycle in (APPROACH, PUSH):
+        for cycle in range(len(layout.cycles)):
             cycles.append([Gene(turn=int(g[0]), repetitions=int(g[1]),
                                 speed=int(g[2]) if layout.speed else 0) for g in genes[cycle]])
-        chromosome.approach_cycle, chromosome.push_cycle = cycles
+        chromosome.approach_cycle, chromosome.push_cycle = cycles[:2]
+        if layout.regain:
+            chromosome.regain_cycle = cycles[REGAIN]
     return chromosome
