@@ -36,7 +36,7 @@ CYCLE_NAMES = ('approach', 'push')
 REGAIN_CYCLE_NAMES = CYCLE_NAMES + ('regain',)
 
 # The regain trigger: push-cycle gait cycles without a bumper contact before the regain cycle
-# starts. On the lab, pushing closes the bumper every cycle (gaps of 1 at most) and a robot that
+# starts. On the lab, pushing closes the bumper every cycle (gaps of 2 at most) and a robot that
 # slipped off leaves the arena about 13 cycles later (doc/evolution.md, "The regain cycle").
 REGAIN_AFTER = 3
 REGAIN_AFTER_MAX = 31
