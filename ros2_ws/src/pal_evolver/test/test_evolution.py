@@ -482,6 +482,11 @@ def test_the_model_update_refuses_the_speed_layout():
                                          "that have no speed axis"):
         small(layout='speed', **{'anytime.robots': 'lab', 'anytime.update': 'model'})
     small(layout='speed', **{'anytime.robots': 'lab', 'anytime.update': 'bias'})
+    with pytest.raises(ValueError, match=r"with layout = 'speed_regain' use anytime\.update"):
+        small(layout='speed_regain', **{'anytime.robots': 'lab', 'anytime.update': 'model'})
+    small(layout='regain', **{'anytime.robots': 'lab', 'anytime.update': 'model'})
+    with pytest.raises(ValueError, match=r'has no speed axis, which layout speed_regain needs'):
+        make_evaluator(small(layout='speed_regain'))
 
 
 @pytest.mark.parametrize('scheme', ['pal', 'single'])

@@ -291,3 +291,32 @@ def test_the_models_bumper_rule_is_the_labs(lab):
         lab.place(robot_a=(float(x), float(y), float(rng.uniform(-math.pi, math.pi))),
                   robot_b=(20.0, 20.0, 0.0), box=(125.0, 125.0))
         assert lab.bumper('a') == kernel_helpers.bumper_closed(x, y, 125.0, 125.0, reach)
+
+
+def test_a_regain_chromosome_switches_on_the_labs_bumper(lab):
+    """The lab's trial drives genes.CycleController from its debounced bumper, as the bridge
+    does: N push gait cycles without it closing start the regain cycle at its first gene, and
+    the bumper closing again (the box put back beside the robot by hand) the push cycle."""
+    n = genes.REGAIN_AFTER
+    chromosome_a = genes.genes_from_cycles(
+        [(16, 31)] + [(0, 0)] * 8, [(1, 4), (16, 6)] + [(0, 0)] * 7, layout='regain',
+        regain_cycle=[(31, 31)] + [(0, 0)] * 8)
+    lab.place(robot_a=(105.0, 125.0, 0.0), robot_b=(20.0, 20.0, 0.0), box=(125.0, 125.0))
+    put_back = 12
+
+    def on_cycle(step, solo, contact):
+        if step == put_back:
+            x, y, _ = solo.robots['a'].pose
+            solo.place(box=(x + solo.half_box + 0.3, y))   # within the bumper's reach
+
+    trial = lab_core.run_team(lab, chromosome_a, None, max_steps=put_back + 3,
+                              from_start_poses=False, on_cycle=on_cycle)
+    cycle, gaits, contact = trial.cycle['a'], trial.gaits['a'], trial.contact['a']
+    first_gap = contact.index(False)          # the turn of the push cycle leaves the box
+    assert all(contact[:first_gap]) and cycle[0] == genes.APPROACH
+    assert not any(contact[first_gap:put_back])
+    start = first_gap + n                     # N gait cycles without the bumper closing
+    assert cycle[start - 1] == genes.PUSH and cycle[start] == genes.REGAIN
+    assert gaits[start] == 31 and set(cycle[start:put_back + 1]) == {genes.REGAIN}
+    assert contact[put_back]                  # closed during cycle 12 ...
+    assert cycle[put_back + 1] == genes.PUSH and gaits[put_back + 1] == 1   # ... push, gene 0
