@@ -6,10 +6,9 @@ the paper's layout (the default) is a 5-bit turn and 5-bit repetitions, shape (2
 speed layout adds a 2-bit speed level per gene; the regain layouts add a third cycle, regain
 (doc/evolution.md, "Chromosome layouts"). A gait is a turn at a speed level, indexed by its
 code (`gait_code`): at speed 0 the code is the turn, so the paper's layout runs exactly as
-before. The simulator's reference model, the evolver
-and the serial bridge all use this module; the batch kernel compiles `switch_cycle` and
-re-implements the rest of `CycleController` in numba, and a test holds the two equal. No
-rclpy here.
+before. The simulator's reference model, the evolver and the serial bridge all use this
+module; the batch kernel compiles `switch_cycle` and re-implements the rest of
+`CycleController` in numba, and a test holds the two equal. No rclpy here.
 """
 import dataclasses
 import math
@@ -20,7 +19,7 @@ CYCLES = 2                  # the paper's layout; a regain layout has a third (L
 GENES_PER_CYCLE = 9
 APPROACH = 0
 PUSH = 1
-REGAIN = 2                  # the regain layouts' third cycle (doc/evolution.md, "Regain")
+REGAIN = 2                  # the regain layouts' third cycle (doc/evolution.md)
 TURN = 0
 REPETITIONS = 1
 GENOME_SHAPE = (CYCLES, GENES_PER_CYCLE, 2)

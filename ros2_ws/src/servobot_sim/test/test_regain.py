@@ -283,3 +283,13 @@ def test_messages_carry_the_regain_cycle(config, table, rng):
     msg.robot_a.regain_cycle = []
     with pytest.raises(ValueError, match=r'team\.robot_a\.regain_cycle must have 9 genes'):
         team_io.team_from_msg(msg)
+
+
+def test_the_kernel_cache_is_keyed_on_the_controllers_switch():
+    """The kernel compiles genes.switch_cycle: an edit to it must recompile, not load a stale
+    kernel (batch._SALT hashes its source)."""
+    import inspect
+
+    from servobot_sim import batch
+    assert inspect.getsource(genes.switch_cycle) in batch._SOURCES
+    assert inspect.getsource(kernel_helpers.bumper_closed) in batch._SOURCES
