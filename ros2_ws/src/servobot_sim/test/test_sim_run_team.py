@@ -9,6 +9,7 @@ import sys
 import tempfile
 
 from action_msgs.msg import GoalStatus
+import numpy as np
 import pytest
 from rclpy.action import ActionClient
 from rclpy.qos import QoSProfile
@@ -17,7 +18,8 @@ from std_srvs.srv import Trigger
 from servobot_msgs.action import RunTeam
 from servobot_msgs.msg import Chromosome, Gene
 from servobot_msgs.srv import RunTrial
-from servobot_sim import team_io
+from servobot_sim import arena_config, gait_tables, model, team_io
+from servobot_sim.genes import REGAIN
 from servobot_testing.graph import TestGraph
 from servobot_testing.processes import stop_process
 
@@ -147,3 +149,26 @@ def test_one_trial_at_a_time_and_cancel_between_gait_cycles(sim):
     assert 0 < result.steps < 100000 and len(result.box_path) == result.steps + 1
     status, result = sim.result(sim.send(goal(max_steps=5)))   # free again
     assert result.success and result.steps == 5
+
+
+def test_a_regain_team_crosses_the_action_and_runs_as_the_model(sim):
+    """A team of the regain layout, as a Team message with its regain cycles, runs on the
+    node as the reference model runs it (the bumper's contact, the regain cycle)."""
+    genes = []
+    for g in (TEAM.genes_a, TEAM.genes_b):
+        three = np.zeros((3, 9, 2), np.uint8)
+        three[:2] = g
+        three[1, :, 1] = np.minimum(g[1, :, 1], 3)          # short pushes: contact comes and goes
+        three[2] = [(31, 2), (16, 3), (1, 2)] + [(0, 0)] * 6
+        genes.append(three)
+    team = team_io.TeamSpec(*genes)
+    msg = team_io.team_to_msg(team)
+    assert msg.robot_a.layout == 'regain' and len(msg.robot_b.regain_cycle) == 9
+    status, result = sim.result(sim.send(RunTeam.Goal(team=msg)))
+    assert status == GoalStatus.STATUS_SUCCEEDED and result.success, result.message
+    expected = model.run_trial(*genes, config=arena_config.ArenaConfig(
+        **arena_config.preset_options('classic')), table=gait_tables.load_gait_table('ideal'),
+        record=True)
+    assert result.fitness == expected.fitness and result.steps == expected.steps
+    assert list(result.robot_a_gaits) == expected.trajectory.robots['a'].gait[1:].tolist()
+    assert any((p.cycle == REGAIN).any() for p in expected.trajectory.robots.values())
