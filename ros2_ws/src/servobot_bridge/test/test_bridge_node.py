@@ -26,6 +26,7 @@ from servobot_bridge.commands import ALIGN_TOLERANCE_PULSES
 from servobot_bridge.frames import PULSES_PER_CYCLE, load_gait_table
 from servobot_msgs.msg import ActivationFrame, Chromosome, GaitCommand, GaitCycle, Gene, Team
 from servobot_msgs.srv import StartRun
+from servobot_sim import genes
 from servobot_testing.genes import chromosome_msg, team_msg
 from servobot_testing.graph import TestGraph, latched
 from servobot_testing.processes import stop_process
@@ -350,6 +351,49 @@ def test_bumper_closes_publishes_and_starts_the_push_cycle(rig, table):
         'push from the next gait cycle'
     # the bridge never listens to its own bumper
     assert harness.node.count_subscribers('/bumper') == 1, 'only the harness subscribes'
+
+
+def test_the_bumper_starts_and_ends_a_regain_layouts_regain_cycle(rig, table):
+    """Issue 21: with a regain chromosome the bridge's controller, driven by the bumper at every
+    status, runs the regain cycle after N push gait cycles without the switch closing, and the
+    push cycle again after it closes, each from its first gene."""
+    emulator, _, harness, _ = rig
+    standing(harness, emulator, table)
+    harness.spin_until(lambda: harness.bumper and harness.bumper[-1].data is False, 3.0,
+                       'bumper open on /bumper')
+    msg = chromosome([(16, 31)], push=[(17, 1), (18, 1), (19, 1), (20, 1), (21, 1)])
+    msg.layout = Chromosome.LAYOUT_REGAIN
+    msg.regain_cycle = [Gene(turn=t, repetitions=1) for t in (1, 2, 3, 4, 5, 6, 7, 8, 9)]
+    response = harness.start(chromosome=msg, max_steps=14)
+    assert response.accepted, response.message
+
+    def run():
+        return harness.run_cycles(response)
+    harness.spin_until(lambda: any(c.step >= 1 for c in run()), 10.0, "the run's second cycle")
+
+    emulator.set_bumper(True)
+    harness.spin_until(lambda: harness.bumper[-1].data is True, 3.0, 'bumper closed')
+    harness.spin_until(lambda: any(c.cycle == genes.PUSH for c in run()), 5.0, 'push cycle')
+    emulator.set_bumper(False)
+    harness.spin_until(lambda: harness.bumper[-1].data is False, 3.0, 'bumper open')
+    harness.spin_until(lambda: any(c.cycle == genes.REGAIN for c in run()), 10.0,
+                       'the regain cycle, N push gait cycles later')
+    n = len(run())
+    emulator.set_bumper(True)
+    harness.spin_until(lambda: harness.bumper[-1].data is True, 3.0, 'bumper closed again')
+    harness.spin_until(lambda: any(c.cycle == genes.PUSH for c in run()[n:]), 5.0,
+                       'the push cycle again')
+    emulator.set_bumper(False)
+    wait_run_end(harness, emulator, response, table)
+    cycles = [(c.cycle, c.gait) for c in run()]
+    k = [c for c, _ in cycles].index(genes.PUSH)
+    r = [c for c, _ in cycles].index(genes.REGAIN)
+    assert cycles[:k] == [(genes.APPROACH, 16)] * k and cycles[k][1] == 17   # push: gene 0
+    assert r - k >= genes.REGAIN_AFTER, cycles                # N push cycles, at least
+    assert cycles[r][1] == 1, cycles                          # regain: gene 0
+    back = [c for c, _ in cycles[r:]].index(genes.PUSH) + r
+    assert all(c == genes.REGAIN for c, _ in cycles[r:back])
+    assert cycles[back][1] == 17, cycles                      # push again: gene 0
 
 
 def test_bumper_messages_renew_no_lease(rig, table):
