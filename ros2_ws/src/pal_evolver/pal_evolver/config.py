@@ -80,8 +80,10 @@ SCHEMA = {
     'seed': Key(int, "Seed of the run's one random generator (PCG64)", 0, SEED_MAX),
     'scheme': Key(str, 'Stage-2 partner scheme', choices=SCHEMES),
     'layout': Key(str, "Chromosome layout: paper (the paper's gene: turn and repetitions, 180 "
-                  'bits) or speed (each gene also a speed level 0..3, 216 bits; needs gait '
-                  'tables with a speed axis, such as servobot_speed)',
+                  'bits), speed (each gene also a speed level 0..3, 216 bits; needs gait '
+                  'tables with a speed axis, such as servobot_speed), regain (a third cycle '
+                  f'that runs after {genes.REGAIN_AFTER} push gait cycles without a bumper '
+                  'contact, 270 bits) or speed_regain (both, 324 bits)',
                   choices=tuple(genes.LAYOUTS)),
     'population_size': Key(int, "Individuals per population (k); the single scheme's "
                            'one population has this many two-robot chromosomes',
