@@ -38,6 +38,12 @@ conditions:
     form: full
     execution_noise: 1.0
     config: {evaluator: {noise_trials: 8, robust: mean}}
+  - name: calibrated-robust-regain
+    note: calibrate every term, evolve the regain layout with robust evaluation, deploy
+    table: calibrated
+    form: full
+    execution_noise: 1.0
+    config: {layout: regain, evaluator: {noise_trials: 8, robust: mean}}
   - name: calibrated-speed
     note: calibrate every speed level, evolve the speed layout, deploy
     table: calibrated

@@ -528,7 +528,7 @@ def test_the_honest_prediction_is_the_noisy_mean_on_its_own_stream(tmp_path):
     assert learning.predict(1, 4, [team])[0] != honest[:1]        # stage 1's own trials
     assert learning.predict(2, 5, [team])[0] != honest[:1]        # and each generation's
     streams = [v for k, v in vars(evaluator_mod).items() if k.startswith('STREAM_')]
-    assert len(set(streams)) == len(streams) == 6 and evaluator_mod.STREAM_HONEST == 6
+    assert len(set(streams)) == len(streams) == 7 and evaluator_mod.STREAM_HONEST == 6
     # the same table with its spread: deterministic, and at noise 0.5 on the run's streams
     arena = tmp_path / 'arena.yaml'
     arena.write_text('preset: classic\nexecution_noise: 0.5\n')
