@@ -10,13 +10,17 @@
 #   execution_noise evolution's arena gets this execution noise (0: the arena's own); 1 is
 #                   the spread the table measured
 #   anytime         off | model (model update) | bias (fitness biasing): robot tests in the run
+#   recipe          a shipped named config (pal_evolver/config/NAME.yaml) laid first, its arena
+#                   included: the recipe a user runs, as they run it
 #   config          evolver keys laid over the experiment's config (never the table, arena
 #                   or anytime.robots keys, which the condition sets)
 # Robust evaluation: the mean of K = 8 noisy trials. The mean, because what deployment measures
 # is a team's mean over its trials; K = 8 from probes on robot seeds 3 to 10 (doc/experiments.md,
 # "Teams that tolerate the spread").
 description: the models a team can be evolved on before it meets the lab robots
-default: [ideal, default, calibrated, anytime]
+# plain `make anytime`: the recipe against the ideal table and the paper's calibration, on the
+# held-out robots (--robot-seed 23); `--conditions all` is every condition but the recipe
+default: [ideal, calibrated, robots]
 conditions:
   - name: ideal
     note: evolve on the ideal table, deploy
@@ -71,3 +75,8 @@ conditions:
     note: anytime learning, fitness biasing
     table: default
     anytime: bias
+  - name: robots
+    note: the recipe for real robots (config robots) on tables of every term
+    table: calibrated
+    form: full
+    recipe: robots

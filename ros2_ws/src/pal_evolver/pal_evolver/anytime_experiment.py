@@ -42,7 +42,7 @@ from servobot_sim.team_io import load_team_yaml
 CONDITIONS_FILE = 'anytime.yaml'     # pal_evolver/config/: the conditions, as data
 DEFAULT_RUNS = 10
 DEFAULT_DEPLOY_TRIALS = 5
-DEFAULT_ROBOT_SEED = 3
+DEFAULT_ROBOT_SEED = 23         # held out: seeds 3 to 22 chose the recipe
 SHIPPED_TABLE_SEED = 1          # the lab robot gait_table_servobot.yaml was measured on
 STREAM_DEPLOY, STREAM_CALIBRATE, STREAM_LEARN = 1, 2, 3
 CYCLE_S = 29 * 0.025            # s of one gait cycle at the Stamp's 25 ms pulse
@@ -54,11 +54,13 @@ PAPER = ('"at every n generations the computer runs tests on the actual robot an
 
 
 CONDITION_KEYS = ('name', 'note', 'table', 'form', 'speeds', 'execution_noise', 'anytime',
-                  'config')
+                  'recipe', 'config')
 TABLE_SOURCES = ('ideal', 'default', 'calibrated')
-# keys a condition's config may not set: the condition chooses them
+# keys a condition's config may not set: the condition chooses them (a recipe, a named
+# config of a user's, may set its arena and its anytime learning)
 CONDITION_OWNS = ('evaluator.gait_table', 'evaluator.gait_table_b', 'evaluator.arena',
                   'anytime.robots', 'anytime.update')
+RECIPE_OWNS = ('evaluator.gait_table', 'evaluator.gait_table_b', 'anytime.robots')
 _NAME = re.compile(r'^[a-z][a-z0-9-]*$')
 
 
@@ -140,6 +142,27 @@ def check_condition(item, field):
                          'execution_noise, anytime)')
     for key, value in flat.items():
         flat[key] = config_mod.SCHEMA[key].check(f'{field}.config.{key}', value)
+    recipe = item.get('recipe')
+    if recipe is not None:
+        if recipe not in config_mod.NAMED_CONFIGS:
+            raise ValueError(f'{field}.recipe = {recipe!r} is not one of '
+                             f'{", ".join(config_mod.NAMED_CONFIGS)}')
+        if out['execution_noise'] > 0:
+            raise ValueError(f'{field}: a recipe brings its own arena (no execution_noise)')
+        laid = config_mod.read_file(recipe)
+        owned = sorted(set(laid) & set(RECIPE_OWNS))
+        if owned:
+            raise ValueError(f"recipe {recipe}: {owned[0]} is the condition's (its table, "
+                             'its robots)')
+        update = laid.get('anytime.update')
+        if update is not None and out['anytime'] not in ('off', update):
+            raise ValueError(f'{field}.anytime = {out["anytime"]!r}: the recipe {recipe} '
+                             f'learns by anytime.update = {update!r}')
+        if 'evaluator.arena' in laid:   # by content: the spec holds no installed path
+            out['arena'] = arena_config.arena_options(laid.pop('evaluator.arena'),
+                                                      f'recipe {recipe}: evaluator.arena')
+        flat = dict(laid, **flat)
+        out['recipe'] = recipe
     out['config'] = flat
     return out
 
@@ -154,12 +177,12 @@ def parser():
                    help=f'runs per condition, 1..{runner.RUNS_MAX} (default {DEFAULT_RUNS})')
     p.add_argument('--conditions', default=None,
                    help='comma-separated names of conditions of config/anytime.yaml, or all '
-                   "(default: the file's default list; default only when the default table "
-                   'is not ideal)')
+                   "(every one but the recipe; default: the file's default list, default "
+                   'only when the default table is not ideal)')
     p.add_argument('--robot-seed', type=int, default=DEFAULT_ROBOT_SEED,
                    help='run i uses lab robots of deviation seeds S + 2i and S + 2i + 1 '
-                   f'(default {DEFAULT_ROBOT_SEED}; at least 2: seed 1 is the robot the shipped '
-                   'table was measured on)')
+                   f'(default {DEFAULT_ROBOT_SEED}, the held-out robots; 3 chose the recipe; '
+                   'at least 2: seed 1 is the robot the shipped table was measured on)')
     p.add_argument('--deploy-trials', type=int, default=DEFAULT_DEPLOY_TRIALS,
                    help=f'robot trials of each final team, 1..100 (default '
                    f'{DEFAULT_DEPLOY_TRIALS})')
@@ -184,7 +207,7 @@ def check_options(args):
     if args.conditions is None:
         names = [c for c in default if c != 'default' or gait_tables.DEFAULT_GAIT_TABLE != 'ideal']
     elif args.conditions.strip() == 'all':
-        names = list(known)
+        names = [name for name, c in known.items() if 'recipe' not in c]
     else:
         names = [c.strip() for c in args.conditions.split(',') if c.strip()]
         bad = [c for c in names if c not in known]
@@ -227,14 +250,17 @@ def calibrate_robots(seeds, arena, folder, speeds=(0,), form='paper'):
     return files, runs, cycles
 
 
+def _arena_file(options, folder, description):
+    path = folder / 'arena.yaml'
+    _atomic_yaml(path, {'description': description, **options})
+    return str(path.resolve())
+
+
 def _noisy_arena(config, noise, folder):
     """An arena file: the config's arena with this execution noise; its path."""
     options = arena_config.arena_options(config['evaluator.arena'], 'evaluator.arena')
     options['execution_noise'] = noise
-    path = folder / 'arena.yaml'
-    _atomic_yaml(path, {'description': f"the experiment's arena, execution noise {noise:g}",
-                        **options})
-    return str(path.resolve())
+    return _arena_file(options, folder, f"the experiment's arena, execution noise {noise:g}")
 
 
 def condition_config(condition, config, seeds, arena, folder):
@@ -252,9 +278,12 @@ def condition_config(condition, config, seeds, arena, folder):
         config['evaluator.gait_table'], config['evaluator.gait_table_b'] = table, ''
     if condition['execution_noise'] > 0:
         config['evaluator.arena'] = _noisy_arena(config, condition['execution_noise'], folder)
+    if 'arena' in condition:
+        config['evaluator.arena'] = _arena_file(condition['arena'], folder,
+                                                f'the arena of recipe {condition["recipe"]}')
     if condition['anytime'] != 'off':
         config['anytime.robots'], config['anytime.update'] = 'lab', condition['anytime']
-    return config_mod.validate(config), trials, cycles
+    return config_mod.absolute_paths(config_mod.validate(config)), trials, cycles
 
 
 def final_model(output):

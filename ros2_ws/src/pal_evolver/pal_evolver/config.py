@@ -304,28 +304,32 @@ def named_config(spec):
     return None
 
 
+def read_file(path):
+    """The flat keys of a config file (partial), or of a NAMED_CONFIGS name, whose relative
+    file keys are relative to its own folder; ValueError names the file."""
+    named = named_config(path)
+    try:
+        data = yaml_files.load(yaml_files.read_bytes(named or path))
+    except OSError as exc:
+        raise ValueError(f'config file {path}: {exc.strerror}') from None
+    except yaml.YAMLError as exc:
+        raise ValueError(f'config file {path}: not valid YAML ({yaml_files.describe(exc)})') \
+            from None
+    flat = flatten(data, str(path))
+    if named:
+        for key in FILE_KEYS + ('anytime.spread_table',):
+            value = flat.get(key)
+            if isinstance(value, str) and value.endswith('.yaml') and not os.path.isabs(value):
+                flat[key] = os.path.join(os.path.dirname(named), value)
+    return flat
+
+
 def load(path=None, overrides=None):
     """Defaults, then the YAML file at `path` (partial; or a NAMED_CONFIGS name), then
-    `overrides` (flat dict). A named config's file keys are relative to its own folder."""
+    `overrides` (flat dict)."""
     config = default_config()
     if path is not None:
-        named = named_config(path)
-        source = named or path
-        try:
-            data = yaml_files.load(yaml_files.read_bytes(source))
-        except OSError as exc:
-            raise ValueError(f'config file {path}: {exc.strerror}') from None
-        except yaml.YAMLError as exc:
-            raise ValueError(f'config file {path}: not valid YAML ({yaml_files.describe(exc)})') \
-                from None
-        flat = flatten(data, str(path))
-        if named:
-            for key in FILE_KEYS + ('anytime.spread_table',):
-                value = flat.get(key)
-                if isinstance(value, str) and value.endswith('.yaml') and \
-                        not os.path.isabs(value):
-                    flat[key] = os.path.join(os.path.dirname(named), value)
-        config.update(flat)
+        config.update(read_file(path))
     if overrides:
         config.update(flatten(nest(overrides), 'override'))
     config = absolute_paths(validate(config))

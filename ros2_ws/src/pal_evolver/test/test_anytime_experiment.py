@@ -10,9 +10,9 @@ from servobot_sim import arena_config, gait_tables
 
 TINY = ['--runs', '1', '--generations', '4', '--stage1-generations', '2', '--population', '8',
         '--set', 'pal.period=2', '--set', 'anytime.every=1', '--set', 'anytime.stage1_every=2',
-        '--deploy-trials', '2', '--jobs', '2', '--quiet',
+        '--deploy-trials', '2', '--jobs', '2', '--quiet', '--robot-seed', '3',
         '--conditions', 'ideal,calibrated,calibrated-speed,calibrated-robust,anytime,'
-        'anytime-robust,anytime-bias']
+        'anytime-robust,anytime-bias,robots']
 
 
 def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
@@ -66,7 +66,11 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
             [e[0] for e in done['deploy_ends'] if e[0] in ('left_arena', 'max_steps')]
         assert len(done['deploy_ends']) == 2 and sum(summary[name]['deploy_ends'].values()) == 2
     assert 'How the deployment trials ended: ideal ' in printed
-    for c in ('ideal', 'calibrated_robust', 'anytime_robust'):
+    recipe = yaml.safe_load((out / 'runs' / 'run-1' / 'robots' / 'evolve' /
+                             'config.yaml').read_text())
+    assert recipe['evaluator']['noise_trials'] == 8
+    assert recipe['resolved']['arena']['execution_noise'] == 1.0
+    for c in ('ideal', 'calibrated_robust', 'anytime_robust', 'robots'):
         assert f'BENCH anytime_runs_above_1000_{c} ' in printed
     # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each
     assert summary['anytime']['robot_trials_median'] == 8
@@ -86,6 +90,9 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
 
 
 BAD_CONDITIONS = [
+    ({'name': 'x', 'table': 'calibrated', 'recipe': 'cooking'}, "recipe = 'cooking' is not"),
+    ({'name': 'x', 'table': 'calibrated', 'recipe': 'robots', 'execution_noise': 1.0},
+     'a recipe brings its own arena'),
     ({'name': 'x', 'table': 'magic'}, "table = 'magic' is not one of"),
     ({'name': 'x', 'table': 'ideal', 'form': 'full'}, 'form and speeds are for table calibrated'),
     ({'name': 'x', 'table': 'calibrated', 'form': 'half'}, "form = 'half' is not one of"),
@@ -111,10 +118,17 @@ def test_a_bad_condition_is_refused_naming_its_field(tmp_path, condition, messag
 
 def test_the_shipped_conditions_load_and_all_of_them_can_be_asked_for():
     conditions, default = anytime_experiment.load_conditions()
-    assert default == ['ideal', 'default', 'calibrated', 'anytime']
+    assert default == ['ideal', 'calibrated', 'robots']
     assert {'calibrated-robust', 'anytime-robust', 'calibrated-speed'} <= set(conditions)
     args = anytime_experiment.parser().parse_args(['--conditions', 'all'])
-    assert [c['name'] for c in anytime_experiment.check_options(args)] == list(conditions)
+    assert [c['name'] for c in anytime_experiment.check_options(args)] == \
+        [name for name in conditions if name != 'robots']
+    assert anytime_experiment.parser().parse_args([]).robot_seed == 23    # held out
+    # the recipe is laid as a user runs it: its arena by content, its keys
+    robots = conditions['robots']
+    assert robots['recipe'] == 'robots' and robots['arena']['execution_noise'] == 1.0
+    assert robots['config']['evaluator.noise_trials'] == 8
+    assert 'evaluator.arena' not in robots['config']
 
 
 def test_changed_settings_and_bad_options_are_refused(tmp_path, capsys):

@@ -180,3 +180,16 @@ def test_a_resume_may_change_only_when_the_run_pauses(tmp_path):
     bad = cli.resume_refusal(parse(['--resume', str(tmp_path), '--set',
                                     'anytime.server_timeout=0']), allow_set=allowed)
     assert 'anytime.server_timeout' in bad and '0.1' in bad
+
+
+def test_config_robots_is_the_shipped_recipe_with_its_arena_beside_it(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)     # no file named robots here: the shipped recipe
+    cfg = config.load('robots')
+    assert cfg['evaluator.noise_trials'] == 8 and cfg['evaluator.robust'] == 'mean'
+    assert cfg['evaluator.arena'].endswith('/config/robots_arena.yaml')
+    from servobot_sim import arena_config
+    assert arena_config.arena_options(cfg['evaluator.arena'])['execution_noise'] == 1.0
+    (tmp_path / 'robots').write_text('seed: 7\n')     # a file of that name wins
+    assert config.load('robots')['seed'] == 7
+    with pytest.raises(ValueError, match='config file cooking: No such file'):
+        config.load('cooking')
