@@ -353,8 +353,8 @@ def run_condition(job):
     if condition['anytime'] != 'off':
         with open(output / anytime.ROWS_CSV, newline='') as f:
             rows = list(csv.DictReader(f))
-        learn_trials = len(rows)
-        learn_cycles = sum(int(r['steps']) for r in rows)
+        learn_trials += len(rows)      # after a calibration's runs, if it had one
+        learn_cycles += sum(int(r['steps']) for r in rows)
         curve = [[int(r['robot_trial']), float(r['measured_fitness'])] for r in rows
                  if int(r['team']) == 0]
     honest = honest_prediction(output, team, job['config']['seed'])

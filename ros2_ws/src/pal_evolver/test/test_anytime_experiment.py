@@ -12,7 +12,7 @@ TINY = ['--runs', '1', '--generations', '4', '--stage1-generations', '2', '--pop
         '--set', 'pal.period=2', '--set', 'anytime.every=1', '--set', 'anytime.stage1_every=2',
         '--deploy-trials', '2', '--jobs', '2', '--quiet', '--robot-seed', '3',
         '--conditions', 'ideal,calibrated,calibrated-speed,calibrated-robust,anytime,'
-        'anytime-robust,anytime-bias,robots']
+        'anytime-robust,anytime-bias,robots,calibrated-robust-anytime']
 
 
 def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
@@ -74,6 +74,8 @@ def test_the_experiment_reports_each_condition_and_resumes(tmp_path, capsys):
         assert f'BENCH anytime_runs_above_1000_{c} ' in printed
     # anytime: stage 1 at 0 and 2, stage 2 at 2 and 4; two teams each
     assert summary['anytime']['robot_trials_median'] == 8
+    # a calibration, then robot tests: both counted
+    assert summary['calibrated-robust-anytime']['robot_trials_median'] == 2 * placements + 8
     assert summary['anytime-bias']['robot_trials_median'] == 4          # stage 2 only
     result = yaml.safe_load((out / 'results' / 'run-1-anytime.yaml').read_text())
     assert len(result['deploy_fitness']) == 2 and result['robot_seeds'] == [3, 4]
