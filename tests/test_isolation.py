@@ -56,10 +56,12 @@ def test_concurrent_private_runs_hold_different_domains(entry):
 
 
 def test_user_commands_join_an_exported_domain():
+    # a free id, as a user picks one: a test run elsewhere on the machine may hold 42
+    domain = free_domain()
     proc = subprocess.run([WITH_ENV, 'env'], capture_output=True, text=True, timeout=60,
-                          env=clean_env(ROS_DOMAIN_ID='42'))
+                          env=clean_env(ROS_DOMAIN_ID=domain))
     assert proc.returncode == 0 and proc.stderr == ''
-    assert 'ROS_DOMAIN_ID=42' in proc.stdout.splitlines()
+    assert f'ROS_DOMAIN_ID={domain}' in proc.stdout.splitlines()
 
 
 def free_domain():
@@ -196,5 +198,5 @@ def test_only_make_run_joins_a_domain():
 
 def test_commands_keep_their_stderr():
     proc = subprocess.run([WITH_ENV, 'sh', '-c', 'echo to-stderr >&2'], capture_output=True,
-                          text=True, env=clean_env(ROS_DOMAIN_ID='42'), timeout=60)
+                          text=True, env=clean_env(ROS_DOMAIN_ID=free_domain()), timeout=60)
     assert proc.returncode == 0 and proc.stderr == 'to-stderr\n'
