@@ -353,9 +353,10 @@ def run_condition(job):
     if condition['anytime'] != 'off':
         with open(output / anytime.ROWS_CSV, newline='') as f:
             rows = list(csv.DictReader(f))
-        learn_trials += len(rows)      # after a calibration's runs, if it had one
+        before = learn_trials          # a calibration's runs, if it had one
+        learn_trials += len(rows)
         learn_cycles += sum(int(r['steps']) for r in rows)
-        curve = [[int(r['robot_trial']), float(r['measured_fitness'])] for r in rows
+        curve = [[before + int(r['robot_trial']), float(r['measured_fitness'])] for r in rows
                  if int(r['team']) == 0]
     honest = honest_prediction(output, team, job['config']['seed'])
     deploy = lab_robots.LabRobots((seeds['a'], seeds['b']), stream=STREAM_DEPLOY)
@@ -514,9 +515,9 @@ def format_table(summary, model_info, notes):
 
 def plot(results, summary, path, model_info):
     plt = pyplot()
-    fig, (ax, gx) = plt.subplots(1, 2, figsize=(12, 4.5), gridspec_kw={'width_ratios': [3, 2]})
-    palette = plt.get_cmap('tab10')
-    colours = {c: palette(i % 10) for i, c in enumerate(summary)}
+    fig, (ax, gx) = plt.subplots(1, 2, figsize=(14, 5.5), gridspec_kw={'width_ratios': [3, 2]})
+    palette = plt.get_cmap('tab20')
+    colours = {c: palette(i % 20) for i, c in enumerate(summary)}
     top = [1000.0]
     for c, s in summary.items():
         rs = [r for r in results if r['condition'] == c]
@@ -542,7 +543,7 @@ def plot(results, summary, path, model_info):
            ylim=(-0.03 * min(15625.0, 1.15 * max(top)), min(15625.0, 1.15 * max(top))),
            title=f'measured fitness against robot trials (arena {model_info["arena"]}, '
            f'default table {spec_label(model_info["gait_table"])})')
-    ax.legend(fontsize=7, loc='upper left')
+    ax.legend(fontsize=6, loc='upper left', bbox_to_anchor=(0.0, -0.16), ncol=2)
     data = [[r['reality_gap_noisy'] for r in results if r['condition'] == c and
              r['reality_gap_noisy'] is not None] for c in summary]
     gx.boxplot([d if d else [math.nan] for d in data])
@@ -552,7 +553,7 @@ def plot(results, summary, path, model_info):
     gx.set(ylabel='reality gap (measured - predicted) / predicted',
            title='reality gap per run, against the noisy prediction')
     fig.tight_layout()
-    fig.savefig(path, dpi=100)
+    fig.savefig(path, dpi=100, bbox_inches='tight')
     plt.close(fig)
 
 
