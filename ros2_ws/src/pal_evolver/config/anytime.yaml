@@ -16,7 +16,7 @@
 #                   or anytime.robots keys, which the condition sets)
 # Robust evaluation: the mean of K = 8 noisy trials. The mean, because what deployment measures
 # is a team's mean over its trials; K = 8 from probes on robot seeds 3 to 10 (doc/experiments.md,
-# "Teams that tolerate the spread").
+# "Teams that work on the robots").
 description: the models a team can be evolved on before it meets the lab robots
 # plain `make anytime`: the recipe against the ideal table and the paper's calibration, on the
 # held-out robots (--robot-seed 23); `--conditions all` is every condition but the recipe

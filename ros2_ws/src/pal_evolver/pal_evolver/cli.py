@@ -35,7 +35,8 @@ def add_config_flags(parser):
     g = parser.add_argument_group('configuration (defaults: config/default.yaml)')
     g.add_argument('--config', metavar='FILE|NAME', help='YAML config laid over the defaults '
                    '(any subset of the keys), or a shipped recipe: robots (for two real '
-                   'ServoBots: their calibrated tables, robust evaluation, anytime learning)')
+                   'ServoBots: robust evaluation in the spread of their calibrated tables, '
+                   'given with --gait-table and --gait-table-b)')
     g.add_argument('--seed', type=int, help='random seed (seed)')
     g.add_argument('--scheme', help='partner scheme: pal, pal-sampled, cca, single, random')
     g.add_argument('--population', type=int, metavar='K', help='population size k')

@@ -1,0 +1,92 @@
+name: run-6-calibrated-robust
+finished: true
+spec:
+  condition:
+    name: calibrated-robust
+    note: calibrate every term, evolve with robust evaluation, deploy
+    table: calibrated
+    form: full
+    speeds: 1
+    execution_noise: 1.0
+    anytime: 'off'
+    config:
+      evaluator.noise_trials: 8
+      evaluator.robust: mean
+  seed: 6
+  robot_seeds:
+  - 13
+  - 14
+  deploy_trials: 5
+  config:
+    scheme: pal
+    layout: paper
+    population_size: 64
+    stage1:
+      generations: 200
+      push_cycle: approach
+    stage2:
+      generations: 5000
+    pal:
+      period: 10
+      credit: mean
+      sample_size: 10
+    ga:
+      selection: sus
+      crossover: two_point
+      crossover_rate: 0.7
+      mutation_rate: 0.03
+      elitism: 1
+    output:
+      checkpoint_every: 100
+    evaluator:
+      gait_table: servobot
+      gait_table_b: ''
+      arena: paper
+      rescore_trials: 20
+      noise_trials: 1
+      robust: mean
+    anytime:
+      robots: 'off'
+      action: ''
+      update: model
+      every: 25
+      stage1_every: 50
+      extra_teams: 1
+      predict_trials: 1000
+      spread_table: ''
+      scale_sd: 0.5
+      distance_offset_sd: 1.0
+      turn_offset_sd: 5.0
+      bias_limit: 10.0
+      bias_halving_bits: 8.0
+      server_timeout: 10.0
+      trial_timeout: 900.0
+  arena:
+    oblique_threshold: 60.0
+    contact_turn: 0.0
+    face_friction: 0.0
+    pusher_pace: held
+    box_load: 0.5
+    execution_noise: 0.0
+  prior_table: 7bf1a2059235ae19c9c69167f07c665e9b31a49686082287b3a931dceee2eb93
+run: 6
+condition: calibrated-robust
+seed: 6
+robot_seeds:
+- 13
+- 14
+predicted_fitness: 2718.6127826155903
+measured_fitness: 57.83964836744285
+deploy_fitness:
+- 19.01727279208826
+- 74.5366996173104
+- 75.38855520481053
+- 83.4857086072648
+- 36.77000561574024
+reality_gap: -0.9787245727904674
+predicted_noisy: 2431.4770723803053
+reality_gap_noisy: -0.9762121349921591
+robot_trials: 374
+robot_cycles: 1890
+curve: []
+wall_s: 163.56

@@ -1,0 +1,111 @@
+name: run-5-robots
+finished: true
+spec:
+  condition:
+    name: robots
+    note: the recipe for real robots (config robots) on tables of every term
+    table: calibrated
+    form: full
+    speeds: 1
+    execution_noise: 0.0
+    anytime: 'off'
+    config:
+      evaluator.noise_trials: 8
+      evaluator.robust: mean
+    arena:
+      oblique_threshold: 60.0
+      contact_turn: 0.0
+      face_friction: 0.0
+      pusher_pace: held
+      box_load: 0.5
+      execution_noise: 1.0
+    recipe: robots
+  seed: 5
+  robot_seeds:
+  - 31
+  - 32
+  deploy_trials: 5
+  config:
+    scheme: pal
+    layout: paper
+    population_size: 64
+    stage1:
+      generations: 200
+      push_cycle: approach
+    stage2:
+      generations: 5000
+    pal:
+      period: 10
+      credit: mean
+      sample_size: 10
+    ga:
+      selection: sus
+      crossover: two_point
+      crossover_rate: 0.7
+      mutation_rate: 0.03
+      elitism: 1
+    output:
+      checkpoint_every: 100
+    evaluator:
+      gait_table: servobot
+      gait_table_b: ''
+      arena: paper
+      rescore_trials: 20
+      noise_trials: 1
+      robust: mean
+    anytime:
+      robots: 'off'
+      action: ''
+      update: model
+      every: 25
+      stage1_every: 50
+      extra_teams: 1
+      predict_trials: 1000
+      spread_table: ''
+      scale_sd: 0.5
+      distance_offset_sd: 1.0
+      turn_offset_sd: 5.0
+      bias_limit: 10.0
+      bias_halving_bits: 8.0
+      server_timeout: 10.0
+      trial_timeout: 900.0
+  arena:
+    oblique_threshold: 60.0
+    contact_turn: 0.0
+    face_friction: 0.0
+    pusher_pace: held
+    box_load: 0.5
+    execution_noise: 0.0
+  prior_table: 7bf1a2059235ae19c9c69167f07c665e9b31a49686082287b3a931dceee2eb93
+run: 5
+condition: robots
+seed: 5
+robot_seeds:
+- 31
+- 32
+predicted_fitness: 5080.325208887534
+measured_fitness: 2412.495578542206
+deploy_fitness:
+- 327.81511458256904
+- 2326.414759215691
+- 321.9961848908693
+- 78.36969821763061
+- 9007.882135804271
+deploy_ends:
+- - left_arena
+  - 60
+- - left_arena
+  - 61
+- - left_arena
+  - 60
+- - left_arena
+  - 59
+- - left_arena
+  - 67
+reality_gap: -0.5251296955711063
+predicted_noisy: 4973.656958846891
+reality_gap_noisy: -0.5149453212186296
+robot_trials: 374
+robot_cycles: 1890
+curve: []
+wall_s: 161.631
