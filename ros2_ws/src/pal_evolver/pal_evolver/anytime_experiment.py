@@ -69,12 +69,7 @@ def load_conditions(path=None):
     config/anytime.yaml), validated; ValueError names the field and the allowed values."""
     path = pathlib.Path(path) if path is not None else config_file('pal_evolver',
                                                                    CONDITIONS_FILE)
-    try:
-        data = yaml_files.load(yaml_files.read_bytes(path))
-    except OSError as exc:
-        raise ValueError(f'{path}: cannot read: {exc.strerror or exc}') from None
-    except yaml.YAMLError as exc:
-        raise ValueError(f'{path}: not valid YAML ({yaml_files.describe(exc)})') from None
+    data = yaml_files.load_file(path)
     if not isinstance(data, dict) or set(data) - {'description', 'default', 'conditions'}:
         raise ValueError(f'{path}: a mapping of description, default and conditions')
     items = data.get('conditions')
@@ -96,12 +91,7 @@ def load_conditions(path=None):
 
 
 def check_condition(item, field):
-    if not isinstance(item, dict):
-        raise ValueError(f'{field} must be a mapping of {", ".join(CONDITION_KEYS)}')
-    unknown = sorted(str(k) for k in set(item) - set(CONDITION_KEYS))
-    if unknown:
-        raise ValueError(f'{field}.{unknown[0]} is not a known key; allowed: '
-                         f'{", ".join(CONDITION_KEYS)}')
+    runner.check_entry(item, field, CONDITION_KEYS)
     name = item.get('name')
     if not isinstance(name, str) or not _NAME.match(name):
         raise ValueError(f'{field}.name = {name!r} must be lower-case letters, digits and -')

@@ -96,6 +96,18 @@ def robust_cost(cfg, genes_a, genes_b, budget=8.0, k=8):
             evaluators[name].set_noise_key((1, 2, 0))
     k_a, k_b = len(genes_a), len(genes_b)
     index_a, index_b = (np.repeat(np.arange(k_a), k_b), np.tile(np.arange(k_b), k_a))
+    best = _best_times(evaluators, genes_a, genes_b, index_a, index_b, budget)
+    n = len(index_a)
+    rate = {name: n * evaluators[name].trials_per_evaluation / best[name] for name in best}
+    print(f"# robust evaluation: the {n} pairs of the run's last populations in the default "
+          f'arena on servobot, execution noise 1, timed in turn; trials per second')
+    for name in evaluators:
+        print(f'BENCH evolve_robust_trials_per_s_{name} {rate[name]:.0f}')
+    print(f'BENCH evolve_robust_k{k}_vs_k1 {rate[f"k{k}"] / rate["k1"]:.3f}')
+
+
+def _best_times(evaluators, genes_a, genes_b, index_a, index_b, budget):
+    """Each evaluator's best time for the pairs, timed in turn: 5 to 40 rounds, `budget` s."""
     best = dict.fromkeys(evaluators, math.inf)
     start = time.perf_counter()
     for i in range(40):
@@ -105,13 +117,7 @@ def robust_cost(cfg, genes_a, genes_b, budget=8.0, k=8):
             best[name] = min(best[name], time.perf_counter() - t0)
         if i >= 4 and time.perf_counter() - start > budget:
             break
-    n = len(index_a)
-    rate = {name: n * evaluators[name].trials_per_evaluation / best[name] for name in best}
-    print(f"# robust evaluation: the {n} pairs of the run's last populations in the default "
-          f'arena on servobot, execution noise 1, timed in turn; trials per second')
-    for name in evaluators:
-        print(f'BENCH evolve_robust_trials_per_s_{name} {rate[name]:.0f}')
-    print(f'BENCH evolve_robust_k{k}_vs_k1 {rate[f"k{k}"] / rate["k1"]:.3f}')
+    return best
 
 
 def table_cost(genes_a, genes_b, budget=8.0):
@@ -130,21 +136,13 @@ def table_cost(genes_a, genes_b, budget=8.0):
                   'two': BatchEvaluator(config, two), 'zero': BatchEvaluator(config, zero)}
     k_a, k_b = len(genes_a), len(genes_b)
     index_a, index_b = (np.repeat(np.arange(k_a), k_b), np.tile(np.arange(k_b), k_a))
-    steps, best, states = {}, {}, {}
+    steps, states = {}, {}
     for name, evaluator in evaluators.items():
         evaluator.warmup()
         result = evaluator.run(genes_a, genes_b, index_a, index_b)
         steps[name], states[name] = int(result.steps.sum()), result.state
-        best[name] = math.inf
     assert np.array_equal(states['zero'], states['two']), 'zero terms must change no path'
-    start = time.perf_counter()
-    for i in range(40):
-        for name, evaluator in evaluators.items():
-            t0 = time.perf_counter()
-            evaluator.evaluate_team(genes_a, genes_b, index_a, index_b)
-            best[name] = min(best[name], time.perf_counter() - t0)
-        if i >= 4 and time.perf_counter() - start > budget:
-            break
+    best = _best_times(evaluators, genes_a, genes_b, index_a, index_b, budget)
     n = len(index_a)
     rate = {name: steps[name] / config.max_steps / best[name] for name in best}
     print(f"# default arena ({config.preset}): the {n} pairs of the run's last populations, "

@@ -42,6 +42,7 @@ from pal_evolver.run_files import fitness_at
 from pal_evolver.runner import (
     RUNS_MAX,
     MultiProgress,
+    check_entry,
     check_runs,
     ray_refusal,
     run_local,
@@ -102,12 +103,7 @@ def grid_from_dict(data, source='grid'):
     out, seen = [], set()
     for i, entry in enumerate(cells):
         field = f'cells[{i}]'
-        if not isinstance(entry, dict):
-            raise ValueError(f'{field} must be a mapping with keys {", ".join(CELL_KEYS)}')
-        unknown = sorted(str(k) for k in set(entry) - set(CELL_KEYS))
-        if unknown:
-            raise ValueError(f'{field}.{unknown[0]} is not a known key; allowed: '
-                             f'{", ".join(CELL_KEYS)}')
+        check_entry(entry, field, CELL_KEYS)
         name = entry.get('name')
         if not isinstance(name, str) or not NAME.match(name):
             raise ValueError(f'{field}.name = {name!r} must be 1..64 letters, digits, _ . + - '

@@ -34,6 +34,17 @@ def check_runs(runs, field='--runs'):
         raise ValueError(f'{field} = {runs!r} is out of range 1..{RUNS_MAX}')
     return runs
 
+def check_entry(entry, field, keys):
+    """An entry of an experiment's file: a mapping of `keys` only, or ValueError naming the
+    field and the allowed keys."""
+    if not isinstance(entry, dict):
+        raise ValueError(f'{field} must be a mapping with keys {", ".join(keys)}')
+    unknown = sorted(str(k) for k in set(entry) - set(keys))
+    if unknown:
+        raise ValueError(f'{field}.{unknown[0]} is not a known key; allowed: {", ".join(keys)}')
+    return entry
+
+
 _progress_queue = None
 _stop_event = None
 
