@@ -227,26 +227,37 @@ def with_spread(table, spread):
                                                         f'{spread.source})')
 
 
-def predictor(arena, tables):
+def predictor(arena, tables, spread_tables):
     """The batch evaluator of the honest prediction: the model (arena, tables) at execution
-    noise PREDICT_NOISE, whatever the run's level; plain trials, never the run's robust
-    evaluation."""
+    noise PREDICT_NOISE, whatever the run's level, a table without a spread taking its spread
+    table's (with_spread); plain trials, never the run's robust evaluation."""
     # lazy: the batch kernel is numba's, as evaluator.make_evaluator's
     from servobot_sim.batch import BatchEvaluator
+    tables = [with_spread(t, s) for t, s in zip(tables, spread_tables)]
     return ThreadsBySize(BatchEvaluator(dataclasses.replace(arena, execution_noise=PREDICT_NOISE),
-                                        list(tables)))
+                                        tables))
+
+
+def team_means(evaluator, teams, trials, first_id=0, noisy=True):
+    """Each team's mean fitness over `trials` trials of `evaluator` at its noise key, of trial
+    ids first_id + i * trials .. for team i (one trial each, unkeyed, without noise)."""
+    scores = []
+    for i, (ga, gb) in enumerate(teams):
+        index = np.zeros(trials, np.int64)
+        kwargs = {'trial_ids': np.arange(first_id + i * trials, first_id + (i + 1) * trials,
+                                         dtype=np.int64), 'each_trial': True} if noisy else {}
+        values = evaluator.evaluate_team(np.asarray(ga, np.uint8)[None],
+                                         np.asarray(gb, np.uint8)[None], index, index, **kwargs)
+        scores.append(float(np.mean(values)))
+    return scores
 
 
 def honest_prediction(arena, tables, spread_tables, genes_a, genes_b, key, trials):
     """A team's mean fitness over `trials` trials of the model (arena, tables) at the model's
-    noise (PREDICT_NOISE; a table without a spread takes its spread table's), keyed
-    (*key, 0..trials - 1), key = (seed, stream, generation)."""
-    evaluator = predictor(arena, [with_spread(t, s) for t, s in zip(tables, spread_tables)])
+    noise (predictor), keyed (*key, 0..trials - 1), key = (seed, stream, generation)."""
+    evaluator = predictor(arena, tables, spread_tables)
     evaluator.set_noise_key(key)
-    index = np.zeros(trials, np.int64)
-    return float(np.mean(evaluator.evaluate_team(
-        np.asarray(genes_a, np.uint8)[None], np.asarray(genes_b, np.uint8)[None], index, index,
-        trial_ids=np.arange(trials, dtype=np.int64), each_trial=True)))
+    return team_means(evaluator, [(genes_a, genes_b)], trials)[0]
 
 
 # --------------------------------------------------------------------------------------------
@@ -417,17 +428,10 @@ class AnytimeLearning:
         n = (trials or self.config['evaluator.rescore_trials']) if noisy else 1
         setter = getattr(evaluator, 'set_noise_key', None)
         before = getattr(evaluator, 'noise_key', None)
-        scores = []
         try:
             if setter is not None:
                 setter((self.config['seed'], stream, generation))
-            for i, (ga, gb) in enumerate(teams):
-                index = np.zeros(n, np.int64)
-                kwargs = {'trial_ids': np.arange(first_id + i * n, first_id + (i + 1) * n,
-                                                 dtype=np.int64), 'each_trial': True} \
-                    if noisy else {}
-                values = evaluator.evaluate_team(ga[None], gb[None], index, index, **kwargs)
-                scores.append(float(np.mean(values)))
+            scores = team_means(evaluator, teams, n, first_id, noisy)
         finally:
             if setter is not None:
                 setter(before)
@@ -439,8 +443,8 @@ class AnytimeLearning:
         of its own (doc/anytime.md, "The honest prediction"); biased: times the fitness
         biases. The same trials before and after an update, so the two differ by the model."""
         if self._predictor is None or self._predictor[0] != self.version:
-            tables = [with_spread(t, s) for t, s in zip(self.tables, self.spread_tables)]
-            self._predictor = (self.version, predictor(self.arena, tables))
+            self._predictor = (self.version,
+                               predictor(self.arena, self.tables, self.spread_tables))
         evaluator = self._predictor[1]
         if biased:
             evaluator = BiasedEvaluator(evaluator, self.bias)
