@@ -439,6 +439,7 @@ def summarise(results, conditions):
         measured = quartiles([r['measured_fitness'] for r in rs])
         gap = quartiles([r['reality_gap_noisy'] for r in rs])
         predicted = quartiles([r['predicted_noisy'] for r in rs])
+        trials = quartiles([r['robot_trials'] for r in rs])[0]
         out[c] = {'runs': len(rs), 'measured_median': measured[0],
                   'measured_iqr': [measured[1], measured[2]],
                   'runs_measured_above_1000': sum(1 for r in rs
@@ -449,11 +450,11 @@ def summarise(results, conditions):
                   'gap_defined': sum(1 for r in rs if r['reality_gap_noisy'] is not None),
                   'predicted_run_median': quartiles([r['predicted_fitness'] for r in rs])[0],
                   'reality_gap_run_median': quartiles([r['reality_gap'] for r in rs])[0],
-                  'robot_trials_median': quartiles([r['robot_trials'] for r in rs])[0],
+                  'robot_trials_median': trials,
                   'robot_minutes_median': quartiles([r['robot_cycles'] * CYCLE_S / 60.0
                                                      for r in rs])[0],
                   # every robot trial, calibration run or team trial, starts from one
-                  'hand_placements_median': quartiles([r['robot_trials'] for r in rs])[0],
+                  'hand_placements_median': trials,
                   'runs_measured_above_0': sum(1 for r in rs if r['measured_fitness'] > 0),
                   'deploy_trials_above_0': sum(1 for r in rs for m in r['deploy_fitness']
                                                if m > 0),

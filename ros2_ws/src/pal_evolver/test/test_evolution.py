@@ -439,6 +439,19 @@ def test_a_noisy_run_resumes_byte_identically(tmp_path):
         assert _read(part / name) == _read(tmp_path / 'ref' / name), name
 
 
+def _stopped_and_resumed(cfg, part, generation):
+    """The run stopped after stage-2 `generation` in `part`, resumed (not yet run on)."""
+    stop = threading.Event()
+
+    def stop_at(run, record, changed):
+        if record['stage'] == 2 and record['generation'] == generation:
+            stop.set()
+    run = Evolution(cfg, make_evaluator(cfg), part, stop_at)
+    run.start()
+    assert run.run(stop) is False
+    return Evolution.resume(part)
+
+
 @pytest.mark.parametrize('scheme', ['pal', 'single'])
 def test_the_speed_layout_evolves_resumes_and_writes_its_team(tmp_path, scheme):
     cfg = small(scheme=scheme, layout='speed', **{'evaluator.gait_table': 'servobot_speed',
@@ -451,16 +464,8 @@ def test_the_speed_layout_evolves_resumes_and_writes_its_team(tmp_path, scheme):
     team = team_io.load_team_yaml(ref / 'best_team.yaml')
     assert team.layout.name == 'speed' and team.genes_a.shape == (2, 9, 3)
     assert yaml.safe_load((ref / 'config.yaml').read_text())['layout'] == 'speed'
-    stop = threading.Event()
-
-    def stop_at(run, record, changed):
-        if record['stage'] == 2 and record['generation'] == 9:
-            stop.set()
     part = tmp_path / 'part'
-    run = Evolution(cfg, make_evaluator(cfg), part, stop_at)
-    run.start()
-    assert run.run(stop) is False
-    resumed = Evolution.resume(part)
+    resumed = _stopped_and_resumed(cfg, part, 9)
     assert resumed.layout.name == 'speed' and resumed.run() is True
     for name in ('generations.csv', 'best_team.yaml'):
         assert _read(part / name) == _read(ref / name), name
@@ -510,16 +515,8 @@ def test_the_regain_layout_evolves_its_regain_cycle_in_stage_2_and_resumes(tmp_p
     team = team_io.load_team_yaml(ref / 'best_team.yaml')
     assert team.layout.name == 'regain' and team.genes_a.shape == (3, 9, 2)
     assert team_genes(yaml.safe_load((ref / 'best_team.yaml').read_text()))[0].shape == (3, 9, 2)
-    stop = threading.Event()
-
-    def stop_at(run, record, changed):
-        if record['stage'] == 2 and record['generation'] == 6:
-            stop.set()
     part = tmp_path / 'part'
-    run = Evolution(cfg, make_evaluator(cfg), part, stop_at)
-    run.start()
-    assert run.run(stop) is False
-    resumed = Evolution.resume(part)
+    resumed = _stopped_and_resumed(cfg, part, 6)
     assert resumed.layout.name == 'regain' and resumed.run() is True
     for name in ('generations.csv', 'best_team.yaml', 'elite_team.yaml'):
         assert _read(part / name) == _read(ref / name), name
